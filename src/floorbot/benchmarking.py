@@ -1,0 +1,80 @@
+"""Timing helpers for the benchmarks under ``bench/`` (run by ``floorbot bench NAME``).
+
+Benchmarks report medians over several repeats, because the development machines are shared and
+noisy, and print the dissertation's figure beside ours. Nothing here asserts on time.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class TimingStats:
+    """Wall-clock statistics of repeated calls, in milliseconds."""
+
+    median_ms: float
+    p95_ms: float
+    min_ms: float
+    repeats: int
+
+
+def time_call(fn: Callable[[], object], repeats: int = 7, warmup: int = 1) -> TimingStats:
+    """Time ``fn()`` ``repeats`` times after ``warmup`` untimed calls.
+
+    Parameters
+    ----------
+    fn : callable
+        The work to time; called without arguments.
+    repeats : int
+        Number of timed calls (>= 1).
+    warmup : int
+        Untimed calls first (JIT compilation, caches).
+    """
+    if repeats < 1:
+        raise ValueError(f"repeats must be >= 1, got {repeats}")
+    for _ in range(warmup):
+        fn()
+    samples = np.empty(repeats)
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        samples[i] = (time.perf_counter() - t0) * 1e3
+    return TimingStats(
+        median_ms=float(np.median(samples)),
+        p95_ms=float(np.percentile(samples, 95)),
+        min_ms=float(samples.min()),
+        repeats=repeats,
+    )
+
+
+@dataclass(frozen=True)
+class BenchRow:
+    """One line of a benchmark table: our median beside the dissertation's figure or target."""
+
+    name: str
+    ours: TimingStats
+    reference_ms: float | None = None
+    reference_label: str = ""
+
+
+def format_table(title: str, rows: Sequence[BenchRow]) -> str:
+    """Format benchmark rows as a Markdown table (median, p95, reference, ratio)."""
+    lines = [
+        f"## {title}",
+        "",
+        "| benchmark | median ms | p95 ms | repeats | reference ms | reference | ours / ref |",
+        "|---|---:|---:|---:|---:|---|---:|",
+    ]
+    for r in rows:
+        ref = f"{r.reference_ms:.3g}" if r.reference_ms is not None else "-"
+        ratio = f"{r.ours.median_ms / r.reference_ms:.2f}" if r.reference_ms else "-"
+        lines.append(
+            f"| {r.name} | {r.ours.median_ms:.4g} | {r.ours.p95_ms:.4g} | {r.ours.repeats} "
+            f"| {ref} | {r.reference_label} | {ratio} |"
+        )
+    return "\n".join(lines)
