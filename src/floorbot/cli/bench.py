@@ -1,0 +1,60 @@
+"""``floorbot bench NAME``: run a benchmark from the repository's ``bench/`` directory.
+
+Benchmarks live outside the package (they are not tests and not library code); each
+``bench/bench_<name>.py`` defines ``main(repeats: int) -> None`` that prints medians beside the
+dissertation's figures. This command finds ``bench/`` next to the source tree of an editable
+install or in the current directory.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+from pathlib import Path
+
+from floorbot.errors import InputError
+
+
+def bench_dir() -> Path:
+    """The repository's ``bench/`` directory."""
+    candidates = [Path(__file__).resolve().parents[3] / "bench", Path.cwd() / "bench"]
+    for c in candidates:
+        if c.is_dir():
+            return c
+    raise InputError("bench", "no bench/ directory found (run from a floorbot checkout)")
+
+
+def available() -> list[str]:
+    """Names of the benchmarks in ``bench/``."""
+    try:
+        d = bench_dir()
+    except InputError:
+        return []
+    return sorted(p.stem.removeprefix("bench_") for p in d.glob("bench_*.py"))
+
+
+def _run(args: argparse.Namespace) -> int:
+    names = available()
+    if args.name not in names:
+        raise InputError(args.name, f"unknown benchmark; available: {', '.join(names) or 'none'}")
+    path = bench_dir() / f"bench_{args.name}.py"
+    spec = importlib.util.spec_from_file_location(f"floorbot_bench_{args.name}", path)
+    if spec is None or spec.loader is None:
+        raise InputError(str(path), "cannot load benchmark module")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    if args.repeats is None:
+        module.main()
+    else:
+        module.main(repeats=args.repeats)
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``bench``."""
+    p = sub.add_parser("bench", help="run a benchmark (medians beside the dissertation's figures)")
+    p.add_argument("name", help="benchmark name: " + ", ".join(available()))
+    p.add_argument(
+        "--repeats", type=int, default=None, help="timed repeats (default per benchmark)"
+    )
+    p.set_defaults(func=_run)

@@ -1,0 +1,54 @@
+"""Entry point of the ``floorbot`` command.
+
+Each subsystem's commands live in a module ``floorbot.cli.<name>`` with a function
+``register(subparsers)`` that adds its sub-commands; each sub-command sets ``func`` to a callable
+taking the parsed namespace and returning an exit code. Errors derived from
+:class:`floorbot.errors.FloorbotError` become one line on stderr and exit code 2; no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from floorbot import __version__
+from floorbot.cli import bench as bench_cli
+from floorbot.errors import FloorbotError
+
+COMMAND_MODULES = (bench_cli,)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with every registered sub-command."""
+    parser = argparse.ArgumentParser(
+        prog="floorbot",
+        description="Vision-based autonomous floor cleaning after Fleer (2018).",
+    )
+    parser.add_argument("--version", action="version", version=f"floorbot {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for module in COMMAND_MODULES:
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the process exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 1
+    try:
+        code = args.func(args)
+    except FloorbotError as exc:
+        print(f"floorbot: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("floorbot: interrupted", file=sys.stderr)
+        return 130
+    return int(code or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
