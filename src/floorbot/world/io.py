@@ -89,10 +89,18 @@ class _Reader:
             raise self.fail(path, f"must be one of {', '.join(choices)}, got {value!r}")
         return value
 
-    def point(self, value: Any, path: str, dim: int = 2) -> tuple[float, ...]:
+    def _numbers(self, value: Any, path: str, dim: int) -> list[float]:
         if not isinstance(value, list | tuple) or len(value) != dim:
             raise self.fail(path, f"expected a list of {dim} numbers, got {value!r}")
-        return tuple(self.number(v, f"{path}[{i}]") for i, v in enumerate(value))
+        return [self.number(v, f"{path}[{i}]") for i, v in enumerate(value)]
+
+    def point(self, value: Any, path: str) -> tuple[float, float]:
+        x, y = self._numbers(value, path, 2)
+        return (x, y)
+
+    def point3(self, value: Any, path: str) -> tuple[float, float, float]:
+        x, y, z = self._numbers(value, path, 3)
+        return (x, y, z)
 
     def seq(self, value: Any, path: str, item: Callable[[Any, str], T]) -> tuple[T, ...]:
         if value is None:
@@ -162,8 +170,8 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
             v, p, {"start", "end", "thickness_m", "height_m", "surface"}, {"start", "end"}
         )
         w = Wall(
-            start=r.point(m["start"], _join(p, "start")),  # type: ignore[arg-type]
-            end=r.point(m["end"], _join(p, "end")),  # type: ignore[arg-type]
+            start=r.point(m["start"], _join(p, "start")),
+            end=r.point(m["end"], _join(p, "end")),
             thickness_m=r.number(m.get("thickness_m", 0.10), _join(p, "thickness_m"), 0.005, 2.0),
             height_m=r.number(m.get("height_m", ceiling_h), _join(p, "height_m"), 0.1, 10.0),
             surface=surface(m.get("surface"), _join(p, "surface"), Surface()),
@@ -181,8 +189,8 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
         )
         default = Opening((0.0, 0.0), (1.0, 0.0))
         o = Opening(
-            start=r.point(m["start"], _join(p, "start")),  # type: ignore[arg-type]
-            end=r.point(m["end"], _join(p, "end")),  # type: ignore[arg-type]
+            start=r.point(m["start"], _join(p, "start")),
+            end=r.point(m["end"], _join(p, "end")),
             kind=r.string(m.get("kind", "door"), _join(p, "kind"), OPENING_KINDS),
             lintel_height_m=r.number(
                 m.get("lintel_height_m", 2.0), _join(p, "lintel_height_m"), 0.5, ceiling_h
@@ -204,8 +212,8 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
         if top_h <= sill:
             raise r.fail(_join(p, "top_height_m"), f"must be above sill_height_m ({sill})")
         return Window(
-            start=r.point(m["start"], _join(p, "start")),  # type: ignore[arg-type]
-            end=r.point(m["end"], _join(p, "end")),  # type: ignore[arg-type]
+            start=r.point(m["start"], _join(p, "start")),
+            end=r.point(m["end"], _join(p, "end")),
             sill_height_m=sill,
             top_height_m=top_h,
             pane=surface(m.get("pane"), _join(p, "pane"), default.pane),
@@ -223,8 +231,8 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
                 _join(p, "z"), f"expected [z_min, z_max] with 0 <= z_min < z_max, got {list(z)}"
             )
         return Box(
-            center=r.point(m["center"], _join(p, "center")),  # type: ignore[arg-type]
-            size=size,  # type: ignore[arg-type]
+            center=r.point(m["center"], _join(p, "center")),
+            size=size,
             yaw_rad=r.number(m.get("yaw_rad", 0.0), _join(p, "yaw_rad")),
             z_min_m=z[0],
             z_max_m=z[1],
@@ -243,7 +251,7 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
         )
 
     def ring(v: Any, p: str) -> tuple[tuple[float, float], ...]:
-        pts = r.seq(v, p, lambda q, qp: r.point(q, qp))
+        pts = r.seq(v, p, r.point)
         if len(pts) >= 2 and pts[0] == pts[-1]:
             pts = pts[:-1]
         if len(pts) < 3:
@@ -251,7 +259,7 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
         poly = Polygon(pts)
         if not poly.is_valid or poly.area <= 1e-9:
             raise r.fail(p, f"polygon is not a closed simple ring ({explain_validity(poly)})")
-        return pts  # type: ignore[return-value]
+        return pts
 
     def floor_feature(v: Any, p: str) -> FloorFeature:
         m = r.mapping(v, p, {"kind", "polygon", "height_m"}, {"kind", "polygon", "height_m"})
@@ -270,7 +278,7 @@ def world_from_dict(data: Any, source: str = "<dict>") -> World:
             raise r.fail(_join(p, "sets"), "a light must belong to at least one lighting set")
         return Light(
             kind=r.string(m["kind"], _join(p, "kind"), LIGHT_KINDS),
-            position=r.point(m["position"], _join(p, "position"), 3),  # type: ignore[arg-type]
+            position=r.point3(m["position"], _join(p, "position")),
             intensity=r.number(m.get("intensity", 1.0), _join(p, "intensity"), 0.0),
             sets=sets,
         )
