@@ -1,0 +1,1 @@
+"""Experiments: image databases and the dissertation's evaluations."""
