@@ -77,7 +77,9 @@ class Pose2D:
     def inverse(self) -> Pose2D:
         """Return the inverse transform."""
         c, s = np.cos(self.theta), np.sin(self.theta)
-        return Pose2D(-c * self.x - s * self.y, s * self.x - c * self.y, float(wrap_angle(-self.theta)))
+        return Pose2D(
+            -c * self.x - s * self.y, s * self.x - c * self.y, float(wrap_angle(-self.theta))
+        )
 
     def transform_points(self, points_in_robot: ArrayLike) -> NDArray[np.float64]:
         """Map (..., 2) robot-frame points to the world frame."""
