@@ -1,0 +1,444 @@
+"""Feature detection, description and matching for the feature methods (Section 3.2.3.1).
+
+Four detector/descriptor types from OpenCV are compared in Chapter 3: SIFT, SURF, ORB (with at
+most 500 or 1500 features: "ORB-500", "ORB-1500") and BRISK. Their parameters are the OpenCV
+defaults of Table A.3 (only the ORB feature limit and the SURF threshold differ), recorded here
+as one frozen dataclass per detector. SURF is patented and the OpenCV wheels are built without the
+non-free module; asking for it raises :class:`FeatureMethodUnavailableError` unless the installed
+OpenCV can create it.
+
+Features are detected on the raw fisheye image (no reprojection): the image is cropped to the
+bounding box of the usable area and the pixels outside it (unexposed by the lens, chassis, below
+the horizon) are masked out, which leaves a disc of ~880 px diameter at full resolution. The mask
+is passed to the detector; the pixel values outside it are left as they are (our choice: zeroing
+them would plant a circular edge at the horizon on which detectors fire). Keypoint coordinates
+are returned in the full image's pixel frame ``(u, v) = (column, row)``, integer values at pixel
+centres (the OpenCV convention).
+
+Matching is OpenCV's brute-force matcher with mutual consistency checking (feature A in one image
+is matched with its nearest neighbour B in the other only if A is also B's nearest neighbour),
+with the Hamming distance for the binary ORB and BRISK descriptors and the L2 norm for SIFT and
+SURF.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any, Protocol
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from floorbot.errors import ImageFormatError, InputError
+
+__all__ = [
+    "FEATURE_METHODS",
+    "BriskParams",
+    "FeatureMask",
+    "FeatureMethod",
+    "FeatureMethodUnavailableError",
+    "Features",
+    "Matches",
+    "OrbParams",
+    "SiftParams",
+    "SurfParams",
+    "available_feature_methods",
+    "extract_features",
+    "get_feature_method",
+    "match_features",
+]
+
+
+_cv: Any = cv2  # the cv2 type stubs lag behind the 5.x module layout
+
+
+class FeatureMethodUnavailableError(InputError):
+    """A feature method that this OpenCV build cannot provide (SURF without non-free)."""
+
+
+# --- parameters (Table A.3) -------------------------------------------------------------------
+@dataclass(frozen=True)
+class OrbParams:
+    """ORB settings, Table A.3a (OpenCV defaults except the feature limit)."""
+
+    n_features: int = 500  # 500 or 1500 (ORB-500, ORB-1500), Section 3.2.3.1
+    scale_factor: float = 1.2  # pyramid scale factor
+    n_levels: int = 8  # pyramid levels
+    edge_threshold_px: int = 31
+    first_level: int = 0
+    wta_k: int = 2  # points per BRIEF comparison; 2 means the Hamming norm applies
+    harris_score: bool = True  # feature scoring: Harris (else FAST)
+    patch_size_px: int = 31  # BRIEF patch size
+    fast_threshold: int = 20
+
+
+@dataclass(frozen=True)
+class SiftParams:
+    """SIFT settings, Table A.3c (OpenCV defaults)."""
+
+    n_features: int = 0  # 0 = unlimited
+    n_octave_layers: int = 3  # layers per octave
+    contrast_threshold: float = 0.04
+    edge_threshold: float = 10.0
+    sigma_px: float = 1.6  # initial Gaussian filter
+
+
+@dataclass(frozen=True)
+class BriskParams:
+    """BRISK settings, Table A.3b (OpenCV defaults)."""
+
+    threshold: int = 30  # detection threshold (FAST/AGAST score)
+    n_octaves: int = 3
+    pattern_scale: float = 1.0  # sampling pattern scale
+
+
+@dataclass(frozen=True)
+class SurfParams:
+    """SURF settings, Table A.3d (threshold raised to ~1500 features per image)."""
+
+    hessian_threshold: float = 350.0
+    n_octaves: int = 4
+    n_octave_layers: int = 2
+    extended: bool = True  # 128-element descriptor
+    upright: bool = False  # rotation invariance enabled
+
+
+FeatureParams = OrbParams | SiftParams | BriskParams | SurfParams
+
+
+def _create_orb(p: OrbParams) -> Any:
+    return _cv.ORB_create(
+        nfeatures=p.n_features,
+        scaleFactor=p.scale_factor,
+        nlevels=p.n_levels,
+        edgeThreshold=p.edge_threshold_px,
+        firstLevel=p.first_level,
+        WTA_K=p.wta_k,
+        scoreType=cv2.ORB_HARRIS_SCORE if p.harris_score else cv2.ORB_FAST_SCORE,
+        patchSize=p.patch_size_px,
+        fastThreshold=p.fast_threshold,
+    )
+
+
+def _create_sift(p: SiftParams) -> Any:
+    return _cv.SIFT_create(
+        nfeatures=p.n_features,
+        nOctaveLayers=p.n_octave_layers,
+        contrastThreshold=p.contrast_threshold,
+        edgeThreshold=p.edge_threshold,
+        sigma=p.sigma_px,
+    )
+
+
+def _create_brisk(p: BriskParams) -> Any:
+    # OpenCV 5 moved BRISK to the contrib module xfeatures2d; OpenCV 4 has it at top level.
+    create = getattr(_cv, "BRISK_create", None)
+    if create is None:
+        create = _cv.xfeatures2d.BRISK_create
+    return create(thresh=p.threshold, octaves=p.n_octaves, patternScale=p.pattern_scale)
+
+
+def _create_surf(p: SurfParams) -> Any:
+    reason = (
+        "SURF is unavailable: it is patented and this OpenCV build "
+        f"(opencv {cv2.__version__}, pip wheels) lacks the non-free xfeatures2d module; "
+        "use SIFT, ORB-500, ORB-1500 or BRISK, or build OpenCV with OPENCV_ENABLE_NONFREE"
+    )
+    xf = getattr(cv2, "xfeatures2d", None)
+    if xf is None or not hasattr(xf, "SURF_create"):
+        raise FeatureMethodUnavailableError("SURF", reason)
+    try:
+        return xf.SURF_create(
+            p.hessian_threshold, p.n_octaves, p.n_octave_layers, p.extended, p.upright
+        )
+    except cv2.error as exc:
+        raise FeatureMethodUnavailableError("SURF", reason) from exc
+
+
+@dataclass(frozen=True)
+class FeatureMethod:
+    """One detector/descriptor configuration of Table 3.1.
+
+    Attributes
+    ----------
+    name : str
+        The name used in Tables 3.1-3.14 ("ORB-500", "ORB-1500", "SIFT", "SURF", "BRISK").
+    params : OrbParams | SiftParams | BriskParams | SurfParams
+        Detector settings (Table A.3).
+    norm : int
+        OpenCV norm for matching: ``cv2.NORM_HAMMING`` (binary) or ``cv2.NORM_L2``.
+    """
+
+    name: str
+    params: FeatureParams
+    norm: int
+    _factory: Callable[[Any], Any] = field(repr=False)
+
+    def create(self) -> Any:
+        """A new OpenCV ``Feature2D`` instance (raises for unavailable methods)."""
+        return self._factory(self.params)
+
+    @property
+    def available(self) -> bool:
+        """Whether this OpenCV build can create the detector."""
+        try:
+            self.create()
+        except FeatureMethodUnavailableError:
+            return False
+        return True
+
+
+FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
+    {
+        "ORB-500": FeatureMethod(
+            "ORB-500", OrbParams(n_features=500), cv2.NORM_HAMMING, _create_orb
+        ),
+        "ORB-1500": FeatureMethod(
+            "ORB-1500", OrbParams(n_features=1500), cv2.NORM_HAMMING, _create_orb
+        ),
+        "SIFT": FeatureMethod("SIFT", SiftParams(), cv2.NORM_L2, _create_sift),
+        "SURF": FeatureMethod("SURF", SurfParams(), cv2.NORM_L2, _create_surf),
+        "BRISK": FeatureMethod("BRISK", BriskParams(), cv2.NORM_HAMMING, _create_brisk),
+    }
+)
+"""The feature methods of Chapter 3 by name (read-only)."""
+
+
+def get_feature_method(name: str | FeatureMethod) -> FeatureMethod:
+    """Look up a feature method by its Table 3.1 name.
+
+    Raises
+    ------
+    InputError
+        For an unknown name.
+    FeatureMethodUnavailableError
+        For a method this OpenCV build cannot create (SURF from the pip wheels).
+    """
+    method = _lookup(name)
+    method.create()  # raises FeatureMethodUnavailableError with the reason
+    return method
+
+
+def _lookup(name: str | FeatureMethod) -> FeatureMethod:
+    if isinstance(name, FeatureMethod):
+        return name
+    try:
+        return FEATURE_METHODS[name]
+    except KeyError:
+        known = ", ".join(FEATURE_METHODS)
+        raise InputError("method", f"unknown feature method {name!r}; known: {known}") from None
+
+
+def available_feature_methods() -> list[str]:
+    """Names of the feature methods this OpenCV build provides, in Table 3.1 order."""
+    return [name for name, m in FEATURE_METHODS.items() if m.available]
+
+
+# --- masks --------------------------------------------------------------------------------------
+class MaskCamera(Protocol):
+    """What :meth:`FeatureMask.from_camera` needs from a camera model."""
+
+    @property
+    def width(self) -> int: ...
+
+    @property
+    def height(self) -> int: ...
+
+    @property
+    def camera_from_robot(self) -> NDArray[np.float64]: ...
+
+    def unproject(self, pixels: ArrayLike) -> NDArray[np.float64]: ...
+
+
+@dataclass(frozen=True, eq=False)
+class FeatureMask:
+    """Usable image area for feature detection, with its bounding box for cropping.
+
+    Attributes
+    ----------
+    mask : (H, W) bool ndarray
+        True where features may be detected.
+    row0, row1, col0, col1 : int
+        Half-open bounding box of the True pixels.
+    """
+
+    mask: NDArray[np.bool_]
+    row0: int
+    row1: int
+    col0: int
+    col1: int
+
+    @classmethod
+    def from_array(cls, mask: ArrayLike) -> FeatureMask:
+        """Wrap a boolean (H, W) mask."""
+        m = np.asarray(mask)
+        if m.ndim != 2 or m.dtype != np.bool_:
+            raise InputError("mask", f"expected a 2-D bool array, got {m.dtype} {m.shape}")
+        rows = np.flatnonzero(m.any(axis=1))
+        cols = np.flatnonzero(m.any(axis=0))
+        if rows.size == 0:
+            raise InputError("mask", "mask has no True pixels")
+        m8 = np.ascontiguousarray(m)
+        return cls(m8, int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1)
+
+    @classmethod
+    def from_camera(cls, camera: MaskCamera, min_elevation_rad: float = 0.0) -> FeatureMask:
+        """The pixels above the robot's horizon that the lens exposes (Section 3.2.3.1).
+
+        A pixel is usable when its robot-frame ray ``camera_from_robot.T @ unproject(pixel)``
+        has an elevation of at least ``min_elevation_rad`` and, if the camera defines
+        ``max_theta_rad``, lies within that angle of the optical axis. Compute this once per
+        camera and pass the result to :func:`extract_features`.
+        """
+        u, v = np.meshgrid(
+            np.arange(camera.width, dtype=np.float64), np.arange(camera.height, dtype=np.float64)
+        )
+        rays_cam = np.asarray(camera.unproject(np.stack([u, v], axis=-1)), dtype=np.float64)
+        rays_robot = rays_cam @ np.asarray(camera.camera_from_robot, dtype=np.float64)
+        with np.errstate(invalid="ignore"):
+            ok = rays_robot[..., 2] >= np.sin(min_elevation_rad)
+            max_theta = getattr(camera, "max_theta_rad", None)
+            if max_theta is not None:
+                ok &= rays_cam[..., 2] >= np.cos(max_theta)
+        ok &= np.isfinite(rays_robot).all(axis=-1)
+        return cls.from_array(ok)
+
+
+# --- extraction ---------------------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class Features:
+    """Keypoints and descriptors of one image.
+
+    Attributes
+    ----------
+    method : str
+        Name of the feature method that produced them.
+    keypoints_px : (N, 2) float64 ndarray
+        Keypoint positions ``(u, v)`` in the full image.
+    descriptors : (N, D) ndarray
+        uint8 for ORB/BRISK (bytes of the binary string), float32 for SIFT/SURF.
+    image_shape : (int, int)
+        ``(height, width)`` of the image.
+    """
+
+    method: str
+    keypoints_px: NDArray[np.float64]
+    descriptors: NDArray[Any]
+    image_shape: tuple[int, int]
+
+    def __len__(self) -> int:
+        return int(self.keypoints_px.shape[0])
+
+
+def _as_gray_u8(image: ArrayLike) -> NDArray[np.uint8]:
+    img = np.asarray(image)
+    if img.dtype != np.uint8:
+        raise ImageFormatError("image", f"expected dtype uint8, got {img.dtype}")
+    if img.ndim == 3 and img.shape[2] == 3:
+        return np.asarray(_cv.cvtColor(np.ascontiguousarray(img), cv2.COLOR_RGB2GRAY), np.uint8)
+    if img.ndim != 2:
+        raise ImageFormatError("image", f"expected (H, W) or (H, W, 3), got shape {img.shape}")
+    return img
+
+
+def extract_features(
+    image: ArrayLike,
+    method: str | FeatureMethod,
+    mask: FeatureMask | NDArray[np.bool_] | MaskCamera | None = None,
+) -> Features:
+    """Detect and describe features in a fisheye image (Section 3.2.3.1).
+
+    Parameters
+    ----------
+    image : (H, W) or (H, W, 3) uint8 array_like
+        The raw fisheye image; RGB is converted to grey.
+    method : str or FeatureMethod
+        "ORB-500", "ORB-1500", "SIFT", "BRISK" (or "SURF" where available).
+    mask : FeatureMask, (H, W) bool ndarray, camera, or None
+        Usable area. A camera is turned into :meth:`FeatureMask.from_camera` on every call;
+        pass a precomputed :class:`FeatureMask` in loops. ``None`` uses the whole image.
+
+    Returns
+    -------
+    Features
+        Keypoints in full-image coordinates (the crop offset is added back) and descriptors.
+    """
+    fm = _lookup(method)
+    detector = fm.create()  # raises FeatureMethodUnavailableError (SURF)
+    gray = _as_gray_u8(image)
+    h, w = gray.shape
+    if mask is None:
+        fmask = None
+    elif isinstance(mask, FeatureMask):
+        fmask = mask
+    elif isinstance(mask, np.ndarray):
+        fmask = FeatureMask.from_array(mask)
+    else:
+        fmask = FeatureMask.from_camera(mask)
+    if fmask is not None and fmask.mask.shape != (h, w):
+        raise ImageFormatError(
+            "image", f"shape {(h, w)} does not match the mask's {fmask.mask.shape}"
+        )
+
+    if fmask is None:
+        crop, crop_mask, r0, c0 = gray, None, 0, 0
+    else:
+        r0, c0 = fmask.row0, fmask.col0
+        crop = np.ascontiguousarray(gray[fmask.row0 : fmask.row1, fmask.col0 : fmask.col1])
+        crop_mask = np.ascontiguousarray(
+            fmask.mask[fmask.row0 : fmask.row1, fmask.col0 : fmask.col1], dtype=np.uint8
+        )
+    kps, desc = detector.detectAndCompute(crop, crop_mask)
+    if desc is None or len(kps) == 0:
+        dtype = np.float32 if fm.norm == cv2.NORM_L2 else np.uint8
+        desc = np.empty((0, int(detector.descriptorSize())), dtype=dtype)
+        pts = np.empty((0, 2), dtype=np.float64)
+    else:
+        pts = np.array([kp.pt for kp in kps], dtype=np.float64).reshape(-1, 2)
+        pts += (c0, r0)
+    return Features(fm.name, pts, np.asarray(desc), (h, w))
+
+
+# --- matching -----------------------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class Matches:
+    """Mutually consistent nearest-neighbour matches between two feature sets.
+
+    Attributes
+    ----------
+    pairs : (M, 2) intp ndarray
+        ``pairs[k] = (i, j)``: feature ``i`` of the first set matches feature ``j`` of the second.
+    distances : (M,) float64 ndarray
+        Descriptor distances (Hamming bits or L2).
+    """
+
+    pairs: NDArray[np.intp]
+    distances: NDArray[np.float64]
+
+    def __len__(self) -> int:
+        return int(self.pairs.shape[0])
+
+
+def match_features(first: Features, second: Features) -> Matches:
+    """Brute-force match ``first`` against ``second`` with mutual cross-checking.
+
+    Uses ``cv2.BFMatcher(norm, crossCheck=True)`` with the method's norm (Section 3.2.3.1).
+    Both sets must come from the same feature method.
+    """
+    if first.method != second.method:
+        raise InputError(
+            "features", f"cannot match {first.method!r} features with {second.method!r} features"
+        )
+    fm = FEATURE_METHODS.get(first.method)
+    if fm is None:
+        raise InputError("features", f"unknown feature method {first.method!r}")
+    if len(first) == 0 or len(second) == 0:
+        return Matches(np.empty((0, 2), dtype=np.intp), np.empty(0, dtype=np.float64))
+    matcher = cv2.BFMatcher(fm.norm, crossCheck=True)
+    found = matcher.match(first.descriptors, second.descriptors)
+    pairs = np.array([(m.queryIdx, m.trainIdx) for m in found], dtype=np.intp).reshape(-1, 2)
+    dist = np.array([m.distance for m in found], dtype=np.float64)
+    return Matches(pairs, dist)

@@ -1,0 +1,695 @@
+"""Feature-based relative-pose estimation: two-point and five-point RANSAC (Section 3.2.3.2).
+
+Frames and outputs
+------------------
+Bearings are unit vectors in the *robot* frame (x forward, y left, z up): a keypoint's camera ray
+``camera.unproject(pixel)`` rotated by ``camera_from_robot.T`` (the dissertation's ``p = O p̄``).
+``snapshot`` is the stored view (frame 1), ``current`` the new view (frame 2). A pose hypothesis
+is the rotation ``R`` (``rotation_snapshot_from_current``: ``v_in_snapshot = R @ v_in_current``)
+and the unit direction ``t`` (``translation_in_snapshot``) from the snapshot's camera centre to
+the current one, in the snapshot frame; this is OpenGV's ``(R12, t12)``. In the floor plane:
+
+* ``orientation_rad`` ψ: heading of the current robot relative to the snapshot robot, the yaw of
+  ``R``: ``ψ = atan2(R[1, 0], R[0, 0])`` (the z angle of the z-y-x Euler decomposition);
+* ``bearing_rad`` α: direction of the movement snapshot → current in the snapshot's robot frame,
+  ``α = atan2(t_y, t_x)``.
+
+The two-point model is planar by construction (``R = R_z(ψ)``, ``t = (cos α, sin α, 0)``). The
+five-point model is a full 5-DOF pose; projecting it onto the floor plane as above is how
+Section 3.2.4.1 compares it with the planar methods (our reading of "we project the
+three-dimensional pose estimates onto this plane"). These are the same (α, ψ) that min-warping
+estimates (α: direction of S → C in the snapshot frame, ψ: rotation of C relative to S). For
+world poses ``S`` and ``C`` (``Pose2D``, world_from_robot), ``S.inverse().compose(C)`` has
+heading ψ and direction ``atan2(y, x)`` = α (``floorbot.vision.minwarp.RelativePose.from_poses``).
+
+Consensus test
+--------------
+A correspondence is in consensus with a hypothesis when OpenGV's bearing-vector reprojection
+error is below ε = 3·10⁻⁵ (Section 3.2.3.2). OpenGV
+(``sac_problems::relative_pose::CentralRelativePoseSacProblem::getSelectedDistancesToModel``,
+Kneip and Furgale [77]) triangulates the point with the midpoint method (``triangulate2``),
+reprojects it into both views and sums ``1 - cos`` of the angles between observed and
+reprojected bearings::
+
+    e = (1 - f1·r1) + (1 - f2·r2),  in [0, 4]
+
+We evaluate each term as ``|f - r|² / 2`` (identical for unit vectors, but exact for tiny
+angles). A point behind the cameras reprojects opposite to its observed bearing and gets
+``e ≈ 2`` or more, so the test also enforces cheirality. Where OpenGV's midpoint system is
+singular (exactly parallel rays after rotation) we place the point at infinity along the
+snapshot bearing instead of producing NaN. Nothing assumes rays in front of the
+camera: bearings more than 90° off the optical axis (below the horizon of a tilted camera, or the
+fisheye's outer ring) are treated like any other.
+
+Samples and disambiguation
+--------------------------
+As in OpenGV, a RANSAC sample holds the solver's minimal set plus extra correspondences used only
+to choose between the solver's candidate poses (Section 3.2.3.2, Figure 3.6): five-point
+``5 + 3 = 8``, two-point ``2 + 1 = 3``. The candidate with the lowest summed error ``e`` over the
+whole sample wins (OpenGV's ``computeModelCoefficients``).
+
+No-estimate outcome
+-------------------
+:func:`estimate_relative_pose` and :func:`estimate_relative_pose_from_bearings` raise
+:class:`RelativePoseFailure` (an :class:`floorbot.errors.EstimationFailure`) when RANSAC finds no
+model; its ``reason`` is a :class:`floorbot.vision.ransac.RansacFailure` (too few matches, or
+every sample degenerate), so an evaluation can ``except EstimationFailure`` and count by reason.
+Estimates are always finite.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, ClassVar, Literal, Protocol
+
+import numpy as np
+import poselib
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import least_squares
+
+from floorbot.errors import EstimationFailure, InputError
+from floorbot.geometry import wrap_angle
+from floorbot.vision.features import Features, match_features
+from floorbot.vision.ransac import RansacFailure, RansacResult, ransac
+
+__all__ = [
+    "ESTIMATORS",
+    "BearingCamera",
+    "FeatureRelativePose",
+    "FivePointModel",
+    "PlanarTwoPointModel",
+    "RelativePoseFailure",
+    "RelativePoseParams",
+    "bearings_in_robot",
+    "central_reprojection_error",
+    "estimate_relative_pose",
+    "estimate_relative_pose_from_bearings",
+    "refine_five_point",
+    "refine_two_point",
+]
+
+EstimatorName = Literal["two-point", "five-point"]
+
+_TINY = 1e-300
+
+
+class BearingCamera(Protocol):
+    """What relative-pose estimation needs from a camera model."""
+
+    @property
+    def camera_from_robot(self) -> NDArray[np.float64]:
+        """(3, 3) rotation: ``v_in_camera = camera_from_robot @ v_in_robot``."""
+        ...
+
+    def unproject(self, pixels: ArrayLike) -> NDArray[np.float64]:
+        """Unit camera-frame rays (N, 3) of pixels (N, 2)."""
+        ...
+
+
+def bearings_in_robot(camera: BearingCamera, pixels: ArrayLike) -> NDArray[np.float64]:
+    """Unit robot-frame bearings (N, 3) of image points (N, 2) ``(u, v)``.
+
+    ``p = camera_from_robot.T @ unproject(pixel)`` (Section 3.2.3.2, ``p = O p̄``).
+    """
+    px = np.asarray(pixels, dtype=np.float64)
+    if px.ndim != 2 or px.shape[1] != 2:
+        raise InputError("pixels", f"expected shape (N, 2), got {px.shape}")
+    rays_in_camera = np.asarray(camera.unproject(px), dtype=np.float64).reshape(-1, 3)
+    rays = rays_in_camera @ np.asarray(camera.camera_from_robot, dtype=np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return rays / np.linalg.norm(rays, axis=1, keepdims=True)
+
+
+# --- geometry -----------------------------------------------------------------------------------
+def _rot_z(psi: float) -> NDArray[np.float64]:
+    c, s = math.cos(psi), math.sin(psi)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _rotvec_matrix(w: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Rodrigues' formula for a rotation vector (3,)."""
+    theta = float(np.linalg.norm(w))
+    k = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    if theta < 1e-12:
+        return np.eye(3) + k
+    a = math.sin(theta) / theta
+    b = (1.0 - math.cos(theta)) / theta**2
+    return np.eye(3) + a * k + b * (k @ k)
+
+
+def _errors(
+    rotations: NDArray[np.float64],
+    translations: NDArray[np.float64],
+    f1: NDArray[np.float64],
+    f2: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    """OpenGV reprojection errors (K, N) of K hypotheses (K, 3, 3), (K, 3) on N bearings."""
+    f2u = np.einsum("kij,nj->kni", rotations, f2)  # current bearings in the snapshot frame
+    t = translations[:, None, :]
+    b0 = np.einsum("ki,ni->kn", translations, f1)
+    b1 = np.einsum("ki,kni->kn", translations, f2u)
+    c = np.einsum("ni,kni->kn", f1, f2u)
+    det = np.minimum(c * c - 1.0, -1e-12)  # A = [[1, -c], [c, -1]] for unit vectors
+    lam0 = (c * b1 - b0) / det
+    lam1 = (b1 - c * b0) / det
+    point = 0.5 * (lam0[..., None] * f1 + t + lam1[..., None] * f2u)  # midpoint, snapshot frame
+    r1 = point / np.maximum(np.linalg.norm(point, axis=-1, keepdims=True), _TINY)
+    rel = point - t
+    r2 = rel / np.maximum(np.linalg.norm(rel, axis=-1, keepdims=True), _TINY)
+    # 1 - f·r = |f - r|^2 / 2 for unit f, r; the second term is compared in the snapshot frame
+    e = 0.5 * (np.sum((f1 - r1) ** 2, axis=-1) + np.sum((f2u - r2) ** 2, axis=-1))
+    # (anti)parallel rays: OpenGV's 2x2 system is singular (NaN there); we place the point at
+    # infinity along f1, which reprojects exactly into the snapshot and as f1 into the current view
+    parallel = 1.0 - c * c < 1e-12
+    if parallel.any():
+        e = np.where(parallel, 0.5 * np.sum((f1 - f2u) ** 2, axis=-1), e)
+    return np.where(np.isfinite(e), e, 4.0)
+
+
+def central_reprojection_error(
+    rotation_snapshot_from_current: ArrayLike,
+    translation_in_snapshot: ArrayLike,
+    bearings_snapshot: ArrayLike,
+    bearings_current: ArrayLike,
+) -> NDArray[np.float64]:
+    """OpenGV's central relative-pose reprojection error (N,) (module docstring).
+
+    Parameters
+    ----------
+    rotation_snapshot_from_current : (3, 3) array_like
+        R with ``v_in_snapshot = R @ v_in_current``.
+    translation_in_snapshot : (3,) array_like
+        Direction (any length > 0) from the snapshot camera centre to the current one.
+    bearings_snapshot, bearings_current : (N, 3) array_like
+        Unit bearings of corresponding points.
+
+    Returns
+    -------
+    ndarray, (N,) float64
+        ``(1 - cos a1) + (1 - cos a2)`` in [0, 4]; non-finite values are reported as 4.
+    """
+    r = np.asarray(rotation_snapshot_from_current, dtype=np.float64).reshape(1, 3, 3)
+    t = np.asarray(translation_in_snapshot, dtype=np.float64).reshape(1, 3)
+    f1 = np.asarray(bearings_snapshot, dtype=np.float64)
+    f2 = np.asarray(bearings_current, dtype=np.float64)
+    return _errors(r, t, f1, f2)[0]
+
+
+# --- models -------------------------------------------------------------------------------------
+class _CentralRelativePose:
+    """A hypothesis ``(R, t)`` with OpenGV residuals and the floor-plane projection."""
+
+    min_samples: ClassVar[int]
+    solver_samples: ClassVar[int]
+
+    def __init__(self, rotation: NDArray[np.float64], translation: NDArray[np.float64]) -> None:
+        self.rotation = np.asarray(rotation, dtype=np.float64)
+        t = np.asarray(translation, dtype=np.float64)
+        self.translation = t / np.linalg.norm(t)
+
+    def residuals(self, data: tuple[NDArray[Any], ...]) -> NDArray[np.float64]:
+        """OpenGV reprojection errors (N,) of ``data = (bearings_snapshot, bearings_current)``."""
+        f1, f2 = data
+        return _errors(self.rotation[None], self.translation[None], f1, f2)[0]
+
+    @property
+    def orientation_rad(self) -> float:
+        """ψ: yaw of ``R`` (heading of current relative to snapshot)."""
+        return float(wrap_angle(math.atan2(self.rotation[1, 0], self.rotation[0, 0])))
+
+    @property
+    def bearing_rad(self) -> float:
+        """α: azimuth of ``t`` in the snapshot's robot frame."""
+        return float(wrap_angle(math.atan2(self.translation[1], self.translation[0])))
+
+
+def _has_repeats(f: NDArray[np.float64]) -> bool:
+    """Whether two rows of the (k, 3) unit bearings coincide (a degenerate minimal sample).
+
+    Detectors often report several keypoints at one position (pyramid levels, orientations).
+    """
+    g = f @ f.T
+    np.fill_diagonal(g, 0.0)
+    return bool((g > 1.0 - 1e-12).any())
+
+
+def _best_candidate(
+    rotations: NDArray[np.float64],
+    translations: NDArray[np.float64],
+    f1: NDArray[np.float64],
+    f2: NDArray[np.float64],
+) -> int | None:
+    """Index of the candidate with the lowest summed error on the sample (OpenGV)."""
+    if rotations.shape[0] == 0:
+        return None
+    quality = _errors(rotations, translations, f1, f2).sum(axis=1)
+    k = int(np.argmin(quality))
+    return k if np.isfinite(quality[k]) else None
+
+
+class PlanarTwoPointModel(_CentralRelativePose):
+    """Planar-motion relative pose from two correspondences, after Booij and Zivkovic [17].
+
+    Derivation. With ``R = R_z(ψ)`` and ``t = (cos α, sin α, 0)`` the essential matrix
+    ``E = [t]× R`` (epipolar constraint ``p^T E q = 0``, p snapshot and q current bearing) has
+    four non-zero entries::
+
+        E = [[0, 0, sin α], [0, 0, -cos α], [sin β, cos β, 0]],   β = ψ - α
+
+    so each correspondence gives one linear equation in ``e = (sin α, cos α, sin β, cos β)``::
+
+        (p_x q_z, -p_y q_z, p_z q_x, p_z q_y) · e = 0.
+
+    Two correspondences leave a two-dimensional null space ``e = x n1 + y n2`` (the last two
+    right-singular vectors of the 2×4 system). The remaining constraint ``e1² + e2² = e3² + e4²``
+    is a homogeneous quadratic ``[x y] M [x y]^T = 0`` with symmetric 2×2 M; with M's eigenpairs
+    ``(λ1 < 0, u1)``, ``(λ2 > 0, u2)`` its real solutions are ``(x, y) = √λ2 u1 ± √(-λ1) u2``
+    (none if M is definite). Each solution, scaled to ``e1² + e2² = 1``, gives α = atan2(e1, e2)
+    and β = atan2(e3, e4); ``-e`` gives the same ψ with α + π (the translation reversed). The
+    up to four candidates are ranked on the whole sample (2 + 1 correspondences) by the OpenGV
+    error, which rejects reversed translations through cheirality.
+
+    Given more than ``min_samples`` rows, the null space is the least-squares one of all rows.
+    """
+
+    min_samples: ClassVar[int] = 3
+    solver_samples: ClassVar[int] = 2
+
+    def __init__(self, orientation_rad: float, bearing_rad: float) -> None:
+        self.psi = float(wrap_angle(orientation_rad))
+        self.alpha = float(wrap_angle(bearing_rad))
+        super().__init__(
+            _rot_z(self.psi), np.array([math.cos(self.alpha), math.sin(self.alpha), 0.0])
+        )
+
+    @classmethod
+    def from_estimate(cls, data: tuple[NDArray[Any], ...]) -> PlanarTwoPointModel | None:
+        """Model from ``data = (bearings_snapshot, bearings_current)`` (≥ 2 rows); ``None`` if
+        degenerate."""
+        p, q = data
+        n = p.shape[0]
+        if n < cls.solver_samples:
+            return None
+        rows = slice(0, cls.solver_samples) if n <= cls.min_samples else slice(None)
+        ps, qs = p[rows], q[rows]
+        a = np.stack(
+            [ps[:, 0] * qs[:, 2], -ps[:, 1] * qs[:, 2], ps[:, 2] * qs[:, 0], ps[:, 2] * qs[:, 1]],
+            axis=1,
+        )
+        if not np.isfinite(a).all():
+            return None
+        _, sv, vt = np.linalg.svd(a, full_matrices=True)
+        if sv[0] < 1e-12 or (sv.size > 1 and sv[1] < 1e-9 * sv[0]):
+            return None  # rank < 2: the null space is larger than two-dimensional
+        n1, n2 = vt[2], vt[3]
+        sign = np.array([1.0, 1.0, -1.0, -1.0])
+        m = np.array([[n1 @ (sign * n1), n1 @ (sign * n2)], [n1 @ (sign * n2), n2 @ (sign * n2)]])
+        lam, vec = np.linalg.eigh(m)
+        scale = max(abs(lam[0]), abs(lam[1]))
+        if scale == 0.0:
+            return None  # every e in the null space satisfies the constraint: degenerate
+        tol = 1e-12 * scale
+        if lam[0] > tol or lam[1] < -tol:
+            return None  # definite: no real solution
+        xy = []
+        a0, a1 = math.sqrt(max(lam[1], 0.0)), math.sqrt(max(-lam[0], 0.0))
+        xy.append(a0 * vec[:, 0] + a1 * vec[:, 1])
+        if a1 > 0.0 and a0 > 0.0:
+            xy.append(a0 * vec[:, 0] - a1 * vec[:, 1])
+        candidates = []
+        for x, y in xy:
+            e = x * n1 + y * n2
+            norm_a = math.hypot(e[0], e[1])
+            if norm_a < 1e-12:
+                continue
+            e = e / norm_a
+            alpha = math.atan2(e[0], e[1])
+            psi = alpha + math.atan2(e[2], e[3])
+            candidates.append((psi, alpha))
+            candidates.append((psi, alpha + math.pi))
+        if not candidates:
+            return None
+        rots = np.stack([_rot_z(psi) for psi, _ in candidates])
+        trans = np.array([[math.cos(al), math.sin(al), 0.0] for _, al in candidates])
+        k = _best_candidate(rots, trans, p, q)
+        if k is None:
+            return None
+        return cls(*candidates[k])
+
+
+_W = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+
+
+class FivePointModel(_CentralRelativePose):
+    """Five-DOF relative pose from five correspondences (Stewénius, Engels and Nistér [138]).
+
+    The minimal solver is poselib's ``essential_matrix_5pt`` on unit bearings (poselib's
+    RANSAC is not used: it works on image-plane points and loses rays 90° or more off-axis). It
+    is called as ``essential_matrix_5pt(x1=current, x2=snapshot)``, which returns the up to ten
+    ``E = [t]× R`` with ``snapshot^T E current = 0`` in our (OpenGV) convention. Each E is
+    decomposed as in OpenGV's ``CentralRelativePoseSacProblem``: SVD ``E = U S V^T``,
+    ``R ∈ {U W V^T, U W^T V^T}`` (sign-fixed to det +1), ``t = ±U[:, 2]``; of all candidates the
+    one with the lowest summed OpenGV error over the whole sample (5 + 3 correspondences) wins.
+
+    Only the first five rows feed the solver; the others only disambiguate. A sample whose five
+    solver bearings repeat a direction in either view is degenerate (``None``).
+    """
+
+    min_samples: ClassVar[int] = 8
+    solver_samples: ClassVar[int] = 5
+
+    @classmethod
+    def from_estimate(cls, data: tuple[NDArray[Any], ...]) -> FivePointModel | None:
+        """Model from ``data = (bearings_snapshot, bearings_current)`` (≥ 5 rows); ``None`` if
+        degenerate."""
+        p, q = data
+        if p.shape[0] < cls.solver_samples:
+            return None
+        ps = np.ascontiguousarray(p[: cls.solver_samples])
+        qs = np.ascontiguousarray(q[: cls.solver_samples])
+        if not (np.isfinite(ps).all() and np.isfinite(qs).all()):
+            return None
+        if _has_repeats(ps) or _has_repeats(qs):
+            return None
+        essentials = poselib.essential_matrix_5pt(qs, ps)
+        if not essentials:
+            return None
+        e = np.asarray(essentials, dtype=np.float64).reshape(-1, 3, 3)
+        u, _, vt = np.linalg.svd(e)
+        ra = u @ _W @ vt
+        rb = u @ _W.T @ vt
+        ra *= np.sign(np.linalg.det(ra))[:, None, None]
+        rb *= np.sign(np.linalg.det(rb))[:, None, None]
+        t = u[:, :, 2]
+        rots = np.concatenate([ra, rb, ra, rb])
+        trans = np.concatenate([t, t, -t, -t])
+        k = _best_candidate(rots, trans, p, q)
+        if k is None:
+            return None
+        return cls(rots[k], trans[k])
+
+
+ESTIMATORS: dict[str, type[PlanarTwoPointModel] | type[FivePointModel]] = {
+    "two-point": PlanarTwoPointModel,
+    "five-point": FivePointModel,
+}
+"""Relative-pose models by the names of Table 3.1."""
+
+
+# --- Levenberg-Marquardt refinement (Table 3.4) ------------------------------------------------
+def refine_two_point(
+    model: PlanarTwoPointModel, data: tuple[NDArray[Any], ...]
+) -> PlanarTwoPointModel | None:
+    """Levenberg-Marquardt refinement of (ψ, α) on the consensus set (Table 3.4).
+
+    Minimizes the sum of squared OpenGV errors ``e`` over the inliers, as OpenGV's
+    ``relative_pose::optimize_nonlinear`` does, but over the two planar parameters only (the
+    dissertation does not say how the two-point result was refined; we keep it planar).
+    ``None`` if the optimizer fails or there are fewer than two inliers.
+    """
+    f1, f2 = data
+    if f1.shape[0] < 2:
+        return None
+
+    def fun(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        rot = _rot_z(float(x[0]))[None]
+        tr = np.array([[math.cos(x[1]), math.sin(x[1]), 0.0]])
+        return _errors(rot, tr, f1, f2)[0]
+
+    sol = least_squares(fun, np.array([model.psi, model.alpha]), method="lm")
+    if sol.status <= 0 or not np.isfinite(sol.x).all():
+        return None
+    return PlanarTwoPointModel(float(sol.x[0]), float(sol.x[1]))
+
+
+def _tangent_basis(t: NDArray[np.float64]) -> NDArray[np.float64]:
+    helper = np.eye(3)[int(np.argmin(np.abs(t)))]
+    b1 = np.cross(t, helper)
+    b1 /= np.linalg.norm(b1)
+    b2 = np.cross(t, b1)
+    return np.stack([b1, b2], axis=1)  # (3, 2)
+
+
+def refine_five_point(
+    model: FivePointModel, data: tuple[NDArray[Any], ...]
+) -> FivePointModel | None:
+    """Levenberg-Marquardt refinement of (R, t) on the consensus set (Table 3.4).
+
+    Same cost as OpenGV's ``relative_pose::optimize_nonlinear`` (sum of squared errors ``e``
+    over the inliers, ``scipy.optimize.least_squares(method="lm")``). Our parametrization
+    differs: a rotation vector about the RANSAC rotation and two tangent coordinates of the unit
+    translation (OpenGV uses Cayley parameters, singular at 180° — a relative orientation the
+    robot does reach — and an unnormalized translation). ``None`` if the optimizer fails.
+    """
+    f1, f2 = data
+    if f1.shape[0] < 5:
+        return None
+    r0, t0 = model.rotation, model.translation
+    basis = _tangent_basis(t0)
+
+    def unpack(x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        rot = r0 @ _rotvec_matrix(x[:3])
+        tr = t0 + basis @ x[3:]
+        return rot, tr / np.linalg.norm(tr)
+
+    def fun(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        rot, tr = unpack(x)
+        return _errors(rot[None], tr[None], f1, f2)[0]
+
+    sol = least_squares(fun, np.zeros(5), method="lm")
+    if sol.status <= 0 or not np.isfinite(sol.x).all():
+        return None
+    rot, tr = unpack(sol.x)
+    return FivePointModel(rot, tr)
+
+
+_REFINERS: dict[str, Any] = {"two-point": refine_two_point, "five-point": refine_five_point}
+
+
+# --- the pipeline -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class RelativePoseParams:
+    """Settings of the feature-based relative-pose estimators (Section 3.2.3.2)."""
+
+    residual_threshold: float = 3e-5  # ε, OpenGV reprojection error (1 - cos, summed)
+    max_trials: int = 1000  # RANSAC iteration limit (OpenGV default 250 was too few)
+    stop_probability: float = 0.99  # adaptive termination, OpenGV's default
+    refine: bool = False  # Levenberg-Marquardt on the consensus set (Table 3.4)
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.residual_threshold) and self.residual_threshold > 0):
+            raise InputError("RelativePoseParams", "must be > 0", "residual_threshold")
+        if self.max_trials < 1:
+            raise InputError("RelativePoseParams", "must be >= 1", "max_trials")
+        if not 0.0 <= self.stop_probability < 1.0:
+            raise InputError("RelativePoseParams", "must be in [0, 1)", "stop_probability")
+
+
+@dataclass(frozen=True, eq=False)
+class FeatureRelativePose:
+    """A feature-based relative-pose estimate projected onto the floor plane.
+
+    Attributes
+    ----------
+    orientation_rad : float
+        ψ, heading of the current view relative to the snapshot, in [-π, π).
+    bearing_rad : float
+        α, direction from the snapshot position to the current position in the snapshot's robot
+        frame, in [-π, π).
+    estimator : str
+        "two-point" or "five-point".
+    method : str
+        Feature method name ("" when estimated from bearings directly).
+    n_matches : int
+        Correspondences given to RANSAC.
+    n_inliers : int
+        Size of the consensus set.
+    n_trials : int
+        RANSAC trials run.
+    refined : bool
+        Whether Levenberg-Marquardt refinement was applied.
+    rotation_snapshot_from_current : (3, 3) ndarray
+        Full rotation R (a pure yaw for the two-point estimator).
+    translation_in_snapshot : (3,) ndarray
+        Unit translation direction t (horizontal for the two-point estimator).
+    inliers : (n_matches,) bool ndarray
+        Consensus mask over the correspondences.
+    """
+
+    orientation_rad: float
+    bearing_rad: float
+    estimator: str
+    method: str
+    n_matches: int
+    n_inliers: int
+    n_trials: int
+    refined: bool
+    rotation_snapshot_from_current: NDArray[np.float64]
+    translation_in_snapshot: NDArray[np.float64]
+    inliers: NDArray[np.bool_]
+
+
+class RelativePoseFailure(EstimationFailure):
+    """No relative-pose estimate (the documented no-estimate outcome).
+
+    Attributes
+    ----------
+    reason : RansacFailure
+        Why (``"too-few-data"``, ``"no-valid-model"``).
+    estimator, method : str
+        What was run.
+    n_matches : int
+        Correspondences available.
+    """
+
+    def __init__(self, reason: RansacFailure, estimator: str, method: str, n_matches: int) -> None:
+        self.reason = reason
+        self.estimator = estimator
+        self.method = method
+        self.n_matches = n_matches
+        what = f"{method} {estimator}".strip()
+        super().__init__(f"{what}: no relative-pose estimate ({reason.value}, {n_matches} matches)")
+
+
+def _check_bearings(name: str, b: ArrayLike) -> NDArray[np.float64]:
+    a = np.asarray(b, dtype=np.float64)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise InputError(name, f"expected shape (N, 3), got {a.shape}")
+    return a
+
+
+def _estimator_class(estimator: str) -> type[PlanarTwoPointModel] | type[FivePointModel]:
+    try:
+        return ESTIMATORS[estimator]
+    except KeyError:
+        known = ", ".join(ESTIMATORS)
+        raise InputError("estimator", f"unknown estimator {estimator!r}; known: {known}") from None
+
+
+def estimate_relative_pose_from_bearings(
+    estimator: EstimatorName | str,
+    bearings_snapshot: ArrayLike,
+    bearings_current: ArrayLike,
+    rng: np.random.Generator,
+    params: RelativePoseParams | None = None,
+    *,
+    method: str = "",
+) -> FeatureRelativePose:
+    """Two- or five-point RANSAC on corresponding robot-frame bearings (Section 3.2.3.2).
+
+    Parameters
+    ----------
+    estimator : {"two-point", "five-point"}
+        Planar two-point model or five-point model.
+    bearings_snapshot, bearings_current : (N, 3) array_like
+        Corresponding bearings in the snapshot's and the current robot frame. They are
+        normalized; rows with non-finite values are dropped (a camera model may return NaN for
+        a keypoint outside its valid area).
+    rng : numpy.random.Generator
+        RANSAC's randomness.
+    params : RelativePoseParams, optional
+        Threshold ε, trial limit, stop probability, refinement.
+    method : str
+        Feature method name, only recorded in the result.
+
+    Returns
+    -------
+    FeatureRelativePose
+
+    Raises
+    ------
+    RelativePoseFailure
+        No estimate (too few correspondences, or only degenerate samples).
+    InputError
+        Malformed arrays or an unknown estimator.
+    """
+    params = RelativePoseParams() if params is None else params
+    model_class = _estimator_class(estimator)
+    f1 = _check_bearings("bearings_snapshot", bearings_snapshot)
+    f2 = _check_bearings("bearings_current", bearings_current)
+    if f1.shape != f2.shape:
+        raise InputError("bearings", f"shapes differ: {f1.shape} vs {f2.shape}")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        f1 = f1 / np.linalg.norm(f1, axis=1, keepdims=True)
+        f2 = f2 / np.linalg.norm(f2, axis=1, keepdims=True)
+    valid = np.isfinite(f1).all(axis=1) & np.isfinite(f2).all(axis=1)
+    n_given = f1.shape[0]
+    f1, f2 = f1[valid], f2[valid]
+    result: RansacResult = ransac(
+        (f1, f2),
+        model_class,
+        model_class.min_samples,
+        params.residual_threshold,
+        max_trials=params.max_trials,
+        stop_probability=params.stop_probability,
+        rng=rng,
+        refine=_REFINERS[estimator] if params.refine else None,
+    )
+    if result.model is None:
+        assert result.failure is not None
+        raise RelativePoseFailure(result.failure, str(estimator), method, int(f1.shape[0]))
+    model: _CentralRelativePose = result.model
+    inliers = np.zeros(n_given, dtype=bool)
+    inliers[np.flatnonzero(valid)[result.inliers]] = True
+    return FeatureRelativePose(
+        orientation_rad=model.orientation_rad,
+        bearing_rad=model.bearing_rad,
+        estimator=str(estimator),
+        method=method,
+        n_matches=int(f1.shape[0]),
+        n_inliers=result.n_inliers,
+        n_trials=result.n_trials,
+        refined=result.refined,
+        rotation_snapshot_from_current=model.rotation.copy(),
+        translation_in_snapshot=model.translation.copy(),
+        inliers=inliers,
+    )
+
+
+def estimate_relative_pose(
+    method_name: str,
+    estimator: EstimatorName | str,
+    feats_current: Features,
+    feats_snapshot: Features,
+    camera: BearingCamera,
+    rng: np.random.Generator,
+    params: RelativePoseParams | None = None,
+) -> FeatureRelativePose:
+    """Relative pose of the current view with respect to a snapshot from their features.
+
+    Matches the features (mutual brute force, :func:`~floorbot.vision.features.match_features`),
+    turns the matched keypoints into robot-frame bearings through ``camera`` and runs
+    :func:`estimate_relative_pose_from_bearings` (Section 3.2.3.2).
+
+    Parameters
+    ----------
+    method_name : str
+        Feature method of both feature sets ("ORB-500", "ORB-1500", "SIFT", "BRISK").
+    estimator : {"two-point", "five-point"}
+    feats_current, feats_snapshot : Features
+        Features of the current image and of the snapshot (same camera).
+    camera : BearingCamera
+        ``unproject`` and ``camera_from_robot``.
+    rng : numpy.random.Generator
+    params : RelativePoseParams, optional
+
+    Raises
+    ------
+    RelativePoseFailure
+        No estimate (see the module docstring).
+    InputError
+        Feature sets from another method, unknown estimator.
+    """
+    _estimator_class(estimator)
+    for name, f in (("feats_current", feats_current), ("feats_snapshot", feats_snapshot)):
+        if f.method != method_name:
+            raise InputError(name, f"features are {f.method!r}, expected {method_name!r}")
+    matches = match_features(feats_current, feats_snapshot)
+    if len(matches) == 0:
+        raise RelativePoseFailure(RansacFailure.TOO_FEW_DATA, str(estimator), method_name, 0)
+    b_cur = bearings_in_robot(camera, feats_current.keypoints_px[matches.pairs[:, 0]])
+    b_snap = bearings_in_robot(camera, feats_snapshot.keypoints_px[matches.pairs[:, 1]])
+    return estimate_relative_pose_from_bearings(
+        estimator, b_snap, b_cur, rng, params, method=method_name
+    )
