@@ -1,0 +1,200 @@
+"""Tests of feature extraction and matching (floorbot.vision.features)."""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+import pytest
+import skimage.data
+
+from floorbot.errors import ImageFormatError, InputError
+from floorbot.vision.features import (
+    FEATURE_METHODS,
+    FeatureMask,
+    FeatureMethodUnavailableError,
+    Features,
+    available_feature_methods,
+    extract_features,
+    get_feature_method,
+    match_features,
+)
+
+METHODS = ("ORB-500", "ORB-1500", "SIFT", "BRISK")
+H, W = 512, 640
+CENTRE = ((W - 1) / 2, (H - 1) / 2)
+RADIUS = 220.0
+
+
+@pytest.fixture(scope="module")
+def textured():
+    """A 512 x 640 textured image (camera + astronaut, side by side) and a disc mask."""
+    left = skimage.data.camera()
+    right = cv2.cvtColor(skimage.data.astronaut(), cv2.COLOR_RGB2GRAY)
+    img = np.ascontiguousarray(np.hstack([left, right])[:, 192 : 192 + W])
+    v, u = np.mgrid[0:H, 0:W]
+    mask = np.hypot(u - CENTRE[0], v - CENTRE[1]) <= RADIUS
+    return img, mask
+
+
+class EquidistantTestCamera:
+    """r = f theta fisheye looking up, optional extrinsic roll about x (tests only)."""
+
+    def __init__(self, focal_px_per_rad=140.0, roll_rad=0.0):
+        self.width, self.height = W, H
+        self.focal = focal_px_per_rad
+        self.centre = np.array(CENTRE)
+        c, s = math.cos(roll_rad), math.sin(roll_rad)
+        self._c_from_r = np.array([[1, 0, 0], [0, c, -s], [0, s, c]], dtype=float)
+        self.max_theta_rad = math.radians(92.5)
+
+    @property
+    def camera_from_robot(self):
+        return self._c_from_r
+
+    def unproject(self, pixels):
+        p = np.asarray(pixels, dtype=float) - self.centre
+        rad = np.hypot(p[..., 0], p[..., 1])
+        theta = rad / self.focal
+        s = np.where(rad > 0, np.sin(theta) / np.where(rad > 0, rad, 1), 1 / self.focal)
+        return np.stack([p[..., 0] * s, p[..., 1] * s, np.cos(theta)], axis=-1)
+
+
+def inside(mask, pts):
+    rows = np.clip(np.round(pts[:, 1]).astype(int), 0, mask.shape[0] - 1)
+    cols = np.clip(np.round(pts[:, 0]).astype(int), 0, mask.shape[1] - 1)
+    return mask[rows, cols]
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_keypoints_only_inside_mask(textured, method):
+    img, mask = textured
+    feats = extract_features(img, method, mask)
+    assert feats.method == method
+    assert len(feats) > 50
+    assert feats.keypoints_px.shape == (len(feats), 2)
+    assert feats.descriptors.shape[0] == len(feats)
+    assert inside(mask, feats.keypoints_px).all()
+    # the crop offset is added back: keypoints spread around the disc centre, not its corner
+    centre_offset = feats.keypoints_px.mean(axis=0) - np.array(CENTRE)
+    assert np.hypot(*centre_offset) < 0.5 * RADIUS
+    # without the mask the same detector finds keypoints outside the disc
+    unmasked = extract_features(img, method)
+    assert not inside(mask, unmasked.keypoints_px).all()
+
+
+def test_descriptor_types_and_orb_limits(textured):
+    img, mask = textured
+    f500 = extract_features(img, "ORB-500", mask)
+    f1500 = extract_features(img, "ORB-1500", mask)
+    sift = extract_features(img, "SIFT", mask)
+    brisk = extract_features(img, "BRISK", mask)
+    assert f500.descriptors.dtype == np.uint8 and f500.descriptors.shape[1] == 32
+    assert brisk.descriptors.dtype == np.uint8 and brisk.descriptors.shape[1] == 64
+    assert sift.descriptors.dtype == np.float32 and sift.descriptors.shape[1] == 128
+    assert len(f500) <= 500 < len(f1500) <= 1500
+
+
+def test_table_a3_parameters():
+    orb = get_feature_method("ORB-1500").create()
+    assert orb.getMaxFeatures() == 1500
+    assert orb.getScaleFactor() == pytest.approx(1.2)
+    assert (orb.getNLevels(), orb.getEdgeThreshold(), orb.getPatchSize()) == (8, 31, 31)
+    assert orb.getScoreType() == cv2.ORB_HARRIS_SCORE
+    sift = get_feature_method("SIFT").create()
+    assert (sift.getNOctaveLayers(), sift.getContrastThreshold()) == (3, pytest.approx(0.04))
+    assert (sift.getEdgeThreshold(), sift.getSigma()) == (10, pytest.approx(1.6))
+    brisk = get_feature_method("BRISK").create()
+    assert (brisk.getThreshold(), brisk.getOctaves(), brisk.getPatternScale()) == (30, 3, 1.0)
+    assert FEATURE_METHODS["ORB-500"].norm == cv2.NORM_HAMMING
+    assert FEATURE_METHODS["SIFT"].norm == cv2.NORM_L2
+
+
+def test_surf_is_reported_unavailable(textured):
+    if FEATURE_METHODS["SURF"].available:
+        pytest.skip("this OpenCV build includes the non-free SURF")
+    with pytest.raises(FeatureMethodUnavailableError, match=r"SURF is unavailable.*non-free"):
+        get_feature_method("SURF")
+    with pytest.raises(FeatureMethodUnavailableError):
+        extract_features(textured[0], "SURF", textured[1])
+    assert available_feature_methods() == ["ORB-500", "ORB-1500", "SIFT", "BRISK"]
+
+
+def test_unknown_method_and_bad_images(textured):
+    img, mask = textured
+    with pytest.raises(InputError, match="unknown feature method 'AKAZE'"):
+        extract_features(img, "AKAZE")
+    with pytest.raises(ImageFormatError, match="uint8"):
+        extract_features(img.astype(np.float32), "ORB-500")
+    with pytest.raises(ImageFormatError, match="does not match"):
+        extract_features(img[:-1], "ORB-500", mask)
+    with pytest.raises(InputError, match="no True pixels"):
+        FeatureMask.from_array(np.zeros((4, 4), dtype=bool))
+    with pytest.raises(InputError, match="bool"):
+        FeatureMask.from_array(np.ones((4, 4), dtype=np.uint8))
+
+
+def test_rgb_input_and_determinism(textured):
+    img, mask = textured
+    rgb = np.repeat(img[:, :, None], 3, axis=2)
+    a = extract_features(rgb, "ORB-500", mask)
+    b = extract_features(img, "ORB-500", mask)
+    assert np.array_equal(a.keypoints_px, b.keypoints_px)
+    assert np.array_equal(a.descriptors, b.descriptors)
+
+
+def test_mask_from_camera_is_the_disc_above_the_horizon():
+    cam = EquidistantTestCamera()
+    fm = FeatureMask.from_camera(cam)
+    assert fm.mask.shape == (H, W)
+    # horizon at theta = 90 deg: r = f pi / 2 = 219.9 px
+    r_h = 140.0 * math.pi / 2
+    assert fm.mask.sum() == pytest.approx(math.pi * r_h**2, rel=0.01)
+    assert fm.mask[int(CENTRE[1]), int(CENTRE[0])] and not fm.mask[0, 0]
+    assert (fm.row1 - fm.row0) == pytest.approx(2 * r_h, abs=2)
+    # a rolled camera shifts the horizon disc sideways in the image (along camera y = rows)
+    rolled = FeatureMask.from_camera(EquidistantTestCamera(roll_rad=math.radians(5)))
+    rows = np.nonzero(rolled.mask.any(axis=1))[0]
+    extents = sorted([CENTRE[1] - rows[0], rows[-1] - CENTRE[1]])
+    # one side of the horizon comes 5 deg closer to the axis, the other is clipped by the FOV
+    assert extents[0] == pytest.approx(140.0 * math.radians(85.0), abs=1.5)
+    assert extents[1] == pytest.approx(140.0 * math.radians(92.5), abs=1.5)
+    # a camera passed directly gives the same keypoints as its precomputed mask
+    img = np.ascontiguousarray(np.tile(skimage.data.brick(), (1, 2))[:, :W])
+    a = extract_features(img, "ORB-500", cam)
+    b = extract_features(img, "ORB-500", fm)
+    assert np.array_equal(a.keypoints_px, b.keypoints_px)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_matching_a_rotated_image(textured, method):
+    """Rotation about the disc centre (a robot turning in place): matches follow the rotation."""
+    img, mask = textured
+    angle_deg = 30.0
+    m = cv2.getRotationMatrix2D(CENTRE, angle_deg, 1.0)
+    rotated = cv2.warpAffine(img, m, (W, H), flags=cv2.INTER_LINEAR)
+    fa = extract_features(img, method, mask)
+    fb = extract_features(rotated, method, mask)
+    matches = match_features(fa, fb)
+    assert len(matches) > 30
+    pairs = matches.pairs
+    # mutual check: every feature is used at most once on either side
+    assert len(np.unique(pairs[:, 0])) == len(pairs) == len(np.unique(pairs[:, 1]))
+    assert matches.distances.shape == (len(pairs),)
+    predicted = fa.keypoints_px[pairs[:, 0]] @ m[:, :2].T + m[:, 2]
+    err = np.hypot(*(predicted - fb.keypoints_px[pairs[:, 1]]).T)
+    assert np.mean(err < 3.0) > 0.6
+
+
+def test_matching_edge_cases(textured):
+    img, mask = textured
+    orb = extract_features(img, "ORB-500", mask)
+    sift = extract_features(img, "SIFT", mask)
+    with pytest.raises(InputError, match="cannot match"):
+        match_features(orb, sift)
+    empty = Features("ORB-500", np.empty((0, 2)), np.empty((0, 32), np.uint8), (H, W))
+    assert len(match_features(orb, empty)) == 0
+    assert match_features(empty, orb).pairs.shape == (0, 2)
+    blank = extract_features(np.zeros((H, W), np.uint8), "SIFT", mask)
+    assert len(blank) == 0 and blank.descriptors.shape == (0, 128)
