@@ -1,0 +1,1 @@
+"""The robot's eye: camera models, calibration, tilt statics, image unfolding, exposure."""
