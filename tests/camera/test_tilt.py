@@ -1,4 +1,4 @@
-"""Tests of the tilt statics (Equations 4.42/4.43, Table 4.1), tilt rotations and vanishing points."""
+"""Tests of the tilt statics (Eqs. 4.42/4.43, Table 4.1), tilt rotations, vanishing points."""
 
 from __future__ import annotations
 

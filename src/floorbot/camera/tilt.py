@@ -51,7 +51,8 @@ def tilt_from_wheel_heights(
     -------
     alpha_rad, beta_rad : ndarray
         Tilt angle in [0, pi/2] and direction in [-pi, pi]; ``beta = 0`` where ``alpha = 0``.
-        Raising the left/right wheel gives ``beta = -+137 deg``, the caster ``beta = 0`` (Table 4.1).
+        Raising the left/right wheel gives ``beta = -+137 deg``, the caster ``beta = 0``
+        (Table 4.1).
 
     Raises
     ------
@@ -135,8 +136,9 @@ def world_from_camera(
 
     ``world_from_camera = Rz(theta) @ robot_from_tilted(alpha, beta) @ camera_from_robot.T``;
     the camera centre is at ``camera_height_m`` along the tilted z axis above the chassis origin
-    (the floor point below the camera), which lies at ``(x, y, base_height_m)``. For wheel heights
-    ``l, r`` the origin lies midway between the main-wheel contacts, ``base_height_m = (l + r) / 2``.
+    (the floor point below the camera), which lies at ``(x, y, base_height_m)``. For wheel
+    heights ``l, r`` the origin lies midway between the main-wheel contacts, so
+    ``base_height_m = (l + r) / 2``.
 
     Returns
     -------
