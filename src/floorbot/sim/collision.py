@@ -250,8 +250,9 @@ def _capsule_entry(
         ds = dx * mx + dy * my
         if s0 < 0.0:
             s0, ds = -s0, -ds
-        if ds < 0.0 and s0 >= r:
-            t = (s0 - r) / (-ds)
+        if ds < 0.0:
+            # s0 < r here only by rounding (d0 >= r) or beyond the segment's ends (u check)
+            t = max(s0 - r, 0.0) / (-ds)
             hx, hy = px + t * dx - ax, py + t * dy - ay
             u = (hx * ex + hy * ey) / length
             if 0.0 <= u <= length:

@@ -141,7 +141,10 @@ def calibrate_contact_directions(
     p = params or SimParams()
     angles = (
         np.radians(
-            [0, 20, 40, 60, 75, 105, 120, 140, 160, 180, -160, -140, -120, -105, -75, -60, -40, -20]
+            [
+                *(0, 20, 40, 60, 75, 85, 95, 105, 120, 140, 160, 180),
+                *(-160, -140, -120, -105, -95, -85, -75, -60, -40, -20),
+            ]
         )
         if angles_rad is None
         else np.asarray(angles_rad, dtype=np.float64)

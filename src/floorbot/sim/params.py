@@ -56,8 +56,8 @@ class ContactParams:
     """
 
     max_shift_m: float = 0.003
-    bias_amplitude_rad: float = math.radians(8.0)
-    drag_coefficient: float = 0.25
+    bias_amplitude_rad: float = math.radians(12.0)
+    drag_coefficient: float = 0.15
     ldr_radius_m: float = 0.004
     spot_width_m: float = 0.003
     gain_counts: float = 800.0
