@@ -1,0 +1,76 @@
+"""Visual relative-pose estimation (Chapter 3): holistic min-warping and feature methods."""
+
+from floorbot.vision.minwarp import (
+    MinWarping,
+    MinWarpingParams,
+    MinWarpingResult,
+    PreparedImage,
+    RelativePose,
+    ScalePlaneStack,
+)
+
+__all__ = [
+    "MinWarping",
+    "MinWarpingParams",
+    "MinWarpingResult",
+    "PreparedImage",
+    "RelativePose",
+    "ScalePlaneStack",
+]
+
+# feature methods and the shared RANSAC (Section 3.2.3)
+from floorbot.vision.features import (
+    FEATURE_METHODS,
+    FeatureMask,
+    FeatureMethod,
+    FeatureMethodUnavailableError,
+    Features,
+    Matches,
+    extract_features,
+    get_feature_method,
+    match_features,
+)
+from floorbot.vision.ransac import (
+    RansacFailure,
+    RansacProgress,
+    RansacResult,
+    adaptive_stopping,
+    consensus_probability_stopping,
+    ransac,
+    required_trials,
+)
+from floorbot.vision.relpose import (
+    FeatureRelativePose,
+    FivePointModel,
+    PlanarTwoPointModel,
+    RelativePoseFailure,
+    RelativePoseParams,
+    estimate_relative_pose,
+    estimate_relative_pose_from_bearings,
+)
+
+__all__ += [
+    "FEATURE_METHODS",
+    "FeatureMask",
+    "FeatureMethod",
+    "FeatureMethodUnavailableError",
+    "FeatureRelativePose",
+    "Features",
+    "FivePointModel",
+    "Matches",
+    "PlanarTwoPointModel",
+    "RansacFailure",
+    "RansacProgress",
+    "RansacResult",
+    "RelativePoseFailure",
+    "RelativePoseParams",
+    "adaptive_stopping",
+    "consensus_probability_stopping",
+    "estimate_relative_pose",
+    "estimate_relative_pose_from_bearings",
+    "extract_features",
+    "get_feature_method",
+    "match_features",
+    "ransac",
+    "required_trials",
+]

@@ -1,0 +1,643 @@
+"""Min-warping: holistic planar relative-pose estimation from two unfolded panoramas.
+
+Implements Section 3.2.2 (3.2.2.1 the algorithm, 3.2.2.2 the preprocessing) with the settings of
+Table A.2, after Möller's min-warping papers [100, 101, 102]; the geometry the dissertation leaves
+out follows ``min-warping-notes.md`` and is documented in ``docs/vision-minwarp.md``.
+
+Conventions
+-----------
+Input images are unfolded panoramas, ``(48, 288) uint8`` (Section 3.2.2.2): column ``j`` looks at
+azimuth ``2 pi j / 288`` counter-clockwise from the robot's forward axis (robot frame x forward,
+y left); row 0 is the top (elevation 75 deg), the last row the horizon (0 deg), rows equally spaced
+in elevation.
+
+For a *snapshot* S (stored at a map node) and a *current view* C the estimate is
+
+* ``orientation_rad`` = psi = theta_C - theta_S: the heading of the current view relative to the
+  snapshot's heading, counter-clockwise positive;
+* ``bearing_rad`` = alpha: the direction, in the snapshot's robot frame, from the snapshot
+  position towards the current position, i.e. ``atan2`` of ``p_C - p_S`` expressed in S's frame.
+
+These are the floor-plane quantities whose errors Section 3.2.4.1 evaluates; the distance is
+unknown (scale ambiguity). :meth:`RelativePose.from_poses` computes them from two world poses and
+:meth:`RelativePose.inverse` gives the quantities of the exchanged pair.
+
+Pipeline
+--------
+``prepare`` (once per image; the map stores prepared node images): vertical magnification of every
+column by the factors of the scale-plane stack, then the vertical edge filter (difference of
+vertically adjacent rows, 47 rows remain). ``scale_plane_stack`` ("column distances" of Table 3.9):
+distance of every column pair at every scale plane, 8 bit. ``search`` (Table 3.9 "search"): the
+``n_alpha x n_psi`` hypothesis grid with compass acceleration, or the restricted search around a
+predicted pose used by the cleaning robot (Section 2.5.2 / 3.2.2.1).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+from numpy.typing import NDArray
+
+from floorbot.errors import ImageFormatError, InputError
+from floorbot.geometry import Pose2D, wrap_angle
+from floorbot.vision import _minwarp_kernels as _k
+
+__all__ = [
+    "MinWarping",
+    "MinWarpingParams",
+    "MinWarpingResult",
+    "PreparedImage",
+    "RelativePose",
+    "ScalePlaneStack",
+]
+
+
+@dataclass(frozen=True)
+class MinWarpingParams:
+    """Min-warping settings; defaults are Table A.2.
+
+    Table A.2 also lists "Pixel scale 2310.72", "Scale-plane precision 8 bit" and "Search precision
+    16 bit". The pixel scale is an internal fixed-point factor of the WarpingSIMD implementation
+    [98] that the dissertation does not define; NSAD and NSADA are invariant to a common intensity
+    scale, so we keep the edge values as exact 8-bit intensity differences (int16) instead. Scale
+    planes are stored in 8 bit as in Table A.2; match sums are accumulated in int32 (wider than
+    16 bit, which can overflow for w = 288 columns of up to 255 each).
+    """
+
+    image_width_px: int = 288  # unfolded image width w (Table A.2)
+    image_height_px: int = 48  # unfolded image height (Table A.2)
+    elevation_max_rad: float = math.radians(
+        75.0
+    )  # elevation of row 0; the last row is 0 (Table A.2)
+    n_alpha: int = 96  # bearing steps n_alpha (Table A.2)
+    n_psi: int = 96  # orientation steps n_psi (Table A.2)
+    compass_search_fraction: float = 0.3  # n_psi search fraction (Table A.2); 1.0 = compass off
+    restricted_search_fraction: float = 0.25  # alpha and psi range searched around a prediction
+    post_scale: float = 227.552  # column distance in [0, 1] -> uint8 (Table A.2 "Post scale")
+    n_scale_planes: int = 9  # Table A.2
+    max_scale_factor: float = 2.0  # largest vertical scale factor (Table A.2)
+    max_threshold: float = 2.5  # upper threshold of the last scale plane (Table A.2)
+    rho_min: float = 0.0  # admissible rho = |SC|/|SL| range; Table A.2: 0-100 (= off)
+    rho_max: float = 100.0
+    interpolation: bool = False  # linear row interpolation when magnifying (Table A.2: off)
+    fine_search: bool = False  # test the columns between coarse grid steps (Table A.2: off)
+    double_search: bool = False  # also search the exchanged pair and average (not in Table A.2)
+
+    def __post_init__(self) -> None:
+        src = "MinWarpingParams"
+        w, h = self.image_width_px, self.image_height_px
+        if w < 8 or h < 3:
+            raise InputError(src, f"image size must be at least 8 x 3, got {w} x {h}")
+        for name in ("n_alpha", "n_psi"):
+            n = getattr(self, name)
+            if n < 1 or w % n != 0:
+                raise InputError(src, f"must divide image_width_px={w}, got {n}", field=name)
+        if w % 2 != 0:
+            raise InputError(src, f"must be even, got {w}", field="image_width_px")
+        if not 0.0 < self.elevation_max_rad < math.pi / 2:
+            raise InputError(src, "must be in (0, pi/2)", field="elevation_max_rad")
+        for name in ("compass_search_fraction", "restricted_search_fraction"):
+            f = getattr(self, name)
+            if not 0.0 < f <= 1.0:
+                raise InputError(src, f"must be in (0, 1], got {f}", field=name)
+        if self.n_scale_planes < 1 or self.n_scale_planes % 2 != 1:
+            raise InputError(
+                src, f"must be odd and >= 1, got {self.n_scale_planes}", field="n_scale_planes"
+            )
+        if self.n_scale_planes > 1 and self.max_scale_factor <= 1.0:
+            raise InputError(src, "must be > 1", field="max_scale_factor")
+        if self.max_threshold < self.max_scale_factor:
+            raise InputError(src, "must be >= max_scale_factor", field="max_threshold")
+        if not 0.0 < self.post_scale <= 255.0:
+            raise InputError(src, "must be in (0, 255]", field="post_scale")
+        if not 0.0 <= self.rho_min < self.rho_max:
+            raise InputError(src, "need 0 <= rho_min < rho_max", field="rho_min")
+        if self.double_search and (
+            self.psi_step_cols % self.alpha_step_cols != 0 or self.n_alpha % 2 != 0
+        ):
+            raise InputError(
+                src,
+                "double search needs an even n_alpha and a psi step that is a multiple of the "
+                "alpha step",
+                field="double_search",
+            )
+        if (h - 1) * 3 * 255 > np.iinfo(np.uint16).max:
+            # per edge row |a - b| + ||a| - |b|| <= 510 + 255 must sum below 2**16
+            raise InputError(src, f"at most 86 rows fit the 16-bit accumulator, got {h}")
+
+    @property
+    def column_step_rad(self) -> float:
+        """Azimuth step of one image column, 2 pi / w."""
+        return 2.0 * math.pi / self.image_width_px
+
+    @property
+    def alpha_step_cols(self) -> int:
+        """Columns per bearing step, w / n_alpha."""
+        return self.image_width_px // self.n_alpha
+
+    @property
+    def psi_step_cols(self) -> int:
+        """Columns per orientation step, w / n_psi."""
+        return self.image_width_px // self.n_psi
+
+    @property
+    def scale_factors(self) -> NDArray[np.float64]:
+        """(K,) vertical scale factors, geometric and symmetric about 1, up to max_scale_factor."""
+        half = (self.n_scale_planes - 1) // 2
+        if half == 0:
+            return np.ones(1)
+        return self.max_scale_factor ** (np.arange(-half, half + 1) / half)
+
+    @property
+    def thresholds(self) -> NDArray[np.float64]:
+        """(K,) upper sigma bounds of the planes: midpoints between factors, then max_threshold."""
+        s = self.scale_factors
+        return np.append(0.5 * (s[:-1] + s[1:]), self.max_threshold)
+
+    @property
+    def magnifications(self) -> NDArray[np.float64]:
+        """(K//2 + 1,) magnifications m <= 1 used by ``prepare``: 1, then 1/s_k for s_k > 1."""
+        s = self.scale_factors
+        return 1.0 / s[(self.n_scale_planes - 1) // 2 :]
+
+    @property
+    def row_elevations_rad(self) -> NDArray[np.float64]:
+        """(H,) elevation of each image row: elevation_max_rad at row 0, 0 at the last row."""
+        h = self.image_height_px
+        return self.elevation_max_rad * (h - 1 - np.arange(h)) / (h - 1)
+
+
+@dataclass(frozen=True)
+class RelativePose:
+    """Planar relative pose of a current view with respect to a snapshot (scale unknown).
+
+    Attributes
+    ----------
+    bearing_rad : float
+        alpha: direction from the snapshot position to the current position, in the snapshot's
+        robot frame (counter-clockwise from its forward axis), in [-pi, pi).
+    orientation_rad : float
+        psi: heading of the current view minus heading of the snapshot, in [-pi, pi).
+    """
+
+    bearing_rad: float
+    orientation_rad: float
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if not np.isfinite(v):
+                raise InputError("RelativePose", f"must be finite, got {v!r}", field=f.name)
+
+    @classmethod
+    def from_poses(cls, snapshot_in_world: Pose2D, current_in_world: Pose2D) -> RelativePose:
+        """Ground truth from two world poses: ``alpha = atan2(R_S^T (p_C - p_S))``,
+        ``psi = theta_C - theta_S``. The bearing of coincident positions is 0 by convention."""
+        d = snapshot_in_world.inverse_transform_points(current_in_world.xy)
+        bearing = math.atan2(d[1], d[0]) if np.hypot(d[0], d[1]) > 0 else 0.0
+        return cls(
+            float(wrap_angle(bearing)),
+            float(wrap_angle(current_in_world.theta - snapshot_in_world.theta)),
+        )
+
+    def inverse(self) -> RelativePose:
+        """The relative pose of the snapshot with respect to the current view (roles exchanged):
+        ``alpha' = alpha + pi - psi``, ``psi' = -psi``."""
+        return RelativePose(
+            float(wrap_angle(self.bearing_rad + math.pi - self.orientation_rad)),
+            float(wrap_angle(-self.orientation_rad)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class PreparedImage:
+    """An unfolded image after the min-warping preprocessing (reusable across pairs).
+
+    Attributes
+    ----------
+    edges : (M, 2 (H - 1), w) uint8
+        For each magnification ``m`` of :attr:`MinWarpingParams.magnifications` (first m = 1):
+        the vertical edge image ``e[r] = I_m[r + 1] - I_m[r]`` (rows 0 .. H-2, in 8-bit intensity
+        units) split into its positive part ``max(e, 0)`` (first H-1 rows) and its negative part
+        ``max(-e, 0)`` (last H-1 rows), so that ``e = e+ - e-`` and ``|e| = e+ + e-``.
+    abs_sums : (M, w) int32
+        Column sums of ``|e|`` (the NSAD / NSADA denominators).
+    """
+
+    edges: NDArray[np.uint8]
+    abs_sums: NDArray[np.int32]
+
+    @property
+    def edge_images(self) -> NDArray[np.int16]:
+        """(M, H - 1, w) int16 signed edge images ``e = e+ - e-``."""
+        rows = self.edges.shape[1] // 2
+        return self.edges[:, :rows].astype(np.int16) - self.edges[:, rows:].astype(np.int16)
+
+
+@dataclass(frozen=True, eq=False)
+class ScalePlaneStack:
+    """Column distances of one image pair (the "column distances" phase of Table 3.9).
+
+    Attributes
+    ----------
+    distances : (K, w, w) uint8
+        ``distances[k, delta, i] = d_k(i, (i + delta) mod w)``: distance of snapshot column ``i``
+        and current-view column ``(i + delta) mod w`` at relative vertical scale ``s_k`` (current
+        view seen ``s_k`` times farther away), post-scaled to 0..255.
+    shuffled : (K, w, w / n_alpha, 2 n_alpha) uint8
+        The same values re-ordered for the search (see ``_minwarp_kernels``).
+    swapped, swapped_shuffled : ndarray or None
+        The stack of the exchanged pair (double search only).
+    """
+
+    distances: NDArray[np.uint8]
+    shuffled: NDArray[np.uint8]
+    swapped: NDArray[np.uint8] | None = None
+    swapped_shuffled: NDArray[np.uint8] | None = None
+
+
+@dataclass(frozen=True)
+class MinWarpingResult:
+    """Min-warping estimate (see the module docstring for the sign conventions).
+
+    Attributes
+    ----------
+    orientation_rad : float
+        psi, heading of the current view relative to the snapshot, in [-pi, pi).
+    bearing_rad : float
+        alpha, direction from snapshot to current position in the snapshot frame, in [-pi, pi).
+    match_value : float
+        Mean over the informative columns of the best column distance at the estimate (average of
+        NSAD and NSADA, in [0, 1]); lower is a better match. Usable as an image distance.
+    match_raw : int
+        The minimal match sum in post-scaled 8-bit units (average of both sums for double search).
+    alpha_col, psi_col : int
+        The estimate as column offsets (bearing = alpha_col * 2 pi / w, likewise psi).
+    n_hypotheses : int
+        Number of (alpha, psi) hypotheses evaluated on the coarse grid.
+    """
+
+    orientation_rad: float
+    bearing_rad: float
+    match_value: float
+    match_raw: float
+    alpha_col: int
+    psi_col: int
+    n_hypotheses: int
+
+    @property
+    def relative_pose(self) -> RelativePose:
+        """The estimate as a :class:`RelativePose`."""
+        return RelativePose(self.bearing_rad, self.orientation_rad)
+
+
+@dataclass(frozen=True, eq=False)
+class _Template:
+    start: NDArray[np.int64]
+    length: NDArray[np.int64]
+    y: NDArray[np.int64]
+    k: NDArray[np.int64]
+    n_informative: int = field(default=0)
+
+
+def _build_template(p: MinWarpingParams) -> _Template:
+    """Admissible (parallax y, scale plane k) pairs per relative column x (min-warping-notes.md).
+
+    For ``x in (0, w/2)`` the parallax runs y = 0, 1, 2, ... columns (``x + y < pi``), for
+    ``x in (w/2, w)`` y = 0, -1, -2, ...; each step has ``sigma = sin x / sin(x + y)`` (relative
+    scale ``|CL| / |SL|``) and ``rho = sin y / sin(x + y)``; entries with rho outside
+    ``[rho_min, rho_max]`` are skipped, and the column ends at the first sigma above the last
+    threshold. sigma maps to the first plane whose threshold is >= sigma. x = 0 and x = w/2 carry no
+    information and stay empty.
+    """
+    w = p.image_width_px
+    dth = p.column_step_rad
+    thr = p.thresholds
+    starts: list[int] = []
+    lengths: list[int] = []
+    ys: list[int] = []
+    ks: list[int] = []
+    for x in range(w):
+        starts.append(len(ys))
+        if x == 0 or 2 * x == w:
+            lengths.append(0)
+            continue
+        direction = 1 if 2 * x < w else -1
+        height = (abs(2 * x - w) + 1) // 2
+        n = 0
+        for j in range(height):
+            iy = direction * j
+            s = math.sin((x + iy) * dth)
+            sigma = math.sin(x * dth) / s
+            rho = math.sin(iy * dth) / s
+            if not p.rho_min <= rho <= p.rho_max:
+                continue
+            if sigma > thr[-1]:
+                break
+            ys.append(iy)
+            ks.append(int(np.searchsorted(thr, sigma, side="left")))
+            n += 1
+        lengths.append(n)
+    length = np.asarray(lengths, np.int64)
+    return _Template(
+        start=np.asarray(starts, np.int64),
+        length=length,
+        y=np.asarray(ys, np.int64),
+        k=np.asarray(ks, np.int64),
+        n_informative=int(np.count_nonzero(length)),
+    )
+
+
+class MinWarping:
+    """Min-warping relative-pose estimator (Section 3.2.2).
+
+    Parameters
+    ----------
+    params : MinWarpingParams
+        Settings, Table A.2 by default.
+
+    Examples
+    --------
+    >>> mw = MinWarping()
+    >>> node = mw.prepare(snapshot_image)          # doctest: +SKIP
+    >>> res = mw.estimate(mw.prepare(current_image), node)  # doctest: +SKIP
+    >>> res.orientation_rad, res.bearing_rad       # doctest: +SKIP
+    """
+
+    def __init__(self, params: MinWarpingParams | None = None) -> None:
+        self.params = params if params is not None else MinWarpingParams()
+        p = self.params
+        self._template = _build_template(p)
+        half = (p.n_scale_planes - 1) // 2
+        ks = np.arange(p.n_scale_planes)
+        # plane k < half: snapshot magnified by s_k = 1 / s_{2 half - k} (index half - k);
+        # plane k > half: current view magnified by 1 / s_k (index k - half).
+        self._plane_s = np.where(ks < half, half - ks, 0).astype(np.int64)
+        self._plane_c = np.where(ks > half, ks - half, 0).astype(np.int64)
+        self._row_tables = [self._source_rows(m) for m in p.magnifications]
+
+    # ------------------------------------------------------------------ preprocessing
+    def _source_rows(
+        self, m: float
+    ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float32]]:
+        """Source row (floor, ceil, fraction) of each target row for magnification m <= 1.
+
+        A target row at elevation gamma takes the value at elevation ``atan(m tan gamma)``, which
+        is never above gamma, so every source lies inside the image.
+        """
+        p = self.params
+        h = p.image_height_px
+        gamma = p.row_elevations_rad
+        src_gamma = np.arctan(m * np.tan(gamma))
+        pos = (h - 1) * (1.0 - src_gamma / p.elevation_max_rad)
+        pos = np.clip(pos, 0.0, h - 1)
+        if not p.interpolation:
+            nearest = np.rint(pos).astype(np.int64)
+            return nearest, nearest, np.zeros(h, np.float32)
+        lo = np.floor(pos).astype(np.int64)
+        hi = np.minimum(lo + 1, h - 1)
+        return lo, hi, (pos - lo).astype(np.float32)
+
+    def prepare(self, unfolded_image: NDArray[np.uint8]) -> PreparedImage:
+        """Magnify and edge-filter an unfolded image (Section 3.2.2.2).
+
+        Parameters
+        ----------
+        unfolded_image : (H, w) uint8
+            Histogram-equalized unfolded panorama (Section 3.2.2.2).
+
+        Returns
+        -------
+        PreparedImage
+            Edge images for all magnifications ``m`` (first the original, m = 1). The column is
+            magnified about the horizon in ``tan(elevation)`` (nearest source row, or linear
+            interpolation if ``params.interpolation``) and then filtered with the vertical edge
+            filter ``e[r] = I[r + 1] - I[r]``.
+        """
+        p = self.params
+        img = np.asarray(unfolded_image)
+        shape = (p.image_height_px, p.image_width_px)
+        if img.dtype != np.uint8:
+            raise ImageFormatError("unfolded_image", f"dtype must be uint8, got {img.dtype}")
+        if img.shape != shape:
+            raise ImageFormatError("unfolded_image", f"shape must be {shape}, got {img.shape}")
+        rows = p.image_height_px - 1
+        n_mag = len(self._row_tables)
+        edges = np.empty((n_mag, 2 * rows, p.image_width_px), np.uint8)
+        abs_sums = np.empty((n_mag, p.image_width_px), np.int32)
+        for m_idx, (lo, hi, frac) in enumerate(self._row_tables):
+            if p.interpolation:
+                f = frac[:, None]
+                mag = np.rint(img[lo] * (1.0 - f) + img[hi] * f).astype(np.int16)
+            else:
+                mag = img[lo].astype(np.int16)
+            e = mag[1:] - mag[:-1]
+            edges[m_idx, :rows] = np.maximum(e, 0)
+            edges[m_idx, rows:] = np.maximum(-e, 0)
+            abs_sums[m_idx] = np.abs(e).sum(axis=0)
+        return PreparedImage(edges=edges, abs_sums=abs_sums)
+
+    def _check_prepared(self, image: PreparedImage, name: str) -> None:
+        p = self.params
+        shape = (len(self._row_tables), 2 * (p.image_height_px - 1), p.image_width_px)
+        if not isinstance(image, PreparedImage):
+            raise InputError(name, f"expected a PreparedImage, got {type(image).__name__}")
+        if image.edges.shape != shape or image.edges.dtype != np.uint8:
+            raise ImageFormatError(
+                name, f"prepared with other parameters: edges {image.edges.shape}, need {shape}"
+            )
+
+    # ------------------------------------------------------------------ column distances
+    def scale_plane_stack(self, current: PreparedImage, snapshot: PreparedImage) -> ScalePlaneStack:
+        """Distances of all column pairs at all scale planes (Section 3.2.2.1, Table 3.9).
+
+        The column distance of edge columns a (snapshot) and b (current view), after magnifying
+        one of them for plane k, is the mean of
+
+        * NSAD  = sum_r |a_r - b_r| / (sum_r |a_r| + sum_r |b_r|)  and
+        * NSADA = sum_r ||a_r| - |b_r|| / (sum_r |a_r| + sum_r |b_r|),
+
+        both in [0, 1] (0 when both columns are edge-free), stored as
+        ``min(255, round(post_scale * d))`` in 8 bit. For s_k > 1 the current view's column is
+        magnified by 1/s_k, for s_k < 1 the snapshot's by s_k (only magnification, m <= 1).
+        """
+        self._check_prepared(current, "current")
+        self._check_prepared(snapshot, "snapshot")
+        p = self.params
+        w = p.image_width_px
+        c2 = np.concatenate([current.edges, current.edges], axis=2)
+        cs2 = np.concatenate([current.abs_sums, current.abs_sums], axis=1).astype(np.float32)
+        sps = np.empty((p.n_scale_planes, w, w), np.uint8)
+        _k.column_distances(
+            snapshot.edges,
+            snapshot.abs_sums.astype(np.float32),
+            c2,
+            cs2,
+            self._plane_s,
+            self._plane_c,
+            np.float32(p.post_scale),
+            sps,
+        )
+        shuf = self._shuffle(sps)
+        if not p.double_search:
+            return ScalePlaneStack(sps, shuf)
+        swapped = np.empty_like(sps)
+        _k.swap_stack(sps, swapped)
+        return ScalePlaneStack(sps, shuf, swapped, self._shuffle(swapped))
+
+    def _shuffle(self, sps: NDArray[np.uint8]) -> NDArray[np.uint8]:
+        p = self.params
+        row_len = p.n_alpha + max(_k.SEARCH_LANES)
+        shuf = np.empty((p.n_scale_planes, p.image_width_px, p.alpha_step_cols, row_len), np.uint8)
+        _k.shuffle_stack(sps, p.alpha_step_cols, p.n_alpha, shuf)
+        return shuf
+
+    # ------------------------------------------------------------------ search
+    def _window(self, center_rad: float, n: int, step_rad: float) -> tuple[int, int]:
+        """(start index, count) of the restricted window of n grid steps centred on an angle."""
+        count = max(1, round(self.params.restricted_search_fraction * n))
+        center = round(float(wrap_angle(center_rad)) / step_rad) % n
+        return (center - count // 2) % n, count
+
+    def _grid_search(
+        self, shuf: NDArray[np.uint8], psi_cols: NDArray[np.int64], alpha_start: int, n_a: int
+    ) -> NDArray[np.int32]:
+        t = self._template
+        n_alpha = self.params.n_alpha
+        out = np.empty((len(psi_cols), n_a), np.int32)
+        lanes = max(_k.SEARCH_LANES)
+        for a0 in range(0, n_a, lanes):  # chunks of at most 96 bearings
+            n = min(lanes, n_a - a0)
+            kernel = _k.search_48 if n <= 48 else _k.search_96
+            chunk = np.empty((len(psi_cols), n), np.int32)
+            start = (alpha_start + a0) % n_alpha
+            kernel(shuf, t.start, t.length, t.y, t.k, psi_cols, start, n, n_alpha, chunk)
+            out[:, a0 : a0 + n] = chunk
+        return out
+
+    def search(
+        self, stack: ScalePlaneStack, prediction: RelativePose | None = None
+    ) -> MinWarpingResult:
+        """Find the hypothesis (alpha, psi) with the lowest match value (Section 3.2.2.1).
+
+        ``match(alpha, psi) = sum_i min_{(y, k) in T[i - alpha]} d_k(i, i + y - psi)`` over snapshot
+        columns i (column units, modulo w).
+
+        Without ``prediction`` all ``n_alpha`` bearings are searched for the fraction
+        ``compass_search_fraction`` of the ``n_psi`` orientations with the lowest visual-compass
+        value ``sum_i min_k d_k(i, i - psi)`` (compass acceleration). With ``prediction`` (the
+        expected relative pose, from the particle filter) the compass is not used and only
+        ``restricted_search_fraction`` of the bearing and of the orientation range, centred on the
+        prediction, is searched (Section 3.2.2.1, the cleaning robot's variant).
+
+        Double search (``params.double_search``) adds the match of the exchanged pair at the
+        corresponding hypothesis ``(alpha + pi - psi, -psi)``; fine search (``params.fine_search``)
+        then tests every column offset between the coarse grid points around the optimum.
+        Ties go to the first hypothesis in (psi, alpha) order, so results are deterministic.
+        """
+        p = self.params
+        t = self._template
+        w = p.image_width_px
+        sa, sp = p.alpha_step_cols, p.psi_step_cols
+        if prediction is None:
+            alpha_start, n_a = 0, p.n_alpha
+            psi_idx = np.arange(p.n_psi, dtype=np.int64)
+            n_keep = math.ceil(p.compass_search_fraction * p.n_psi - 1e-9)
+            if n_keep < p.n_psi:
+                comp = np.empty(p.n_psi, np.int32)
+                _k.compass(stack.distances, psi_idx * sp, comp)
+                psi_idx = np.sort(np.argsort(comp, kind="stable")[:n_keep])
+        else:
+            if not isinstance(prediction, RelativePose):
+                raise InputError(
+                    "prediction", f"expected a RelativePose, got {type(prediction).__name__}"
+                )
+            alpha_start, n_a = self._window(
+                prediction.bearing_rad, p.n_alpha, sa * p.column_step_rad
+            )
+            p0, n_p = self._window(prediction.orientation_rad, p.n_psi, sp * p.column_step_rad)
+            psi_idx = (p0 + np.arange(n_p, dtype=np.int64)) % p.n_psi
+        psi_cols = psi_idx * sp
+        match = self._grid_search(stack.shuffled, psi_cols, alpha_start, n_a).astype(np.int64)
+        alpha_idx = (alpha_start + np.arange(n_a)) % p.n_alpha
+        if p.double_search:
+            assert stack.swapped_shuffled is not None, "stack computed without double search"
+            m2 = self._grid_search(stack.swapped_shuffled, (-psi_cols) % w, 0, p.n_alpha)
+            # hypothesis (a, psi) <-> exchanged (a + n_alpha/2 - psi/sa, -psi)
+            a2 = (alpha_idx[None, :] + p.n_alpha // 2 - (psi_cols // sa)[:, None]) % p.n_alpha
+            match = match + np.take_along_axis(m2, a2, axis=1)
+        flat = int(np.argmin(match))
+        pi_, ai = divmod(flat, n_a)
+        best = int(match[pi_, ai])
+        j_alpha = int(alpha_idx[ai]) * sa
+        j_psi = int(psi_cols[pi_])
+        if p.fine_search:
+            j_alpha, j_psi, best = self._fine_search(stack, j_alpha, j_psi, best)
+        n_sums = 2 if p.double_search else 1
+        return MinWarpingResult(
+            orientation_rad=float(wrap_angle(j_psi * p.column_step_rad)),
+            bearing_rad=float(wrap_angle(j_alpha * p.column_step_rad)),
+            match_value=best / (n_sums * p.post_scale * t.n_informative),
+            match_raw=best / n_sums,
+            alpha_col=j_alpha % w,
+            psi_col=j_psi % w,
+            n_hypotheses=int(match.size),
+        )
+
+    def match_at(self, stack: ScalePlaneStack, alpha_col: int, psi_col: int) -> int:
+        """Match sum of one hypothesis given as column offsets (double search: both sums)."""
+        t = self._template
+        w = self.params.image_width_px
+        total = int(
+            _k.match_at(stack.distances, t.start, t.length, t.y, t.k, alpha_col % w, psi_col % w)
+        )
+        if self.params.double_search:
+            assert stack.swapped is not None, "stack computed without double search"
+            a2 = (alpha_col + w // 2 - psi_col) % w
+            total += int(
+                _k.match_at(stack.swapped, t.start, t.length, t.y, t.k, a2, (-psi_col) % w)
+            )
+        return total
+
+    def _fine_search(
+        self, stack: ScalePlaneStack, j_alpha: int, j_psi: int, best: int
+    ) -> tuple[int, int, int]:
+        p = self.params
+        w = p.image_width_px
+        ra, rp = p.alpha_step_cols - 1, p.psi_step_cols - 1
+        best_a, best_p = j_alpha, j_psi
+        for dp in range(-rp, rp + 1):
+            for da in range(-ra, ra + 1):
+                if da == 0 and dp == 0:
+                    continue
+                v = self.match_at(stack, j_alpha + da, j_psi + dp)
+                if v < best:
+                    best, best_a, best_p = v, j_alpha + da, j_psi + dp
+        return best_a % w, best_p % w, best
+
+    # ------------------------------------------------------------------ all together
+    def estimate(
+        self,
+        current: PreparedImage,
+        snapshot: PreparedImage,
+        prediction: RelativePose | None = None,
+    ) -> MinWarpingResult:
+        """Estimate the relative pose of ``current`` with respect to ``snapshot``.
+
+        Parameters
+        ----------
+        current, snapshot : PreparedImage
+            Outputs of :meth:`prepare`.
+        prediction : RelativePose, optional
+            Expected relative pose (e.g. from the particle filter, Section 2.5.2); enables the
+            restricted search instead of compass acceleration.
+
+        Returns
+        -------
+        MinWarpingResult
+            ``orientation_rad`` = theta_current - theta_snapshot, ``bearing_rad`` = direction from
+            the snapshot to the current position in the snapshot's frame.
+        """
+        return self.search(self.scale_plane_stack(current, snapshot), prediction)

@@ -1,0 +1,449 @@
+"""Tests of min-warping (Section 3.2.2) on analytically rendered panoramas with known poses.
+
+The synthetic world is a closed, star-shaped polygon wall around the origin, covered with a random
+cell texture and tall enough to fill the 0-75 deg elevation range. Every image column therefore
+sees one wall point at one ground distance -- exactly min-warping's equal-distance assumption --
+and the ground-truth relative pose of every image pair is known.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+import pytest
+
+from floorbot.errors import ImageFormatError, InputError
+from floorbot.geometry import Pose2D, wrap_angle
+from floorbot.vision import MinWarping, MinWarpingParams, PreparedImage, RelativePose
+
+W, H = 288, 48
+COL_RAD = 2.0 * math.pi / W
+
+
+class RingWorld:
+    """Polygon wall around the origin with a random grey-cell texture (cells ``cell_m`` square).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Draws the vertex radii and angles and the texture.
+    """
+
+    def __init__(
+        self,
+        rng: np.random.Generator,
+        n_vertices: int = 11,
+        r_min_m: float = 2.0,
+        r_max_m: float = 4.0,
+        cell_m: float = 0.12,
+    ) -> None:
+        ang = 2 * np.pi * (np.arange(n_vertices) + rng.uniform(-0.3, 0.3, n_vertices)) / n_vertices
+        rad = rng.uniform(r_min_m, r_max_m, n_vertices)
+        self.vertices = np.stack([rad * np.cos(ang), rad * np.sin(ang)], axis=1)
+        self.seg = np.roll(self.vertices, -1, axis=0) - self.vertices
+        self.seg_len = np.hypot(self.seg[:, 0], self.seg[:, 1])
+        self.seg_start_s = np.concatenate([[0.0], np.cumsum(self.seg_len)[:-1]])
+        self.cell_m = cell_m
+        n_s = int(np.ceil(self.seg_len.sum() / cell_m)) + 1
+        n_z = int(np.ceil(20.0 / cell_m)) + 1
+        self.texture = rng.uniform(0, 255, (n_s, n_z))
+
+    def ray_hits(self, origin_in_world, directions_rad):
+        """(N,) distance and perimeter coordinate of the wall point hit by each ray."""
+        u = np.stack([np.cos(directions_rad), np.sin(directions_rad)], axis=-1)[:, None, :]
+        p0 = self.vertices[None] - origin_in_world
+        d = self.seg[None]
+        det = -u[..., 0] * d[..., 1] + u[..., 1] * d[..., 0]
+        t = (-p0[..., 0] * d[..., 1] + p0[..., 1] * d[..., 0]) / det
+        s = (u[..., 0] * p0[..., 1] - u[..., 1] * p0[..., 0]) / det
+        t = np.where((t > 1e-9) & (s >= 0) & (s < 1), t, np.inf)
+        m = np.argmin(t, axis=1)
+        idx = np.arange(len(directions_rad))
+        return t[idx, m], self.seg_start_s[m] + s[idx, m] * self.seg_len[m]
+
+    def render(self, world_from_robot: Pose2D, supersample: int = 3, blur_px: float = 1.0):
+        """Unfolded (48, 288) uint8 image at a pose: column j at azimuth 2 pi j / 288 (CCW from
+        forward), row 0 at 75 deg, row 47 at 0 deg; box supersampling, a Gaussian blur standing in
+        for the 7x7 pre-filter, then histogram equalization (Section 3.2.2.2)."""
+        off = (np.arange(supersample) + 0.5) / supersample - 0.5
+        az = (np.arange(W)[:, None] + off[None, :]).ravel() * COL_RAD
+        dist, s = self.ray_hits(world_from_robot.xy, world_from_robot.theta + az)
+        rows = (np.arange(H)[:, None] + off[None, :]).ravel()
+        gamma = np.clip(math.radians(75.0) * (H - 1 - rows) / (H - 1), 0.0, None)
+        z = 0.09 + dist[None, :] * np.tan(gamma)[:, None]
+        si = np.floor(s / self.cell_m).astype(int) % self.texture.shape[0]
+        zi = np.clip(np.floor(z / self.cell_m).astype(int), 0, self.texture.shape[1] - 1)
+        img = (
+            self.texture[si[None, :], zi].reshape(H, supersample, W, supersample).mean(axis=(1, 3))
+        )
+        pad = int(3 * blur_px) + 1
+        wrapped = np.concatenate([img[:, -pad:], img, img[:, :pad]], axis=1)
+        img = cv2.GaussianBlur(wrapped, (0, 0), blur_px, borderType=cv2.BORDER_REPLICATE)
+        img = img[:, pad:-pad]
+        return cv2.equalizeHist(np.clip(np.rint(img), 0, 255).astype(np.uint8))
+
+
+def random_pair(rng: np.random.Generator) -> tuple[Pose2D, Pose2D]:
+    """Snapshot within 1 m of the origin, current view 0.25-0.5 m away (Section 3.2.4.1)."""
+    r, a = rng.uniform(0.0, 1.0), rng.uniform(0.0, 2 * np.pi)
+    snap = Pose2D(r * np.cos(a), r * np.sin(a), rng.uniform(-np.pi, np.pi))
+    d, b = rng.uniform(0.25, 0.5), rng.uniform(0.0, 2 * np.pi)
+    cur = Pose2D(snap.x + d * np.cos(b), snap.y + d * np.sin(b), rng.uniform(-np.pi, np.pi))
+    return snap, cur
+
+
+def errors_deg(est: RelativePose, truth: RelativePose) -> tuple[float, float]:
+    """(orientation error, bearing error) in degrees."""
+    eo = abs(float(wrap_angle(est.orientation_rad - truth.orientation_rad)))
+    eb = abs(float(wrap_angle(est.bearing_rad - truth.bearing_rad)))
+    return math.degrees(eo), math.degrees(eb)
+
+
+@pytest.fixture(scope="module")
+def world() -> RingWorld:
+    return RingWorld(np.random.default_rng(1))
+
+
+@pytest.fixture(scope="module")
+def mw() -> MinWarping:
+    return MinWarping()
+
+
+@pytest.fixture(scope="module")
+def pairs(world):
+    """20 seeded pairs: (snapshot image, current image, truth)."""
+    rng = np.random.default_rng(7)
+    out = []
+    for _ in range(20):
+        snap, cur = random_pair(rng)
+        out.append((world.render(snap), world.render(cur), RelativePose.from_poses(snap, cur)))
+    return out
+
+
+# ---------------------------------------------------------------------------- parameters
+def test_params_defaults_are_table_a2():
+    p = MinWarpingParams()
+    assert (p.image_width_px, p.image_height_px) == (288, 48)
+    assert p.n_alpha == p.n_psi == 96
+    assert p.compass_search_fraction == 0.3
+    assert p.post_scale == 227.552
+    assert p.n_scale_planes == 9 and p.max_scale_factor == 2.0 and p.max_threshold == 2.5
+    assert not p.fine_search and not p.interpolation
+    assert math.degrees(p.elevation_max_rad) == pytest.approx(75.0)
+    s = p.scale_factors
+    assert s[0] == pytest.approx(0.5) and s[4] == 1.0 and s[-1] == pytest.approx(2.0)
+    np.testing.assert_allclose(s[1:] / s[:-1], 2.0**0.25)
+    np.testing.assert_allclose(p.thresholds[:-1], 0.5 * (s[:-1] + s[1:]))
+    assert p.thresholds[-1] == 2.5
+    np.testing.assert_allclose(p.magnifications, 1.0 / s[4:])
+    assert p.alpha_step_cols == p.psi_step_cols == 3
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"n_alpha": 97}, "n_alpha"),
+        ({"n_psi": 0}, "n_psi"),
+        ({"compass_search_fraction": 0.0}, "compass_search_fraction"),
+        ({"restricted_search_fraction": 1.5}, "restricted_search_fraction"),
+        ({"n_scale_planes": 8}, "n_scale_planes"),
+        ({"max_threshold": 1.5}, "max_threshold"),
+        ({"post_scale": 300.0}, "post_scale"),
+        ({"double_search": True, "n_alpha": 48, "n_psi": 96}, "double_search"),
+    ],
+)
+def test_params_reject_bad_values(kwargs, field):
+    with pytest.raises(InputError) as err:
+        MinWarpingParams(**kwargs)
+    assert err.value.field == field
+
+
+# ---------------------------------------------------------------------------- preprocessing
+def test_prepare_shapes_and_edge_filter(mw, world):
+    img = world.render(Pose2D(0.1, 0.2, 0.3))
+    prep = mw.prepare(img)
+    assert prep.edges.shape == (5, 94, W) and prep.edges.dtype == np.uint8
+    e = prep.edge_images
+    # magnification 1 is the plain vertical edge filter (difference of adjacent rows)
+    np.testing.assert_array_equal(e[0], np.diff(img.astype(np.int16), axis=0))
+    np.testing.assert_array_equal(prep.abs_sums, np.abs(e).sum(axis=1))
+
+
+def test_magnification_keeps_horizon_and_only_magnifies(mw):
+    h = MinWarpingParams().image_height_px
+    for m, (lo, _, _) in zip(MinWarpingParams().magnifications, mw._row_tables, strict=True):
+        assert lo[-1] == h - 1  # the horizon stays at the horizon
+        assert np.all(lo >= np.arange(h))  # sources are never above their target (m <= 1)
+        if m < 1:
+            assert lo[0] > 0
+
+
+def test_prepare_rejects_bad_images(mw):
+    with pytest.raises(ImageFormatError, match="dtype"):
+        mw.prepare(np.zeros((H, W), np.float32))
+    with pytest.raises(ImageFormatError, match="shape"):
+        mw.prepare(np.zeros((H, W - 1), np.uint8))
+
+
+def test_prepared_with_other_params_is_rejected(mw, world):
+    other = MinWarping(MinWarpingParams(image_height_px=40))
+    img = world.render(Pose2D(0, 0, 0))
+    good = mw.prepare(img)
+    bad = other.prepare(img[-40:])
+    with pytest.raises(ImageFormatError, match="other parameters"):
+        mw.estimate(bad, good)
+    with pytest.raises(InputError, match="PreparedImage"):
+        mw.estimate(img, good)  # type: ignore[arg-type]
+
+
+# ---------------------------------------------------------------------------- template
+def test_template_geometry(mw):
+    t = mw._template
+    p = mw.params
+    assert t.length[0] == 0 and t.length[W // 2] == 0
+    assert t.n_informative == W - 2
+    half = (p.n_scale_planes - 1) // 2
+    for x in (1, 40, 100, 143, 145, 200, 287):
+        ys = t.y[t.start[x] : t.start[x] + t.length[x]]
+        ks = t.k[t.start[x] : t.start[x] + t.length[x]]
+        assert ys[0] == 0 and ks[0] == half  # landmark at infinity: no parallax, scale 1
+        sign = 1 if x < W // 2 else -1
+        np.testing.assert_array_equal(ys, sign * np.arange(len(ys)))
+        sigma = np.sin(x * COL_RAD) / np.sin((x + ys) * COL_RAD)
+        assert np.all(sigma <= p.max_threshold)
+        # plane k is the first with threshold >= sigma
+        assert np.all(p.thresholds[ks] >= sigma - 1e-12)
+        assert np.all((ks == 0) | (p.thresholds[np.maximum(ks - 1, 0)] < sigma))
+
+
+# ---------------------------------------------------------------------------- distances
+def reference_distance(a: np.ndarray, b: np.ndarray, post_scale: float) -> float:
+    """Post-scaled mean of NSAD and NSADA of two edge columns, in float64."""
+    den = np.abs(a).sum() + np.abs(b).sum()
+    if den == 0:
+        return 0.0
+    nsad = np.abs(a - b).sum() / den
+    nsada = np.abs(np.abs(a) - np.abs(b)).sum() / den
+    return post_scale * 0.5 * (nsad + nsada)
+
+
+def test_column_distances_are_mean_of_nsad_and_nsada(mw, world):
+    snap = mw.prepare(world.render(Pose2D(0.0, 0.0, 0.0)))
+    cur = mw.prepare(world.render(Pose2D(0.3, -0.2, 1.0)))
+    stack = mw.scale_plane_stack(cur, snap)
+    assert stack.distances.shape == (9, W, W) and stack.distances.dtype == np.uint8
+    es, ec = snap.edge_images.astype(np.int64), cur.edge_images.astype(np.int64)
+    rng = np.random.default_rng(3)
+    for k in range(9):
+        ms, mc = mw._plane_s[k], mw._plane_c[k]
+        # s_k < 1: snapshot magnified; s_k > 1: current view magnified
+        assert (ms > 0) == (k < 4) and (mc > 0) == (k > 4)
+        for i, j in rng.integers(0, W, (25, 2)):
+            ref = reference_distance(es[ms, :, i], ec[mc, :, j], mw.params.post_scale)
+            got = int(stack.distances[k, (j - i) % W, i])
+            assert abs(got - min(255.0, ref)) <= 0.5 + 1e-3, (k, i, j)
+
+
+def test_identical_images_have_zero_distance_at_unit_scale(mw, world):
+    prep = mw.prepare(world.render(Pose2D(0.2, 0.1, -0.4)))
+    stack = mw.scale_plane_stack(prep, prep)
+    assert np.all(stack.distances[4, 0] == 0)
+    assert np.mean(stack.distances[4, 1:]) > 20  # other column pairs differ
+
+
+def test_scale_plane_follows_distance_ratio(mw):
+    """Moving 1 m towards a circular wall of radius 3 m: the best plane matches |CL| / |SL|."""
+    rng = np.random.default_rng(5)
+    circle = RingWorld(rng, n_vertices=90, r_min_m=3.0, r_max_m=3.0)
+    snap = mw.prepare(circle.render(Pose2D(0, 0, 0)))
+    cur = mw.prepare(circle.render(Pose2D(1.0, 0, 0)))
+    stack = mw.scale_plane_stack(cur, snap)
+    s = mw.params.scale_factors
+    hits = 0
+    degs = range(20, 341, 20)
+    for deg in degs:
+        i = round(deg / 1.25)
+        th = math.radians(i * 1.25)
+        v = 3.0 * np.array([math.cos(th), math.sin(th)]) - np.array([1.0, 0.0])
+        j = round(math.degrees(math.atan2(v[1], v[0])) % 360 / 1.25) % W
+        sigma = np.hypot(*v) / 3.0
+        k_best = int(np.argmin(stack.distances[:, (j - i) % W, i]))
+        hits += abs(np.log(s[k_best] / sigma)) <= np.log(2.0**0.25)  # within one plane
+    assert hits >= 0.8 * len(degs)
+
+
+# ---------------------------------------------------------------------------- conventions
+@pytest.mark.parametrize("k", [3, -12, 48, 144])
+def test_pure_rotation_gives_exact_orientation(mw, world, k):
+    """Rotating in place by k columns CCW yields orientation k * 1.25 deg exactly."""
+    pose = Pose2D(0.3, -0.4, 0.7)
+    snap = world.render(pose)
+    cur = world.render(Pose2D(pose.x, pose.y, pose.theta + k * COL_RAD))
+    # the renderer agrees with the column convention: CCW rotation shifts content to lower j
+    assert np.mean(np.abs(cur.astype(int) - np.roll(snap, -k, axis=1))) < 2.0
+    res = mw.estimate(mw.prepare(cur), mw.prepare(snap))
+    assert res.psi_col == k % W
+    assert res.orientation_rad == pytest.approx(float(wrap_angle(k * COL_RAD)), abs=1e-12)
+
+
+@pytest.mark.parametrize("k", [1, -7, 95])
+def test_pure_rotation_off_grid_exact_with_fine_search(world, k):
+    mw_fine = MinWarping(MinWarpingParams(fine_search=True))
+    snap = world.render(Pose2D(-0.5, 0.2, -2.0))
+    cur = np.roll(snap, -k, axis=1)
+    res = mw_fine.estimate(mw_fine.prepare(cur), mw_fine.prepare(snap))
+    assert res.orientation_rad == pytest.approx(float(wrap_angle(k * COL_RAD)), abs=1e-12)
+    assert res.match_raw == 0  # identical columns at zero parallax
+
+
+@pytest.mark.parametrize("bearing_deg", [45.0, 135.0, -135.0, -45.0, 0.0, 90.0, 180.0, -90.0])
+@pytest.mark.parametrize("orientation_deg", [-100.0, 30.0])
+def test_bearing_and_orientation_in_all_quadrants(mw, world, bearing_deg, orientation_deg):
+    """Known relative poses in all four quadrants: the conversion (alpha, psi) -> pose is right."""
+    snap = Pose2D(0.2, -0.1, 0.6)
+    b = snap.theta + math.radians(bearing_deg)
+    cur = Pose2D(
+        snap.x + 0.4 * math.cos(b),
+        snap.y + 0.4 * math.sin(b),
+        snap.theta + math.radians(orientation_deg),
+    )
+    truth = RelativePose.from_poses(snap, cur)
+    assert math.degrees(truth.bearing_rad) == pytest.approx(
+        float(np.rad2deg(wrap_angle(math.radians(bearing_deg))))
+    )
+    res = mw.estimate(mw.prepare(world.render(cur)), mw.prepare(world.render(snap)))
+    eo, eb = errors_deg(res.relative_pose, truth)
+    assert eo < 4.0 and eb < 8.0
+
+
+def test_accuracy_on_50_random_pairs(world):
+    """Seeded statistics: median orientation and bearing errors below 2 deg (grid step 3.75 deg),
+    90th percentiles below 3 deg (orientation) and 8 deg (bearing), no error above 20 deg.
+    (Measured: medians 0.75 / 1.56 deg, 90th percentiles 1.6 / 6.2 deg, maxima 2.2 / 13 deg.)"""
+    mw = MinWarping()
+    rng = np.random.default_rng(11)
+    errs = []
+    for _ in range(50):
+        snap, cur = random_pair(rng)
+        res = mw.estimate(mw.prepare(world.render(cur)), mw.prepare(world.render(snap)))
+        errs.append(errors_deg(res.relative_pose, RelativePose.from_poses(snap, cur)))
+    e = np.array(errs)
+    assert np.median(e[:, 0]) < 2.0
+    assert np.median(e[:, 1]) < 2.0
+    assert np.percentile(e[:, 0], 90) < 3.0
+    assert np.percentile(e[:, 1], 90) < 8.0
+    assert e.max() < 20.0
+
+
+def test_swapped_pair_gives_inverse(mw, pairs):
+    """estimate(S, C) is consistent with estimate(C, S).inverse(): alpha' = alpha + pi - psi."""
+    eo, eb = [], []
+    for snap_img, cur_img, _ in pairs:
+        s, c = mw.prepare(snap_img), mw.prepare(cur_img)
+        fwd = mw.estimate(c, s).relative_pose
+        back = mw.estimate(s, c).relative_pose.inverse()
+        o, b = errors_deg(fwd, back)
+        eo.append(o)
+        eb.append(b)
+    assert np.median(eo) <= 3.75 and np.median(eb) <= 3.75 + 1e-9
+    assert max(eo) <= 7.5
+
+
+def test_double_search_is_exactly_symmetric(pairs):
+    mw2 = MinWarping(MinWarpingParams(double_search=True, compass_search_fraction=1.0))
+    for snap_img, cur_img, truth in pairs[:6]:
+        s, c = mw2.prepare(snap_img), mw2.prepare(cur_img)
+        fwd, back = mw2.estimate(c, s), mw2.estimate(s, c)
+        assert back.psi_col == (-fwd.psi_col) % W
+        assert back.alpha_col == (fwd.alpha_col + W // 2 - fwd.psi_col) % W
+        assert back.match_raw == fwd.match_raw
+        eo, eb = errors_deg(fwd.relative_pose, truth)
+        assert eo < 4.0 and eb < 10.0
+
+
+def test_restricted_search_around_truth_agrees_with_full_search(pairs):
+    mw_full = MinWarping(MinWarpingParams(compass_search_fraction=1.0))
+    agree = 0
+    for snap_img, cur_img, truth in pairs:
+        stack = mw_full.scale_plane_stack(mw_full.prepare(cur_img), mw_full.prepare(snap_img))
+        full = mw_full.search(stack)
+        restricted = mw_full.search(stack, prediction=truth)
+        assert restricted.n_hypotheses == 24 * 24 and full.n_hypotheses == 96 * 96
+        assert restricted.match_raw >= full.match_raw
+        agree += (restricted.alpha_col, restricted.psi_col) == (full.alpha_col, full.psi_col)
+        # the window (+-45 deg) is centred on the prediction
+        eo, eb = errors_deg(restricted.relative_pose, truth)
+        assert eo <= 45.0 and eb <= 45.0
+    assert agree == len(pairs)
+
+
+def test_restricted_search_around_full_result_reproduces_it(mw, pairs):
+    for snap_img, cur_img, _ in pairs[:5]:
+        stack = mw.scale_plane_stack(mw.prepare(cur_img), mw.prepare(snap_img))
+        full = mw.search(stack)
+        again = mw.search(stack, prediction=full.relative_pose)
+        assert (again.alpha_col, again.psi_col, again.match_raw) == (
+            full.alpha_col,
+            full.psi_col,
+            full.match_raw,
+        )
+
+
+def test_compass_acceleration_searches_30_percent(mw, pairs):
+    snap_img, cur_img, _ = pairs[0]
+    res = mw.estimate(mw.prepare(cur_img), mw.prepare(snap_img))
+    assert res.n_hypotheses == 29 * 96
+
+
+def test_search_value_equals_direct_match(mw, pairs):
+    for snap_img, cur_img, _ in pairs[:4]:
+        stack = mw.scale_plane_stack(mw.prepare(cur_img), mw.prepare(snap_img))
+        res = mw.search(stack)
+        assert res.match_raw == mw.match_at(stack, res.alpha_col, res.psi_col)
+        assert 0.0 < res.match_value < 1.0
+        assert res.match_value == pytest.approx(res.match_raw / (227.552 * (W - 2)))
+
+
+def test_fine_search_is_never_worse(pairs):
+    coarse = MinWarping()
+    fine = MinWarping(MinWarpingParams(fine_search=True))
+    for snap_img, cur_img, _ in pairs[:4]:
+        a = coarse.estimate(coarse.prepare(cur_img), coarse.prepare(snap_img))
+        b = fine.estimate(fine.prepare(cur_img), fine.prepare(snap_img))
+        assert b.match_raw <= a.match_raw
+
+
+def test_deterministic(mw, pairs):
+    snap_img, cur_img, _ = pairs[1]
+    r1 = mw.estimate(mw.prepare(cur_img), mw.prepare(snap_img))
+    r2 = mw.estimate(mw.prepare(cur_img.copy()), mw.prepare(snap_img.copy()))
+    assert r1 == r2
+
+
+def test_prepared_image_is_reusable(mw, pairs):
+    snap_img, cur_img, _ = pairs[2]
+    node: PreparedImage = mw.prepare(snap_img)
+    before = node.edges.copy()
+    r1 = mw.estimate(mw.prepare(cur_img), node)
+    r2 = mw.estimate(mw.prepare(cur_img), node)
+    assert r1 == r2
+    np.testing.assert_array_equal(node.edges, before)
+
+
+# ---------------------------------------------------------------------------- RelativePose
+def test_relative_pose_from_poses_and_inverse():
+    snap = Pose2D(1.0, 2.0, math.pi / 2)  # facing world +y
+    cur = Pose2D(0.0, 2.0, math.pi)  # 1 m to world -x = to the snapshot's left, facing -x
+    rel = RelativePose.from_poses(snap, cur)
+    assert rel.bearing_rad == pytest.approx(math.pi / 2)
+    assert rel.orientation_rad == pytest.approx(math.pi / 2)
+    back = RelativePose.from_poses(cur, snap)
+    inv = rel.inverse()
+    assert inv.bearing_rad == pytest.approx(back.bearing_rad)
+    assert inv.orientation_rad == pytest.approx(back.orientation_rad)
+    rr = inv.inverse()
+    assert rr.bearing_rad == pytest.approx(rel.bearing_rad)
+    with pytest.raises(InputError):
+        RelativePose(float("nan"), 0.0)
