@@ -1,0 +1,280 @@
+"""Light sources and shadowing for the renderer (linear radiance, unlimited dynamic range).
+
+Section 3.2.1 distinguishes a day set (windows the only source of light) and a night set
+(ceiling lights); Section 5.3.1 renders with a physically based raytracer in a linear colour
+space. Our renderer is a fast approximation of that (our choices, the dissertation is silent):
+
+* **Lamps** are Lambertian emitters pointing down when mounted on the ceiling (a disc of radiance
+  ``L = I / A``, on-axis intensity ``I``), isotropic when they hang lower (pendants).
+* **Window lights** are Lambertian emitters at the pane centre, pointing into the room and tilted
+  down a little (daylight comes from the sky), with the pane's half-diagonal as softening radius.
+* **Direct light** ``E = I lobe(w) cos(theta_s) V / (r^2 + r_s^2)`` with the visibility ``V``;
+  **indirect light** ``k I V_blur / (r_b^2 + r_i^2)`` without the cosine term, with a
+  spatially blurred visibility ``V_blur`` and the distance ``r_b`` to the light's "bounce
+  centroid" (below a lamp at a quarter of the ceiling height, 1.5 m into the room for a
+  window), so that shadowed sides, ceilings and the rooms next to a lit room receive some light;
+  plus a small global floor.
+* **Visibility.** In the default quality we look ``V`` up in a precomputed light-visibility grid
+  (cells of 6 cm over the floor plan at five heights; one Embree shadow query per cell and light,
+  computed once per world and lighting set), trilinearly interpolated at the shaded point moved
+  9 cm along its normal. This gives soft shadows of walls, lintels and furniture at a per-frame
+  cost of a few table lookups. The high quality casts exact shadow rays per pixel and light (area
+  samples for windows).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.ndimage import gaussian_filter
+from shapely.geometry import Point
+
+from floorbot.camera.scene import PaneGeometry, Scene
+from floorbot.errors import InputError
+from floorbot.world.model import LIGHTING_SETS, Light
+
+LOBE_ISOTROPIC = 0
+LOBE_LAMBERT = 1
+
+
+@dataclass(frozen=True)
+class LightingParams:
+    """Parameters of the lighting model (our choices; see the module docstring)."""
+
+    grid_cell_m: float = 0.06
+    grid_heights_m: tuple[float, ...] = (0.05, 0.5, 1.05, 1.65)  # plus one just below the ceiling
+    normal_offset_m: float = 0.09  # shaded points are moved off the surface for grid lookups
+    indirect_fraction: float = 0.35  # k of the indirect term
+    indirect_blur_m: float = 0.6  # sigma of the visibility blur for the indirect term
+    indirect_radius_m: float = 1.5  # r_i
+    bounce_height_fraction: float = 0.25  # indirect light comes from mid-height below a lamp
+    window_bounce_depth_m: float = 1.5  # ... and from this far inside the room for a window
+    ambient_floor: float = 0.004  # global floor, times the set's total intensity per m^2
+    lamp_softening_m: float = 0.12
+    lamp_side_emission: float = 0.3  # isotropic fraction of a ceiling lamp's lobe (diffuser)
+    window_tilt_down_rad: float = 0.35  # daylight lobe axis below the horizontal
+    window_upward_fraction: float = 0.2  # window light reaching points above the pane centre
+    window_samples: int = 3  # per side; area samples for exact window shadows (high quality)
+
+
+@dataclass(frozen=True)
+class LightArrays:
+    """The lights of one lighting set as arrays for the shading kernel.
+
+    ``position (L, 3)``, ``intensity (L,)``, ``axis (L, 3)`` (unit lobe axis), ``lobe (L,)``
+    (:data:`LOBE_ISOTROPIC` or :data:`LOBE_LAMBERT`), ``soft2 (L,)`` squared softening radius,
+    ``bounce (L, 3)`` the centroid of the light's first bounce (source of the indirect term),
+    ``side (L,)`` the isotropic fraction of a Lambertian lobe (lamp diffusers emit sideways
+    too), ``up (L,)`` the lobe's factor for points above the light (daylight comes from the
+    sky, so a window lights the ceiling only by ground reflection),
+    ``samples`` list of (S, 3) sample points for exact shadows, ``indices`` into ``World.lights``.
+    """
+
+    position: NDArray[np.float32]
+    intensity: NDArray[np.float32]
+    axis: NDArray[np.float32]
+    lobe: NDArray[np.int32]
+    soft2: NDArray[np.float32]
+    bounce: NDArray[np.float32]
+    side: NDArray[np.float32]
+    up: NDArray[np.float32]
+    samples: tuple[NDArray[np.float64], ...]
+    indices: tuple[int, ...]
+
+    @property
+    def count(self) -> int:
+        """Number of lights."""
+        return len(self.indices)
+
+
+def _match_pane(light: Light, panes: tuple[PaneGeometry, ...]) -> PaneGeometry | None:
+    best, best_d = None, 1.5
+    for pane in panes:
+        a, b = np.asarray(pane.start), np.asarray(pane.end)
+        p = np.asarray(light.position[:2])
+        ab = b - a
+        t = float(np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-12), 0.0, 1.0))
+        d = float(np.linalg.norm(a + t * ab - p))
+        if d < best_d:
+            best, best_d = pane, d
+    return best
+
+
+def light_arrays(scene: Scene, lighting_set: str, params: LightingParams) -> LightArrays:
+    """Arrays of the lights in ``lighting_set`` (see :class:`LightArrays`)."""
+    if lighting_set not in LIGHTING_SETS:
+        raise InputError(
+            "lighting", f"unknown lighting set {lighting_set!r}; expected one of {LIGHTING_SETS}"
+        )
+    world = scene.world
+    pos, inten, axis, lobe, soft2, bounce, side, up, samples, idx = (
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+    )
+    floor = world.floor_polygon
+    mid_z = world.ceiling_height_m * params.bounce_height_fraction
+    for li, light in enumerate(world.lights):
+        if lighting_set not in light.sets or light.intensity <= 0:
+            continue
+        p = np.asarray(light.position, np.float64)
+        if light.kind == "window":
+            pane = _match_pane(light, scene.panes)
+            if pane is not None and pane.interior_normal != (0.0, 0.0):
+                nx, ny = pane.interior_normal
+                c = np.asarray(pane.center)
+                p = c + 0.05 * np.array([nx, ny, 0.0])
+                tilt = params.window_tilt_down_rad
+                ax = np.array([nx * math.cos(tilt), ny * math.cos(tilt), -math.sin(tilt)])
+                half_diag = 0.5 * math.hypot(
+                    math.dist(pane.start, pane.end), pane.top_m - pane.sill_m
+                )
+                k = params.window_samples
+                fr = (np.arange(k) + 0.5) / k
+                a, b = np.asarray(pane.start), np.asarray(pane.end)
+                pts = [
+                    np.array(
+                        [
+                            *(a + (b - a) * fs + 0.05 * np.array([nx, ny])),
+                            pane.sill_m + (pane.top_m - pane.sill_m) * ft,
+                        ]
+                    )
+                    for fs in fr
+                    for ft in fr
+                ]
+                pos.append(p)
+                axis.append(ax)
+                lobe.append(LOBE_LAMBERT)
+                soft2.append(half_diag**2)
+                samples.append(np.asarray(pts))
+                for depth in (
+                    params.window_bounce_depth_m,
+                    0.5 * params.window_bounce_depth_m,
+                    0.1,
+                ):
+                    bxy = c[:2] + depth * np.array([nx, ny])
+                    if floor.covers(Point(float(bxy[0]), float(bxy[1]))):
+                        break
+                bounce.append(np.array([bxy[0], bxy[1], mid_z]))
+                side.append(0.0)
+                up.append(params.window_upward_fraction)
+            else:
+                pos.append(p)
+                axis.append(np.array([0.0, 0.0, -1.0]))
+                lobe.append(LOBE_ISOTROPIC)
+                soft2.append(0.5**2)
+                samples.append(p[None, :])
+                bounce.append(p)
+                side.append(0.0)
+                up.append(1.0)
+        else:
+            pendant = p[2] < world.ceiling_height_m - 0.2
+            if not pendant:
+                p = np.array([p[0], p[1], min(p[2], world.ceiling_height_m - 0.02)])
+            pos.append(p)
+            axis.append(np.array([0.0, 0.0, -1.0]))
+            lobe.append(LOBE_ISOTROPIC if pendant else LOBE_LAMBERT)
+            soft2.append(params.lamp_softening_m**2)
+            samples.append(p[None, :])
+            bounce.append(np.array([p[0], p[1], min(p[2], mid_z)]))
+            side.append(params.lamp_side_emission)
+            up.append(1.0)
+        inten.append(light.intensity)
+        idx.append(li)
+    n = len(idx)
+    return LightArrays(
+        position=np.asarray(pos, np.float32).reshape(n, 3),
+        intensity=np.asarray(inten, np.float32).reshape(n),
+        axis=np.asarray(axis, np.float32).reshape(n, 3),
+        lobe=np.asarray(lobe, np.int32).reshape(n),
+        soft2=np.asarray(soft2, np.float32).reshape(n),
+        bounce=np.asarray(bounce, np.float32).reshape(n, 3),
+        side=np.asarray(side, np.float32).reshape(n),
+        up=np.asarray(up, np.float32).reshape(n),
+        samples=tuple(samples),
+        indices=tuple(idx),
+    )
+
+
+@dataclass(frozen=True)
+class VisibilityGrid:
+    """Light visibility on a regular grid: ``values (L, nz, ny, nx, 2) float32`` in [0, 1].
+
+    Channel 0 is the direct visibility, channel 1 the blurred visibility of the indirect term.
+    Cell ``(k, j, i)`` has its centre at ``(x0 + i cell, y0 + j cell, heights[k])``.
+    """
+
+    values: NDArray[np.float32]
+    x0: float
+    y0: float
+    cell_m: float
+    heights_m: NDArray[np.float32]
+
+
+class SceneLighting:
+    """Lights and visibility grid of one scene in one lighting set (cached per scene and set)."""
+
+    def __init__(self, scene: Scene, lighting_set: str, params: LightingParams) -> None:
+        self.scene = scene
+        self.lighting_set = lighting_set
+        self.params = params
+        self.lights = light_arrays(scene, lighting_set, params)
+
+    @cached_property
+    def total_intensity(self) -> float:
+        """Sum of the intensities of the set."""
+        return float(self.lights.intensity.sum())
+
+    @cached_property
+    def ambient_floor(self) -> float:
+        """The global irradiance floor."""
+        area = max(float(self.scene.world.floor_polygon.area), 1.0)
+        return self.params.ambient_floor * self.total_intensity / area * 10.0
+
+    @cached_property
+    def grid(self) -> VisibilityGrid:
+        """The light-visibility grid (computed on first use: a shadow query per cell and light)."""
+        p = self.params
+        x_min, y_min, x_max, y_max = self.scene.world.bounds
+        cell = p.grid_cell_m
+        nx = math.ceil((x_max - x_min + 0.4) / cell) + 1
+        ny = math.ceil((y_max - y_min + 0.4) / cell) + 1
+        x0, y0 = x_min - 0.2, y_min - 0.2
+        heights = np.array(
+            [*p.grid_heights_m, self.scene.world.ceiling_height_m - 0.06], np.float32
+        )
+        gz, gy, gx = np.meshgrid(
+            heights, y0 + cell * np.arange(ny), x0 + cell * np.arange(nx), indexing="ij"
+        )
+        pts = np.column_stack([gx.ravel(), gy.ravel(), gz.ravel()])
+        n_l = self.lights.count
+        values = np.zeros((n_l, len(heights), ny, nx, 2), np.float32)
+        sigma = p.indirect_blur_m / cell
+        for i in range(n_l):
+            vis = ~self.scene.occluded(pts, self.lights.position[i].astype(np.float64))
+            v = vis.reshape(len(heights), ny, nx).astype(np.float32)
+            values[i, ..., 0] = v
+            values[i, ..., 1] = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest")
+        return VisibilityGrid(values, float(x0), float(y0), float(cell), heights)
+
+
+def scene_lighting(scene: Scene, lighting_set: str, params: LightingParams) -> SceneLighting:
+    """Cached :class:`SceneLighting` for a scene, lighting set and parameters."""
+    cache: dict[tuple[str, LightingParams], SceneLighting] = scene.__dict__.setdefault(
+        "_lighting_cache", {}
+    )
+    key = (lighting_set, params)
+    if key not in cache:
+        cache[key] = SceneLighting(scene, lighting_set, params)
+    return cache[key]
