@@ -67,7 +67,7 @@ class ContactParams:
     noise_counts: float = 2.0
     adc_max_counts: float = 1023.0
     false_triggers: bool = True  # vibration on rough ground (Section 2.5.3)
-    vibration_prob_per_cycle: float = 0.15
+    vibration_prob_per_cycle: float = 0.05
     vibration_shift_m: float = 0.0015
     vibration_min_speed_mps: float = 0.1
 

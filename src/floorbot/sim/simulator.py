@@ -25,7 +25,7 @@ from shapely.geometry import Point
 
 from floorbot.errors import InvalidPoseError
 from floorbot.geometry import Pose2D, wrap_angle
-from floorbot.sim import body as B
+from floorbot.sim import kernels as B
 from floorbot.sim.collision import SegmentIndex, index_obstacles, nearest_obstacle
 from floorbot.sim.coverage import (
     CoverageStats,
@@ -35,8 +35,7 @@ from floorbot.sim.coverage import (
     floor_heights,
     reachable_floor,
 )
-from floorbot.sim.params import SimParams
-from floorbot.sim.sensors import (
+from floorbot.sim.kernels import (
     C_ADC,
     C_BIAS,
     C_DRAG,
@@ -59,6 +58,7 @@ from floorbot.sim.sensors import (
     cast_beams,
     contact_sensor,
 )
+from floorbot.sim.params import SimParams
 from floorbot.world.model import World
 
 _BLOCK = 256  # cycles of random numbers drawn at once

@@ -1,0 +1,57 @@
+import numpy as np
+import pytest
+
+from floorbot.body import RobotGeometry
+from floorbot.geometry import Pose2D
+from floorbot.sim import RobotIO, SimParams, SimRobotIO, Simulator, TiltState
+from floorbot.world.model import FloorFeature
+
+
+def test_robot_io_is_abstract():
+    with pytest.raises(TypeError):
+        RobotIO()  # type: ignore[abstract]
+
+
+def test_frame_contents_and_shapes(furnished):
+    io = SimRobotIO(Simulator(furnished, SimParams(), seed=0), rest_calibration_cycles=5)
+    assert isinstance(io.geometry, RobotGeometry) and io.cycle_s == 0.1
+    io.set_wheel_speeds(0.2, 0.25)
+    frames = [io.step() for _ in range(40)]
+    assert [f.cycle for f in frames] == list(range(6, 46))
+    for f in frames:
+        assert f.encoder_ticks.shape == (2,) and f.encoder_ticks.dtype == np.int64
+        assert f.contact.ldr_counts.shape == (4,)
+        n = len(f.laser_points_in_robot)
+        assert f.laser_points_in_robot.shape == (n, 2) and f.laser_weights.shape == (n,)
+        assert np.all(f.laser_weights == SimParams().laser.point_weight)
+        assert f.camera is None
+    assert sum(len(f.laser_points_in_robot) for f in frames) > 0
+    with pytest.raises(ValueError, match="finite"):
+        io.set_wheel_speeds(float("nan"), 0.0)
+
+
+def test_three_laser_points_reach_w_min():
+    p = SimParams()
+    assert 3 * p.laser.point_weight >= 2.0 > 2 * p.laser.point_weight
+    assert p.contact_points * p.contact_point_weight >= 2.0
+
+
+def test_camera_source_hook_receives_truth(make_room):
+    step = FloorFeature("threshold", ((1.0, 1.0), (1.1, 1.0), (1.1, 3.0), (1.0, 3.0)), 0.005)
+    world = make_room(5.0, 4.0, floor_features=(step,), home=Pose2D(1.05, 2.0, 0.0))
+    calls = []
+
+    def source(pose, tilt, cycle):
+        calls.append((pose, tilt, cycle))
+        return np.full((4, 4), cycle, np.uint8)
+
+    sim = Simulator(world, SimParams(), seed=0)
+    io = SimRobotIO(sim, camera_source=source, camera_every_n_cycles=3, rest_calibration_cycles=0)
+    frames = [io.step() for _ in range(9)]
+    assert [c[2] for c in calls] == [3, 6, 9]
+    assert all(isinstance(c[0], Pose2D) and isinstance(c[1], TiltState) for c in calls)
+    # robot centre on the threshold: both main wheels at (1.05, 2 +- 0.152) are on it
+    assert calls[0][1].left_m == 0.005 and calls[0][1].right_m == 0.005
+    assert calls[0][1].caster_m == 0.0  # caster at x = 1.05 - 0.139, off the threshold
+    assert frames[2].camera is not None and frames[2].camera[0, 0] == 3
+    assert frames[0].camera is None
