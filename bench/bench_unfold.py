@@ -6,6 +6,7 @@ core). Run with ``floorbot bench unfold``.
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 
 from floorbot.benchmarking import BenchRow, format_table, time_call
@@ -14,7 +15,19 @@ from floorbot.camera.unfold import Unfolder, UnfoldParams
 
 
 def main(repeats: int = 15) -> None:
-    """Time the unfolding pipeline on a random 640 x 512 image and print a Markdown table."""
+    """Time the unfolding pipeline on a random 640 x 512 image and print a Markdown table.
+
+    OpenCV runs single-threaded here, like the dissertation's single-core measurements.
+    """
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)
+    try:
+        _run(repeats)
+    finally:
+        cv2.setNumThreads(threads)
+
+
+def _run(repeats: int) -> None:
     camera = calibrated_robot_camera("half")
     image = np.random.default_rng(0).integers(0, 256, (camera.height, camera.width), dtype=np.uint8)
     nearest = Unfolder(camera)

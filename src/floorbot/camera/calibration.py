@@ -77,7 +77,7 @@ class CalibrationParams:
 
     checkerboard: CheckerboardParams = field(default_factory=CheckerboardParams)
     cylinder: CylinderParams = field(default_factory=CylinderParams)
-    pixel_noise_px: float = 0.1  # sigma of corner/dot detection; the real toolbox reported 0.10 px
+    pixel_noise_px: float = 0.1  # detection noise sigma per coordinate; real toolbox: 0.10 px error
     poly_degree: int = 5  # n in Equation (4.5)
     max_theta_rad: float = float(np.deg2rad(95.0))  # valid range of the fitted model
 
@@ -99,7 +99,10 @@ class CalibrationResult:
     camera : ScaramuzzaCamera
         Fitted intrinsics and extrinsic rotation.
     rms_reprojection_px, max_reprojection_px : float
-        Reprojection error of the checkerboard corners after refinement.
+        RMS and maximum of the Euclidean reprojection error of the checkerboard corners after
+        refinement. With Gaussian noise of sigma per coordinate the RMS approaches sigma sqrt(2).
+    mean_reprojection_px : float
+        Mean Euclidean reprojection error (the figure Scaramuzza's toolbox reports).
     extrinsic_rms_rad : float
         RMS angle between the cylinder dots' fitted camera-frame bearings and their known
         robot-frame bearings rotated by the fitted extrinsic rotation.
@@ -110,6 +113,7 @@ class CalibrationResult:
     camera: ScaramuzzaCamera
     rms_reprojection_px: float
     max_reprojection_px: float
+    mean_reprojection_px: float
     extrinsic_rms_rad: float
     n_corners: int
     n_dots: int
@@ -479,6 +483,7 @@ def calibrate(
         camera=camera,
         rms_reprojection_px=float(np.sqrt(np.mean(err**2))),
         max_reprojection_px=float(err.max()),
+        mean_reprojection_px=float(err.mean()),
         extrinsic_rms_rad=ext_rms,
         n_corners=int(res.shape[0]),
         n_dots=int(dot_pixels.shape[0]),
