@@ -47,7 +47,7 @@ def world(name: str) -> World:
 
 def test_names_match_designs():
     assert builtin_names() == ALL
-    assert set(SIMS) | {"lab", "office"} == set(ALL)
+    assert set(SIMS) | {"sim6", "lab", "office"} == set(ALL)
 
 
 def test_load_is_case_insensitive_and_unknown_names_fail():

@@ -849,6 +849,104 @@ def sim5() -> World:
     )
 
 
+# ---------------------------------------------------------------------- Figure 5.26
+def sim6() -> World:
+    """The additional test apartment of Section 5.3.4 (Figure 5.26), not part of Table 5.8.
+
+    Designed, like the dissertation's, to collect room-segmentation challenges: a wide,
+    non-standard passageway (2.0 m, no lintel) connects the top-left library to the living
+    room; very small, tightly connected rooms in the top right (vestibule, WC, storage reached
+    through the bathroom); furniture (an open shelf and a sideboard) subdividing the large living
+    room on the left. Area, contrast and lighting are our choice (the dissertation gives none).
+    """
+    wall = Surface(appearance="paint", color=0.75)
+    st = _style(
+        "mixed",
+        wall=wall,
+        frame=Surface(appearance="paint", color=0.5),
+        floor=Surface(appearance="parquet", color=0.42),
+    )
+    p = _Plan("sim6", st, "mixed", "medium")
+    p.room("living", "living room", (0.0, 0.0, 5.6, 4.2))
+    p.room("library", "study", (0.0, 4.2, 4.0, 7.6))
+    p.room("hall", "hall", (4.0, 4.2, 8.6, 5.4), (4.0, 5.4, 6.6, 7.6))
+    p.room("kitchen", "kitchen", (5.6, 0.0, 7.6, 4.2))
+    p.room("bedroom", "bedroom", (7.6, 0.0, 11.0, 4.2))
+    p.room("vestibule", "hall", (6.6, 5.4, 8.6, 7.6))
+    p.room("bathroom", "bathroom", (8.6, 4.2, 11.0, 5.8))
+    p.room("wc", "wc", (8.6, 5.8, 9.8, 7.6))
+    p.room("storage", "storage", (9.8, 5.8, 11.0, 7.6))
+
+    p.passage(1.8, 4.2, "x", 2.0)  # living - library: wide, no lintel
+    p.door(4.8, 4.2, "x")  # living - hall
+    p.door(5.6, 3.0, "y")  # living - kitchen
+    p.door(6.6, 4.2, "x")  # hall - kitchen
+    p.door(8.1, 4.2, "x")  # hall - bedroom
+    p.door(7.6, 5.4, "x")  # hall - vestibule
+    p.door(8.6, 4.8, "y", threshold=True)  # hall - bathroom
+    p.door(8.6, 6.7, "y", threshold=True)  # vestibule - wc
+    p.door(10.4, 5.8, "x")  # bathroom - storage
+
+    p.window(1.3, 0.0, "x", 1.6)
+    p.window(4.2, 0.0, "x", 1.6)
+    p.window(0.0, 2.4, "y", 1.2)
+    p.window(1.2, 7.6, "x", 1.2)
+    p.window(3.0, 7.6, "x", 1.0)
+    p.window(6.6, 0.0, "x", 1.0)
+    p.window(9.3, 0.0, "x", 1.6)
+    p.window(11.0, 3.5, "y", 1.0)
+    p.window(11.0, 5.0, "y", 0.6, sill_m=1.4)
+    p.window(9.2, 7.6, "x", 0.5, sill_m=1.5)
+
+    for xy in ((1.4, 2.2), (4.2, 2.2), (2.0, 5.9), (6.6, 2.1), (9.3, 2.1), (9.8, 5.0), (9.2, 6.7)):
+        p.lamp(*xy)
+    for xy in ((5.3, 4.8), (5.3, 6.5), (7.6, 6.5), (10.4, 6.7)):  # windowless: lit by day
+        p.lamp(*xy, by_day=True)
+
+    # living room, subdivided by an open shelf and a sideboard into lounge and dining area
+    p.add(fb.shelf((2.8, 1.0), (1.8, 0.35), HALF_PI, label="room divider shelf"))
+    p.add(fb.cabinet((2.8, 3.0), (1.0, 0.45), HALF_PI, height_m=0.8, label="sideboard"))
+    p.add(fb.sofa((1.3, 0.5), (2.0, 0.9), 0.0))
+    p.add(fb.table((1.3, 1.65), (1.0, 0.6), height_m=0.45, label="coffee table"))
+    p.add(fb.cabinet((0.28, 3.3), (1.2, 0.45), -HALF_PI, height_m=0.5, label="tv cabinet"))
+    p.add(*_dining((4.2, 2.0), (1.4, 0.9), legs=CHROME))
+    p.curtains(0.0, 2.4, "y", 1.2)
+    p.carpet(0.5, 1.1, 2.2, 2.4, 0.0052)
+    # library
+    for y in (5.0, 5.95, 6.9):
+        p.add(fb.shelf((0.18, y), (0.9, 0.35), -HALF_PI))
+    p.add(fb.desk((3.6, 6.0), (1.4, 0.7), -HALF_PI))
+    p.add(fb.chair((2.9, 6.0), 0.0))
+    p.carpet(1.0, 5.0, 2.4, 6.8, 0.0058)
+    # kitchen
+    p.add(fb.cabinet((7.25, 1.9), (3.4, 0.6), HALF_PI, kind="counter"))
+    p.add(fb.cabinet((5.95, 0.38), (0.6, 0.65), height_m=1.8, label="fridge"))
+    # bedroom
+    p.add(fb.bed((9.95, 2.0), (2.0, 1.6), math.pi, clearance_m=0.12))
+    p.add(
+        fb.cabinet((7.95, 1.4), (2.0, 0.6), HALF_PI, height_m=2.1, kind="closet", label="wardrobe")
+    )
+    p.add(fb.cabinet((10.72, 3.1), (0.45, 0.4), height_m=0.5, label="nightstand"))
+    # hall and vestibule
+    p.add(
+        fb.cabinet(
+            (6.3, 7.0), (0.9, 0.5), HALF_PI, height_m=2.0, kind="closet", label="coat closet"
+        )
+    )
+    p.add(fb.cabinet((7.6, 7.35), (0.8, 0.4), height_m=0.9, label="cabinet"))
+    # bathroom, wc, storage
+    p.add(fb.cabinet((10.1, 4.625), (1.7, 0.75), height_m=0.55, kind="bathtub"))
+    p.add(fb.cabinet((10.8, 5.5), (0.4, 0.3), HALF_PI, height_m=0.85, kind="basin"))
+    p.add(fb.cabinet((9.2, 7.25), (0.4, 0.65), height_m=0.4, kind="toilet"))
+    p.add(fb.shelf((10.8, 6.9), (1.2, 0.35), HALF_PI, label="storage shelf"))
+    return p.build(
+        Pose2D(5.0, 4.8, 0.0),
+        "Additional test apartment after Section 5.3.4 and Figure 5.26 (not in Table 5.8): wide "
+        "passageway to the top-left library, small tightly connected rooms top right, furniture "
+        "subdividing the living room.",
+    )
+
+
 # ---------------------------------------------------------------------- Chapter 3 rooms
 def lab() -> World:
     """The ``Lab`` of the image databases (Section 3.2.1): one room with windows on one side.
@@ -929,6 +1027,7 @@ DESIGNS: dict[str, Callable[[], World]] = {
     "sim3": sim3,
     "sim4": sim4,
     "sim5": sim5,
+    "sim6": sim6,
     "lab": lab,
     "office": office,
 }
