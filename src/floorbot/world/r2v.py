@@ -368,32 +368,62 @@ def find_home(
 def simple_polygon(poly: Polygon, slit_m: float = _SLIT_M) -> Polygon:
     """Cut a polygon with holes open into one simple ring along thin slits.
 
-    Each hole is joined to the nearest boundary to its left (a horizontal slit ``slit_m`` wide from
-    the hole's leftmost vertex); a slit between two different boundary components never
-    disconnects the polygon, so the result is one polygon without holes and (up to the slits'
-    area) the same area.
+    Each hole is joined to the nearest boundary by a straight slit ``slit_m`` wide, from its
+    leftmost (rightmost, lowest, highest) vertex towards the left (right, down, up); a slit
+    between two different boundary components does not disconnect the polygon. A hole that no
+    slit opens without disconnecting (a hole touching the outer ring) is filled instead. The area
+    changes by the slits' area and the area of filled holes only.
     """
     poly = shapely.make_valid(poly)
     if not isinstance(poly, Polygon):
         poly = max(shapely.get_parts(poly), key=lambda g: g.area)
     while len(poly.interiors) > 0:
-        hole = np.asarray(poly.interiors[0].coords)
-        i = int(np.argmin(hole[:, 0]))
-        hx, hy = hole[i]
-        ray = LineString([(hx, hy), (poly.bounds[0] - 1.0, hy)])
-        hits = shapely.get_parts(ray.intersection(poly.boundary.difference(Point(hx, hy))))
-        xs = [
-            c[0] for g in hits for c in np.asarray(shapely.get_coordinates(g)) if c[0] < hx - 1e-12
-        ]
-        x_stop = max(xs) if xs else poly.bounds[0] - 1.0
-        cut = box(x_stop - slit_m, hy - slit_m / 2.0, hx + slit_m, hy + slit_m / 2.0)
-        res = poly.difference(cut)
-        parts = sorted(shapely.get_parts(res), key=lambda g: -g.area)
-        nxt = parts[0]
-        if len(nxt.interiors) >= len(poly.interiors):  # numerical failure: drop the hole
+        nxt = None
+        for direction in range(4):
+            cand = _slit(poly, direction, slit_m)
+            if cand is not None and len(cand.interiors) < len(poly.interiors):
+                nxt = cand
+                break
+        if nxt is None:  # fill the hole
             nxt = Polygon(poly.exterior, poly.interiors[1:])
         poly = nxt
     return poly
+
+
+def _slit(poly: Polygon, direction: int, slit_m: float) -> Polygon | None:
+    """``poly`` with its first hole slit open towards ``direction`` (0 -x, 1 +x, 2 -y, 3 +y)."""
+    hole = np.asarray(poly.interiors[0].coords)
+    axis, sign = (
+        (0, -1.0)
+        if direction == 0
+        else (0, 1.0)
+        if direction == 1
+        else ((1, -1.0) if direction == 2 else (1, 1.0))
+    )
+    i = int(np.argmin(sign * -hole[:, axis]))  # extreme vertex in the slit direction
+    hp = hole[i]
+    far = hp.copy()
+    b = poly.bounds
+    far[axis] = (b[axis] - 1.0) if sign < 0 else (b[axis + 2] + 1.0)
+    ray = LineString([tuple(hp), tuple(far)])
+    hits = np.asarray(shapely.get_coordinates(ray.intersection(poly.boundary)))
+    d = sign * (hits[:, axis] - hp[axis]) if len(hits) else np.zeros(0)
+    d = d[d > 1e-12]
+    stop = float(d.min()) if len(d) else float(abs(far[axis] - hp[axis]))
+    lo, hi = -slit_m, stop + slit_m
+    if axis == 0:
+        x0, x1 = sorted((hp[0] + sign * lo, hp[0] + sign * hi))
+        cut = box(x0, hp[1] - slit_m / 2.0, x1, hp[1] + slit_m / 2.0)
+    else:
+        y0, y1 = sorted((hp[1] + sign * lo, hp[1] + sign * hi))
+        cut = box(hp[0] - slit_m / 2.0, y0, hp[0] + slit_m / 2.0, y1)
+    parts = [g for g in shapely.get_parts(poly.difference(cut)) if isinstance(g, Polygon)]
+    if not parts:
+        return None
+    best = max(parts, key=lambda g: g.area)
+    if best.area < poly.area - cut.area - 1e-9 * max(poly.area, 1.0):
+        return None  # the slit disconnected the polygon
+    return best
 
 
 # ---------------------------------------------------------------------- parsing
