@@ -28,7 +28,6 @@ from typing import Literal
 
 import numpy as np
 import scipy.optimize
-import scipy.sparse
 from numpy.typing import NDArray
 
 from floorbot.body import RobotGeometry

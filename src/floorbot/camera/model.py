@@ -24,7 +24,7 @@ calibration (:mod:`floorbot.camera.calibration`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Protocol, runtime_checkable
 
@@ -42,6 +42,7 @@ FULL_FOCAL_PX_PER_RAD = 280.0
 # Default extrinsic misalignment (rotation vector, radians), our choice: the optical axis is off
 # the robot's z axis by ~0.16 deg (Section 4.2.1.3), plus a small yaw of the sensor about it.
 DEFAULT_CAMERA_FROM_ROBOT_ROTVEC = (0.0019, -0.0021, 0.0040)
+_LOOKUP_SIZE = 4096  # entries of the theta -> rho table of ScaramuzzaCamera.project
 
 
 def rotation_from_rotvec(rotvec: ArrayLike) -> NDArray[np.float64]:
@@ -297,7 +298,6 @@ class ScaramuzzaCamera:
     height: int = FULL_HEIGHT_PX
     camera_from_robot_rotvec: tuple[float, float, float] = (0.0, 0.0, 0.0)
     max_theta_rad: float = float(np.deg2rad(95.0))
-    _lookup_size: int = field(default=4096, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if len(self.poly) < 2:
@@ -353,7 +353,7 @@ class ScaramuzzaCamera:
         """Dense table theta -> rho over [0, max_theta_rad], plus rho at max_theta_rad."""
         # Walk rho outward until theta(rho) passes max_theta_rad; theta must increase monotonically.
         rho_guess = 1.2 * self.max_theta_rad * self.poly[0] * 2.0
-        rho = np.linspace(0.0, rho_guess, self._lookup_size * 2)
+        rho = np.linspace(0.0, rho_guess, _LOOKUP_SIZE * 2)
         theta = np.arctan2(rho, self.f(rho))
         beyond = np.nonzero(theta >= self.max_theta_rad)[0]
         end = int(beyond[0]) + 1 if beyond.size else rho.size
@@ -365,7 +365,7 @@ class ScaramuzzaCamera:
                 "poly",
             )
         rho_max = float(np.interp(self.max_theta_rad, theta, rho))
-        rho_t = np.linspace(0.0, rho_max, self._lookup_size)
+        rho_t = np.linspace(0.0, rho_max, _LOOKUP_SIZE)
         theta_t = np.arctan2(rho_t, self.f(rho_t))
         return theta_t, rho_t, rho_max
 
