@@ -251,7 +251,7 @@ class EquidistantFisheye:
             width=self.width // 2,
             height=self.height // 2,
             focal_px_per_rad=self.focal_px_per_rad / 2.0,
-            centre_px=tuple((self.centre - 0.5) / 2.0),
+            centre_px=(float(self.centre[0] - 0.5) / 2.0, float(self.centre[1] - 0.5) / 2.0),
         )
 
     def fov_mask(self) -> NDArray[np.bool_]:
@@ -426,7 +426,7 @@ class ScaramuzzaCamera:
         return replace(
             self,
             poly=poly,
-            centre_px=tuple((self.centre - 0.5) / 2.0),
+            centre_px=(float(self.centre[0] - 0.5) / 2.0, float(self.centre[1] - 0.5) / 2.0),
             width=self.width // 2,
             height=self.height // 2,
         )
