@@ -8,10 +8,11 @@ Index conventions (shared with ``minwarp.py``):
 
 * ``w`` image columns; snapshot column ``i``, current-view column ``j``; ``delta = (j - i) mod w``.
 * Scale-plane stack in *diagonal* layout: ``sps[k, delta, i] = d_k(i, (i + delta) mod w)``, uint8.
-* Shuffled stack for the vectorized search: ``shuf[k, delta, res, q] = sps[k, delta, res + step *
-  (q mod n_alpha)]`` for ``res < step = w // n_alpha`` and ``q < n_alpha + 96``, so that the
-  snapshot columns ``i = x + step * a`` of consecutive alpha indices ``a`` are contiguous for every
-  template column x.
+* Shuffled stack for the vectorized search (built with numpy in ``minwarp.py``):
+  ``shuf[k, delta, res, q] = sps[k, delta, res + step * (q mod n_alpha)]`` for
+  ``res < step = w // n_alpha`` and ``q < n_alpha + 96``, so that the snapshot columns
+  ``i = x + step * a`` of consecutive alpha indices ``a`` are contiguous for every template
+  column x; planes ``j K + k`` hold minima over windows of ``2**j`` consecutive deltas.
 * Template in CSR form: entries ``t_start[x] .. t_start[x] + t_len[x] - 1`` of ``t_y`` (parallax in
   columns, signed) and ``t_k`` (scale plane) for relative column ``x = (i - j_alpha) mod w``.
 """
@@ -74,27 +75,6 @@ def column_distances(s_pm, s_sums, c_pm2, c_sums2, plane_s, plane_c, post_scale,
                 den = max(sa[i] + sb[i + delta], one)
                 val = np.float32(acc[i]) * post_scale / den + half
                 out[i] = np.uint8(min(val, top))
-
-
-@njit(cache=True, nogil=True, boundscheck=False)
-def shuffle_stack(sps, step, n_alpha, shuf):
-    """Write ``shuf[k, delta, res, q] = sps[k, delta, res + step * (q mod n_alpha)]``.
-
-    The row length ``shuf.shape[3]`` is ``n_alpha + max(SEARCH_LANES)`` so that that many
-    consecutive values can be read from any start ``q0 < n_alpha``.
-    """
-    n_planes = sps.shape[0]
-    w = sps.shape[1]
-    row_len = shuf.shape[3]
-    for k in range(n_planes):
-        for delta in range(w):
-            src = sps[k, delta]
-            for res in range(step):
-                dst = shuf[k, delta, res]
-                for q in range(n_alpha):
-                    dst[q] = src[res + step * q]
-                for q in range(n_alpha, row_len):
-                    dst[q] = dst[q - n_alpha]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)

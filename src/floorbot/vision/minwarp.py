@@ -246,8 +246,10 @@ class ScalePlaneStack:
         ``distances[k, delta, i] = d_k(i, (i + delta) mod w)``: distance of snapshot column ``i``
         and current-view column ``(i + delta) mod w`` at relative vertical scale ``s_k`` (current
         view seen ``s_k`` times farther away), post-scaled to 0..255.
-    shuffled : (K, w, w / n_alpha, 2 n_alpha) uint8
-        The same values re-ordered for the search (see ``_minwarp_kernels``).
+    shuffled : (J K, w, w / n_alpha, n_alpha + 96) uint8
+        The same values re-ordered for the search (see ``_minwarp_kernels``), followed by window
+        minima over 2, 4, ... 2**(J-1) consecutive parallaxes (J = 4 levels; a search-time
+        speed-up: a run of template entries on one plane costs one or two reads).
     swapped, swapped_shuffled : ndarray or None
         The stack of the exchanged pair (double search only).
     """
@@ -295,11 +297,37 @@ class MinWarpingResult:
 
 @dataclass(frozen=True, eq=False)
 class _Template:
+    """Template entries (for single hypotheses) and their run decomposition (for the search)."""
+
     start: NDArray[np.int64]
     length: NDArray[np.int64]
     y: NDArray[np.int64]
     k: NDArray[np.int64]
-    n_informative: int = field(default=0)
+    n_informative: int
+    read_start: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
+    read_length: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
+    read_y: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
+    read_plane: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
+
+
+WINDOW_LEVELS = 4  # window minima over 1, 2, 4, 8 consecutive parallaxes
+
+
+def _window_reads(y_lo: int, n: int, k: int, n_planes: int) -> list[tuple[int, int]]:
+    """Cover parallaxes y_lo .. y_lo + n - 1 of plane k by windows of 2**j (j < WINDOW_LEVELS).
+
+    Returns (first parallax, plane index j K + k) pairs; windows may overlap (min is idempotent).
+    """
+    top = WINDOW_LEVELS - 1
+    if n >= 1 << top:
+        size, j = 1 << top, top
+    else:
+        j = n.bit_length() - 1
+        size = 1 << j
+    offsets = list(range(0, n - size + 1, size))
+    if offsets[-1] != n - size:
+        offsets.append(n - size)
+    return [(y_lo + o, j * n_planes + k) for o in offsets]
 
 
 def _build_template(p: MinWarpingParams) -> _Template:
@@ -341,12 +369,31 @@ def _build_template(p: MinWarpingParams) -> _Template:
             n += 1
         lengths.append(n)
     length = np.asarray(lengths, np.int64)
+    # runs of entries with one plane and consecutive parallaxes -> window reads
+    r_start: list[int] = []
+    r_len: list[int] = []
+    reads: list[tuple[int, int]] = []
+    for x in range(w):
+        r_start.append(len(reads))
+        e0, e1 = starts[x], starts[x] + lengths[x]
+        e = e0
+        while e < e1:
+            f = e + 1
+            while f < e1 and ks[f] == ks[e] and abs(ys[f] - ys[f - 1]) == 1:
+                f += 1
+            reads += _window_reads(min(ys[e], ys[f - 1]), f - e, ks[e], p.n_scale_planes)
+            e = f
+        r_len.append(len(reads) - r_start[-1])
     return _Template(
         start=np.asarray(starts, np.int64),
         length=length,
         y=np.asarray(ys, np.int64),
         k=np.asarray(ks, np.int64),
         n_informative=int(np.count_nonzero(length)),
+        read_start=np.asarray(r_start, np.int64),
+        read_length=np.asarray(r_len, np.int64),
+        read_y=np.asarray([r[0] for r in reads], np.int64),
+        read_plane=np.asarray([r[1] for r in reads], np.int64),
     )
 
 
@@ -480,19 +527,30 @@ class MinWarping:
             np.float32(p.post_scale),
             sps,
         )
-        shuf = self._shuffle(sps)
         if not p.double_search:
-            return ScalePlaneStack(sps, shuf)
+            return ScalePlaneStack(sps, self._search_layout(sps))
         swapped = np.empty_like(sps)
         _k.swap_stack(sps, swapped)
-        return ScalePlaneStack(sps, shuf, swapped, self._shuffle(swapped))
+        return ScalePlaneStack(sps, self._search_layout(sps), swapped, self._search_layout(swapped))
 
-    def _shuffle(self, sps: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    def _search_layout(self, sps: NDArray[np.uint8]) -> NDArray[np.uint8]:
+        """Shuffled stack plus window minima (see ``_minwarp_kernels``), with numpy copies."""
         p = self.params
-        row_len = p.n_alpha + max(_k.SEARCH_LANES)
-        shuf = np.empty((p.n_scale_planes, p.image_width_px, p.alpha_step_cols, row_len), np.uint8)
-        _k.shuffle_stack(sps, p.alpha_step_cols, p.n_alpha, shuf)
-        return shuf
+        n_k, w, step, n_a = p.n_scale_planes, p.image_width_px, p.alpha_step_cols, p.n_alpha
+        row_len = n_a + max(_k.SEARCH_LANES)
+        out = np.empty((WINDOW_LEVELS * n_k, w, step, row_len), np.uint8)
+        base = out[:n_k]
+        base[..., :n_a] = sps.reshape(n_k, w, n_a, step).transpose(0, 1, 3, 2)
+        for q0 in range(n_a, row_len, n_a):  # repeat along q so reads never wrap
+            n = min(n_a, row_len - q0)
+            base[..., q0 : q0 + n] = base[..., :n]
+        for j in range(1, WINDOW_LEVELS):
+            h = 1 << (j - 1)
+            src = out[(j - 1) * n_k : j * n_k]
+            dst = out[j * n_k : (j + 1) * n_k]
+            np.minimum(src[:, : w - h], src[:, h:], out=dst[:, : w - h])
+            np.minimum(src[:, w - h :], src[:, :h], out=dst[:, w - h :])
+        return out
 
     # ------------------------------------------------------------------ search
     def _window(self, center_rad: float, n: int, step_rad: float) -> tuple[int, int]:
@@ -513,7 +571,18 @@ class MinWarping:
             kernel = _k.search_48 if n <= 48 else _k.search_96
             chunk = np.empty((len(psi_cols), n), np.int32)
             start = (alpha_start + a0) % n_alpha
-            kernel(shuf, t.start, t.length, t.y, t.k, psi_cols, start, n, n_alpha, chunk)
+            kernel(
+                shuf,
+                t.read_start,
+                t.read_length,
+                t.read_y,
+                t.read_plane,
+                psi_cols,
+                start,
+                n,
+                n_alpha,
+                chunk,
+            )
             out[:, a0 : a0 + n] = chunk
         return out
 

@@ -1,0 +1,120 @@
+"""Benchmark: min-warping phases and the homing scenario (Section 3.3.2, Tables 3.9 / 3.10).
+
+Times, single-threaded (numba kernels are compiled without ``parallel``; Section 3.2.4.2 pins each
+program to one core):
+
+(a) column distances -- the 9-plane scale-plane stack of one pair (Table 3.9 "column distances"),
+(b) search -- the 96 x 96 grid with compass acceleration (fraction 0.3, Table 3.9 "search"), and
+    the cleaning robot's restricted search (a quarter of the alpha and psi ranges around a
+    predicted pose, Section 3.2.2.1; not timed in the dissertation),
+(c) the homing scenario minus unfolding: ``prepare`` of the current image (edge filter and
+    magnifications) + column distances + search against a prepared snapshot. The dissertation's
+    homing figure (Table 3.10) also contains unfolding (about 1.1 ms, Table 3.9), which
+    ``floorbot.camera.unfold`` does and which is not timed here.
+
+Loop counts of all phases are independent of image content, so the inputs are two seeded,
+blurred, histogram-equalized random panoramas (48 x 288 uint8). The reference figures are the
+desktop medians (Core i7-4790K, 2014) from ``thesis-tables.yaml``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import yaml
+
+from floorbot.benchmarking import BenchRow, format_table, time_call
+from floorbot.errors import InputError
+from floorbot.vision.minwarp import MinWarping, MinWarpingParams, RelativePose
+
+
+def _thesis_tables() -> dict:
+    root = Path(__file__).resolve().parents[1]
+    for d in (root.parent / "shared" / "reference", Path("/work/shared/reference")):
+        path = d / "thesis-tables.yaml"
+        if path.is_file():
+            return yaml.safe_load(path.read_text())
+    raise InputError("thesis-tables.yaml", "reference tables not found next to the checkout")
+
+
+def _panorama(rng: np.random.Generator, shape: tuple[int, int]) -> np.ndarray:
+    """A blurred, histogram-equalized random panorama (columns wrap around)."""
+    h, w = shape
+    noise = rng.uniform(0, 255, (h, w))
+    wrapped = np.concatenate([noise[:, -8:], noise, noise[:, :8]], axis=1)
+    img = cv2.GaussianBlur(wrapped, (0, 0), 1.5, borderType=cv2.BORDER_REPLICATE)[:, 8:-8]
+    return cv2.equalizeHist(np.clip(np.rint(img), 0, 255).astype(np.uint8))
+
+
+def main(repeats: int = 15) -> None:
+    """Print medians of the min-warping phases beside Table 3.9 / 3.10 desktop medians."""
+    tables = _thesis_tables()
+    t39 = dict(
+        zip(
+            tables["table_3_9_min_warping_times_ms"]["columns"],
+            tables["table_3_9_min_warping_times_ms"]["desktop"],
+            strict=True,
+        )
+    )
+    t310 = dict(
+        zip(
+            tables["table_3_10_homing_full_res_ms"]["columns"],
+            tables["table_3_10_homing_full_res_ms"]["Min-warping"],
+            strict=True,
+        )
+    )
+    params = MinWarpingParams()
+    mw = MinWarping(params)
+    rng = np.random.default_rng(2018)
+    shape = (params.image_height_px, params.image_width_px)
+    snapshot_img = _panorama(rng, shape)
+    current_img = np.roll(snapshot_img, -37, axis=1) // 2 + _panorama(rng, shape) // 2
+    snapshot = mw.prepare(snapshot_img)
+    current = mw.prepare(current_img)
+    stack = mw.scale_plane_stack(current, snapshot)
+    prediction = RelativePose(bearing_rad=1.0, orientation_rad=-0.6)
+
+    def homing() -> None:
+        mw.search(mw.scale_plane_stack(mw.prepare(current_img), snapshot))
+
+    rows = [
+        BenchRow(
+            "(a) column distances (9-plane scale-plane stack)",
+            time_call(lambda: mw.scale_plane_stack(current, snapshot), repeats=repeats),
+            t39["distances_median"],
+            "Table 3.9 desktop",
+        ),
+        BenchRow(
+            "(b) search, compass 0.3 (29 x 96 hypotheses)",
+            time_call(lambda: mw.search(stack), repeats=repeats),
+            t39["search_median"],
+            "Table 3.9 desktop",
+        ),
+        BenchRow(
+            "(b') search, restricted to 1/4 alpha x 1/4 psi (24 x 24)",
+            time_call(lambda: mw.search(stack, prediction), repeats=repeats),
+        ),
+        BenchRow(
+            "prepare one image (edge filter + 5 magnifications)",
+            time_call(lambda: mw.prepare(current_img), repeats=repeats),
+        ),
+        BenchRow(
+            "(a) + (b) distances + search (target <= 6.7 ms)",
+            time_call(lambda: mw.estimate(current, snapshot), repeats=repeats),
+            t39["distances_median"] + t39["search_median"],
+            "Table 3.9 desktop, sum",
+        ),
+        BenchRow(
+            "(c) homing minus unfolding: prepare + distances + search",
+            time_call(homing, repeats=repeats),
+            t310["desktop_median"],
+            "Table 3.10 desktop (incl. ~1.1 ms unfolding)",
+        ),
+    ]
+    print(format_table("Min-warping, one core (Section 3.3.2)", rows))
+
+
+if __name__ == "__main__":
+    main()
