@@ -28,9 +28,6 @@ from floorbot.geometry import Pose2D, wrap_angle
 if TYPE_CHECKING:
     from floorbot.sim.params import SimParams
 
-_U = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])
-
-
 class ContactEstimator:
     """Collision direction and magnitude from LDR readings.
 
@@ -91,10 +88,18 @@ class ContactEstimator:
         raw = np.asarray(ldr_counts, dtype=np.float64)
         if raw.shape != (4,):
             raise InputError("ldr_counts", f"expected shape (4,), got {raw.shape}")
-        rest = self.rest_ if self.rest_ is not None else raw
-        delta = raw - rest
-        out: NDArray[np.float64] = delta @ _U / (2.0 * self.counts_per_m)
-        return out
+        return np.array(self.displacement_xy(raw))
+
+    def displacement_xy(self, ldr_counts: NDArray[np.float64]) -> tuple[float, float]:
+        """:meth:`displacement` as two floats, for (4,) float64 input (no checks; fast path)."""
+        f, left, b, right = ldr_counts.tolist()
+        if self.rest_ is not None:
+            r0, r1, r2, r3 = self.rest_.tolist()
+            f, left, b, right = f - r0, left - r1, b - r2, right - r3
+        else:
+            f = left = b = right = 0.0
+        k2 = 2.0 * self.counts_per_m
+        return (f - b) / k2, (left - right) / k2
 
     def estimate(self, ldr_counts: ArrayLike) -> tuple[float, float]:
         """Contact direction (robot frame, rad, calibrated if a table is fitted) and magnitude (m).

@@ -201,10 +201,10 @@ class SimRobotIO(RobotIO):
         est = self.estimator
         if est.rest_ is None:
             est.fit_rest(raw.ldr_counts[None, :])
-        m = est.displacement(raw.ldr_counts)
-        mag = math.hypot(m[0], m[1])
+        mx, my = est.displacement_xy(raw.ldr_counts)
+        mag = math.hypot(mx, my)
         if mag > 0.0:
-            raw_dir = math.atan2(-m[1], -m[0])
+            raw_dir = math.atan2(-my, -mx)
             direction = est.calibrate(raw_dir)
         else:
             raw_dir = direction = math.nan
