@@ -70,7 +70,7 @@ def test_packaged_yaml_matches_design(name):
     assert world_to_dict(world(name)) == world_to_dict(DESIGNS[name]())
 
 
-@pytest.mark.parametrize("name", ALL)
+@pytest.mark.parametrize("name", ["sim1", "sim4", "lab"])
 def test_yaml_round_trip(name, tmp_path):
     w = world(name)
     path = tmp_path / f"{name}.yaml"

@@ -88,10 +88,21 @@ def test_ipa_png(tmp_path):
     cv2 = pytest.importorskip("cv2")
     img = np.zeros((80, 120), np.uint8)
     img[10:70, 10:110] = 255
-    p = tmp_path / "box.png"
-    cv2.imwrite(str(p), img)
-    w = resolve_world(str(p), seed=1)
-    assert world_to_dict(w) == world_to_dict(ipa.import_ipa(p, seed=1))
+    cv2.imwrite(str(tmp_path / "box.png"), img)
+    gt = img.copy()
+    gt[10:70, 60] = 0  # a human-drawn line across a doorway: two ground-truth rooms
+    cv2.imwrite(str(tmp_path / "box_gt_segmentation.png"), gt)
+    furnished = img.copy()
+    furnished[20:30, 80:95] = 0  # a piece of furniture
+    cv2.imwrite(str(tmp_path / "box_furnitures.png"), furnished)
+    w = resolve_world(str(tmp_path / "box.png"), seed=1)
+    assert world_to_dict(w) == world_to_dict(ipa.import_ipa(tmp_path / "box.png", seed=1))
+    wf = resolve_world(str(tmp_path / "box_furnitures.png"), seed=1)
+    direct = ipa.import_ipa(tmp_path / "box.png", seed=1, furnished=True)
+    assert world_to_dict(wf) == world_to_dict(direct)
+    assert world_to_dict(wf) != world_to_dict(w)
+    with pytest.raises(InputError, match=r"ground-truth segmentation; pass the map box\.png"):
+        resolve_world(str(tmp_path / "box_gt_segmentation.png"))
 
 
 def test_ipa_dispatch_furnished_variant(tmp_path, monkeypatch):

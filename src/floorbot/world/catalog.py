@@ -146,13 +146,25 @@ def image_grid_origin(world: World, step_m: float = 0.05) -> Point2:
     if designed is not None and grid_is_free(world, designed):
         return designed
     w, h = image_grid_extent_m()
+    clearance = RobotGeometry().radius_m + 0.02
+    # configuration space of the robot centre; a grid fits where its rectangle lies inside it
+    free = world.floor_polygon.buffer(-clearance).difference(
+        world.obstacle_union().buffer(clearance)
+    )
     x0, y0, x1, y1 = world.floor_polygon.bounds
     c = world.floor_polygon.centroid
     xs = np.arange(math.floor(x0 / step_m) * step_m, x1 - w + 1e-9, step_m)
     ys = np.arange(math.floor(y0 / step_m) * step_m, y1 - h + 1e-9, step_m)
-    cand = [(round(float(x), 6), round(float(y), 6)) for x in xs for y in ys]
+    gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
+    boxes = shapely.box(gx, gy, gx + w, gy + h)
+    shapely.prepare(free)
+    inside = shapely.contains(free, boxes)
+    cand = [
+        (round(float(x), 6), round(float(y), 6))
+        for x, y in zip(gx[inside], gy[inside], strict=False)
+    ]
     cand.sort(key=lambda o: (math.hypot(o[0] + w / 2 - c.x, o[1] + h / 2 - c.y), o))
-    for origin in cand:
+    for origin in cand:  # confirm with the exact disc test (the buffers are polygonal)
         if grid_is_free(world, origin):
             return origin
     raise InputError(world.name, f"no free {w:.2f} m x {h:.2f} m area for the image grid")

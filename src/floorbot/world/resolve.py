@@ -7,7 +7,8 @@ Every command that takes a world resolves it here, so all of them accept the sam
 * ``*.yaml`` / ``*.yml``: a world file (``docs/world-format.md``);
 * ``*.txt``: an R2V vector floor plan, imported with :func:`floorbot.world.r2v.import_r2v`;
 * ``*.png``: an ipa room-segmentation map, imported with :func:`floorbot.world.ipa.import_ipa`;
-  ``<name>_furnitures.png`` selects the furnished variant of ``<name>.png``.
+  ``<name>_furnitures.png`` selects the furnished variant of ``<name>.png`` (the ground truth
+  ``<name>_gt_segmentation.png`` must lie beside it; passing it directly is an error).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from floorbot.world.io import load_world
 from floorbot.world.model import World
 
 _FURNISHED_SUFFIX = "_furnitures"
+_GROUND_TRUTH_SUFFIX = "_gt_segmentation"
 
 
 def resolve_world(spec: str, seed: int = 0) -> World:
@@ -67,6 +69,9 @@ def resolve_world(spec: str, seed: int = 0) -> World:
         from floorbot.world.ipa import import_ipa
     except ImportError as exc:
         raise InputError(text, f"the ipa importer is not available ({exc})") from exc
+    if path.stem.endswith(_GROUND_TRUTH_SUFFIX):
+        map_name = path.stem.removesuffix(_GROUND_TRUTH_SUFFIX) + path.suffix
+        raise InputError(text, f"is an ipa ground-truth segmentation; pass the map {map_name}")
     if path.stem.endswith(_FURNISHED_SUFFIX):
         base = path.with_name(path.stem.removesuffix(_FURNISHED_SUFFIX) + path.suffix)
         return import_ipa(base, seed=seed, furnished=True)
