@@ -7,7 +7,9 @@ import pytest
 
 from floorbot.cli.main import main
 from floorbot.sim.demo import run_demo
+from floorbot.world.catalog import builtin_names
 from floorbot.world.io import load_world
+from floorbot.world.resolve import resolve_world
 
 DATA = Path(__file__).parent / "data"
 
@@ -71,3 +73,14 @@ def test_demo_is_deterministic():
     assert sa == sb
     np.testing.assert_array_equal(a.sim.truth.trajectory(), b.sim.truth.trajectory())
     np.testing.assert_array_equal(a.laser_points_world, b.laser_points_world)
+
+
+@pytest.mark.parametrize("name", builtin_names())
+def test_builtin_worlds_pass_determinism_check(name):
+    """Gymnasium-style check: same seed, same driver, identical observations and trajectory."""
+    world = resolve_world(name)
+    a = run_demo(world, seconds=15, seed=2)
+    b = run_demo(world, seconds=15, seed=2)
+    np.testing.assert_array_equal(a.sim.truth.trajectory(), b.sim.truth.trajectory())
+    np.testing.assert_array_equal(a.laser_points_world, b.laser_points_world)
+    assert a.sim.truth.distance_m > 0.5
