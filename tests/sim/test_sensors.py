@@ -159,10 +159,31 @@ def test_contact_shift_saturates_and_releases(room):
     assert f.contact.detected and abs(f.contact.direction_rad) < math.radians(8)
     assert len(f.contact.points_in_robot) == 3 and np.allclose(f.contact.weights, 1.0)
     assert np.hypot(*sim.truth.marker_displacement_m) > 0.9 * SimParams().contact.max_shift_m
+    # stopped against the wall, the cover stays shifted: the 200 ms confirmation (Section 2.5.3)
+    io.set_wheel_speeds(0.0, 0.0)
+    for _ in range(8):
+        f = io.step()
+        assert f.contact.detected
     io.set_wheel_speeds(-0.1, -0.1)
     for _ in range(5):
         f = io.step()
     assert not f.contact.detected and not sim.truth.in_contact
+
+
+def test_contact_magnitude_tracks_small_shifts(room):
+    sim = Simulator(room, SimParams(), seed=0, start=Pose2D(4.95 - 0.173 - 0.0005, 2.0, 0.0))
+    io = SimRobotIO(sim)
+    io.set_wheel_speeds(0.001, 0.001)
+    pairs = []
+    for _ in range(40):
+        f = io.step()
+        true = float(np.hypot(*sim.truth.marker_displacement_m))
+        if 0.2e-3 < true < 1.0e-3:
+            pairs.append((f.contact.magnitude_m, true))
+    est, true = np.array(pairs).T
+    assert len(pairs) >= 5
+    assert np.all(np.diff(true) > 0)  # the shift grows while the motors push
+    np.testing.assert_allclose(est, true, rtol=0.2)
 
 
 @pytest.fixture(scope="module")
