@@ -19,7 +19,9 @@ the simulator's main loop:
    rays and casts 2 x 2 rays per pixel.
 4. **Lens.** Vignetting towards the rim and a slight Gaussian blur (the lens's point spread).
 5. **Exposure** (:func:`floorbot.camera.exposure.expose`): gain control to a mean of half the
-   maximum on the unfolded image, clipping, photon and read noise, quantisation to 8 bits.
+   maximum over the pixels between 0 and 75 deg elevation (the unfolded image's range, so the
+   topmost 15 deg with the ceiling lights are excluded; ``metering="unfolded"`` meters the
+   unfolded image itself), clipping, photon and read noise, quantisation to 8 bits.
 
 ``render`` is a pure function of (world, camera, parameters, pose, tilt, lighting set, seed,
 quality): the same arguments give the identical image; different seeds differ by sensor noise only.
@@ -40,10 +42,12 @@ from shapely.geometry import Point
 
 from floorbot.body import RobotGeometry
 from floorbot.camera._shade import shade
+from floorbot.camera.exposure import ExposureParams, expose
 from floorbot.camera.lighting import LightingParams, SceneLighting, scene_lighting
 from floorbot.camera.model import CameraModel, EquidistantFisheye
 from floorbot.camera.scene import Scene, SceneParams, scene_for
 from floorbot.camera.tilt import world_from_camera
+from floorbot.camera.unfold import Unfolder, UnfoldParams
 from floorbot.errors import InputError, InvalidPoseError
 from floorbot.geometry import Pose2D
 from floorbot.world.model import LIGHTING_SETS, World
@@ -69,6 +73,12 @@ class RenderParams:
         Albedo of the robot's lid.
     supersampling_high : int
         Rays per pixel and axis in the high quality.
+    exposure : ExposureParams
+        Exposure control and sensor noise (:mod:`floorbot.camera.exposure`).
+    metering : str
+        ``"mask"`` meters the pixels between 0 and 75 deg elevation (fast, the default);
+        ``"unfolded"`` meters the unfolded image as Section 5.3.1 describes (slower: one unfolding
+        per gain iteration). Both exclude the topmost 15 deg (footnote 3 of Chapter 3).
     """
 
     scene: SceneParams = field(default_factory=SceneParams)
@@ -78,6 +88,12 @@ class RenderParams:
     vignetting_at_horizon: float = 0.8
     lid_albedo: float = 0.1
     supersampling_high: int = 2
+    exposure: ExposureParams = field(default_factory=ExposureParams)
+    metering: str = "mask"
+
+    def __post_init__(self) -> None:
+        if self.metering not in ("mask", "unfolded"):
+            raise InputError("RenderParams", f"unknown metering {self.metering!r}", "metering")
 
 
 @dataclass(frozen=True)
@@ -225,6 +241,21 @@ class Renderer:
             pose, self.camera, float(tilt[0]), float(tilt[1]), self.params.robot, base
         )
 
+    def face_image(
+        self, pose: Pose2D, *, tilt: tuple[float, float] = (0.0, 0.0)
+    ) -> NDArray[np.int64]:
+        """(H, W) index of the scene face each pixel's centre ray hits; -1 outside the disc or
+        for a miss, -2 where the ray meets the robot's lid. ``scene.face_role[...]`` labels them.
+        """
+        self.check_pose(pose)
+        bundle = _bundle_cached(self.camera, self.params, 1)
+        rotation, origin = self.camera_in_world(pose, tilt)
+        prim, _ = self.scene.cast(origin, bundle.rays_in_camera @ rotation.T)
+        prim = np.where(bundle.lid, -2, prim)
+        out = np.full(self.camera.height * self.camera.width, -1, np.int64)
+        out[bundle.pixel] = prim
+        return out.reshape(self.camera.height, self.camera.width)
+
     def render_radiance(
         self,
         pose: Pose2D,
@@ -363,18 +394,24 @@ class Renderer:
         InputError
             Unknown lighting set or quality.
         """
-        from floorbot.camera.exposure import expose
-
         t0 = time.perf_counter()
         radiance, timings = self.render_radiance(
             pose, tilt=tilt, lighting=lighting, quality=quality
         )
         t1 = time.perf_counter()
-        image, gain = expose(radiance, self.camera, rng=np.random.default_rng(seed))
+        exposed = expose(
+            radiance, self._metering, self.params.exposure, rng=np.random.default_rng(seed)
+        )
         t2 = time.perf_counter()
         timings["expose"] = (t2 - t1) * 1e3
         timings["total"] = (t2 - t0) * 1e3
-        return RenderResult(image, radiance, float(gain), timings)
+        return RenderResult(exposed.image, radiance, exposed.gain, timings)
+
+    @cached_property
+    def _metering(self) -> Unfolder | CameraModel:
+        if self.params.metering == "unfolded":
+            return Unfolder(self.camera, UnfoldParams(equalize=False))
+        return self.camera
 
     # ------------------------------------------------------------------ helpers
     def _lid_radiance(self, light: SceneLighting, origin: NDArray[np.float64]) -> float:

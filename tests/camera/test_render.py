@@ -1,0 +1,249 @@
+"""Tests of the fisheye renderer: geometry, determinism, noise, day/night, contrast, errors."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from floorbot.camera.model import EquidistantFisheye
+from floorbot.camera.render import Renderer, RenderParams, render_image
+from floorbot.camera.scene import ROLE_ID
+from floorbot.camera.tilt import normal_in_tilted
+from floorbot.errors import InputError, InvalidPoseError
+from floorbot.geometry import Pose2D
+from floorbot.world import furniture as F
+from floorbot.world.model import Light, Opening, Room, Surface, Wall, Window, World
+
+POSE = Pose2D(2.6, 1.6, 0.3)
+
+
+def two_rooms(contrast: str = "high", name: str = "render-test") -> World:
+    """Rooms 0..4.5 x 0..3.5 and 4.5..8 x 0..3.5, a door, windows, furniture, lamps."""
+    wall = Surface(appearance="paint", color=0.7)
+    walls = (
+        Wall((0, 0), (8, 0), surface=wall),
+        Wall((8, 0), (8, 3.5), surface=wall),
+        Wall((8, 3.5), (0, 3.5), surface=Surface(appearance="wallpaper", color=0.6)),
+        Wall((0, 3.5), (0, 0), surface=wall),
+        Wall((4.5, 0), (4.5, 3.5), surface=wall),
+    )
+    return World(
+        name=name,
+        walls=walls,
+        home=Pose2D(2.0, 1.5, 0.0),
+        openings=(Opening((4.5, 1.2), (4.5, 2.0), frame=Surface(appearance="frame", color=0.7)),),
+        windows=(Window((1.0, 0.0), (2.4, 0.0)), Window((5.5, 3.5), (7.0, 3.5))),
+        furniture=(
+            F.table((1.5, 2.6)),
+            F.shelf((0.25, 1.2), yaw_rad=-np.pi / 2),
+            F.bed((6.5, 1.0)),
+        ),
+        lights=(
+            Light("lamp", (2.2, 1.8, 2.5), 1.0, ("night",)),
+            Light("lamp", (6.2, 1.8, 2.5), 1.0, ("night",)),
+            Light("window", (1.7, 0.0, 1.5), 3.0, ("day",)),
+            Light("window", (6.25, 3.5, 1.5), 3.0, ("day",)),
+        ),
+        rooms=(
+            Room("a", "living", ((0, 0), (4.5, 0), (4.5, 3.5), (0, 3.5))),
+            Room("b", "bed", ((4.5, 0), (8, 0), (8, 3.5), (4.5, 3.5))),
+        ),
+        passage_contrast=contrast,
+    )
+
+
+@pytest.fixture(scope="module")
+def renderer() -> Renderer:
+    return Renderer(two_rooms())
+
+
+def _disc(r: Renderer) -> np.ndarray:
+    return r.camera.fov_mask()
+
+
+def _unfold(r: Renderer, image: np.ndarray) -> np.ndarray:
+    from floorbot.camera.unfold import Unfolder
+
+    return Unfolder(r.camera).unfold(image).astype(np.float64)
+
+
+def test_default_camera_is_the_half_resolution_true_lens(renderer: Renderer) -> None:
+    assert isinstance(renderer.camera, EquidistantFisheye)
+    assert (renderer.camera.width, renderer.camera.height) == (640, 512)
+
+
+def test_radiance_is_finite_inside_the_disc_and_zero_outside(renderer: Renderer) -> None:
+    rad, timings = renderer.render_radiance(POSE, lighting="night")
+    assert rad.shape == (512, 640) and rad.dtype == np.float32
+    disc = _disc(renderer)
+    inner = (
+        disc
+        & np.roll(disc, 3, 0)
+        & np.roll(disc, -3, 0)
+        & np.roll(disc, 3, 1)
+        & np.roll(disc, -3, 1)
+    )
+    assert np.isfinite(rad).all()
+    assert (rad[inner] > 0).mean() > 0.999
+    outer = ~(
+        disc
+        | np.roll(disc, 3, 0)
+        | np.roll(disc, -3, 0)
+        | np.roll(disc, 3, 1)
+        | np.roll(disc, -3, 1)
+    )
+    assert float(np.abs(rad[outer]).max()) < 1e-6  # the lens blur spreads only a few pixels
+    assert {"cast", "shade"} <= set(timings)
+    # lamps are much brighter than walls (unlimited dynamic range before exposure)
+    assert float(rad.max()) > 50.0 * float(np.median(rad[inner]))
+
+
+def test_face_image_centre_sees_the_ceiling_and_rim_sees_the_lid(renderer: Renderer) -> None:
+    faces = renderer.face_image(Pose2D(1.2, 1.0, 0.0))
+    roles = renderer.scene.face_role
+    cu, cv = (round(c) for c in renderer.camera.centre)
+    assert roles[faces[cv, cu]] == ROLE_ID["ceiling"]
+    assert (faces == -2).any()  # rays below the horizon that meet the robot's lid
+    # outside the disc: -1
+    assert faces[0, 0] == -1
+    # the ceiling is straight up: the hit distance along the axis is 2.5 - 0.09
+    _rot, origin = renderer.camera_in_world(Pose2D(1.2, 1.0, 0.0))
+    assert origin[2] == pytest.approx(0.09)
+    _tri, dist = renderer.scene.cast(origin, np.array([[0.0, 0.0, 1.0]]))
+    assert dist[0] == pytest.approx(2.41, abs=1e-5)
+
+
+def test_walls_converge_towards_the_centre(renderer: Renderer) -> None:
+    # a wall's face occupies an annulus: its pixels lie farther from the centre than the
+    # ceiling's pixels straight above (equidistant projection of the upper hemisphere)
+    faces = renderer.face_image(POSE)
+    roles = np.where(faces >= 0, renderer.scene.face_role[np.maximum(faces, 0)], -1)
+    v, u = np.indices(faces.shape)
+    r = np.hypot(u - renderer.camera.centre[0], v - renderer.camera.centre[1])
+    assert np.median(r[roles == ROLE_ID["wall"]]) > 1.5 * np.median(r[roles == ROLE_ID["ceiling"]])
+
+
+def test_same_arguments_give_identical_images(renderer: Renderer) -> None:
+    a = renderer.render(POSE, lighting="day", seed=5)
+    b = Renderer(renderer.world).render(POSE, lighting="day", seed=5)
+    assert a.image.dtype == np.uint8 and a.image.shape == (512, 640)
+    np.testing.assert_array_equal(a.image, b.image)
+    assert a.exposure_gain == b.exposure_gain > 0
+    np.testing.assert_array_equal(render_image(renderer.world, POSE, seed=5), a.image)
+
+
+def test_seeds_differ_by_noise_only(renderer: Renderer) -> None:
+    a = renderer.render(POSE, lighting="night", seed=1).image.astype(np.float64)
+    b = renderer.render(POSE, lighting="night", seed=2).image.astype(np.float64)
+    disc = _disc(renderer)
+    diff = (a - b)[disc]
+    assert 0.0 < np.abs(diff).mean() < 6.0
+    assert abs(diff.mean()) < 0.3  # no bias
+    # no structure: a 9 x 9 box average of the difference is nearly zero everywhere
+    smooth = cv2.blur((a - b) * disc, (9, 9))[
+        disc & (cv2.erode(disc.astype(np.uint8), np.ones((9, 9))) > 0)
+    ]
+    assert np.abs(smooth).max() < 3.0
+    ua, ub = _unfold(renderer, a.astype(np.uint8)), _unfold(renderer, b.astype(np.uint8))
+    assert np.corrcoef(ua.ravel(), ub.ravel())[0, 1] > 0.97
+
+
+def test_day_and_night_differ_strongly(renderer: Renderer) -> None:
+    day = renderer.render(POSE, lighting="day", seed=0)
+    night = renderer.render(POSE, lighting="night", seed=0)
+    disc = _disc(renderer)
+    assert abs(float(day.image[disc].mean()) - float(night.image[disc].mean())) < 40  # exposure
+    ud, un = _unfold(renderer, day.image), _unfold(renderer, night.image)
+    corr_day_night = np.corrcoef(ud.ravel(), un.ravel())[0, 1]
+    assert corr_day_night < 0.75
+    # the window is the brightest part by day, a lamp at night
+    faces = renderer.face_image(POSE)
+    roles = np.where(faces >= 0, renderer.scene.face_role[np.maximum(faces, 0)], -1)
+    pane, lamp = roles == ROLE_ID["pane"], roles == ROLE_ID["lamp"]
+    assert pane.sum() > 100 and lamp.sum() > 10
+    assert day.image[pane].mean() > 240 and night.image[pane].mean() < 0.5 * day.image[pane].mean()
+    assert night.image[lamp].mean() > 250
+
+
+def _frame_wall_contrast(contrast: str) -> float:
+    r = Renderer(two_rooms(contrast, name="contrast"))
+    pose = Pose2D(3.4, 1.6, 0.0)  # 1.1 m in front of the door
+    rad, _ = r.render_radiance(pose, lighting="night")
+    faces = r.face_image(pose)
+    roles = np.where(faces >= 0, r.scene.face_role[np.maximum(faces, 0)], -1)
+    frame = (roles == ROLE_ID["lintel"]) | (roles == ROLE_ID["casing"])
+    wall = roles == ROLE_ID["wall"]
+    # compare the frame with the wall pieces of the door's own wall (x = 4.5)
+    rot, _origin = r.camera_in_world(pose)
+    v, u = np.indices(faces.shape)
+    near_door = np.zeros_like(wall)
+    rays = r.camera.unproject(np.stack([u, v], axis=-1).astype(np.float64)) @ rot.T
+    near_door = (rays[..., 0] > 0.3) & (np.abs(rays[..., 1]) < 0.8 * rays[..., 0])
+    f = float(np.median(rad[frame & near_door]))
+    w = float(np.median(rad[wall & near_door]))
+    return abs(f - w) / w
+
+
+def test_passage_contrast_changes_frame_vs_wall_contrast() -> None:
+    high = _frame_wall_contrast("high")
+    low = _frame_wall_contrast("low")
+    assert high > 0.5
+    assert low < 0.5 * high
+
+
+def test_tilt_moves_the_vertical_vanishing_direction(renderer: Renderer) -> None:
+    alpha, beta = np.deg2rad(2.0), np.deg2rad(30.0)
+    rot, _ = renderer.camera_in_world(POSE, (alpha, beta))
+    up_in_camera = rot.T @ np.array([0.0, 0.0, 1.0])
+    expected = renderer.camera.camera_from_robot @ normal_in_tilted(alpha, beta)
+    np.testing.assert_allclose(up_in_camera, expected, atol=1e-12)
+    a = renderer.render(POSE, lighting="night", seed=0).image
+    b = renderer.render(POSE, tilt=(alpha, beta), lighting="night", seed=0).image
+    assert np.abs(a.astype(int) - b.astype(int)).mean() > 2.0
+
+
+def test_high_quality_agrees_with_default(renderer: Renderer) -> None:
+    d = renderer.render(POSE, lighting="day", seed=0)
+    h = renderer.render(POSE, lighting="day", seed=0, quality="high")
+    assert h.image.shape == d.image.shape and h.image.dtype == np.uint8
+    ud, uh = _unfold(renderer, d.image), _unfold(renderer, h.image)
+    assert np.corrcoef(ud.ravel(), uh.ravel())[0, 1] > 0.85
+    assert "shadows" in h.timings_ms and h.timings_ms["shadows"] > 0
+
+
+def test_shadow_under_the_table(renderer: Renderer) -> None:
+    # the floor under the table top is darker than the open floor next to it (visibility grid)
+    lighting = renderer.lighting("night")
+    grid = lighting.grid
+    i_under = round((1.5 - grid.x0) / grid.cell_m)
+    j_under = round((2.6 - grid.y0) / grid.cell_m)
+    i_open = round((3.3 - grid.x0) / grid.cell_m)
+    lamp = 0  # (2.2, 1.8, 2.5)
+    assert grid.values[lamp, 0, j_under, i_under, 0] == 0.0
+    assert grid.values[lamp, 0, j_under, i_open, 0] == 1.0
+
+
+@pytest.mark.parametrize(
+    "pose",
+    [Pose2D(-1.0, 1.0, 0.0), Pose2D(20.0, 1.0, 0.0), Pose2D(1.5, 2.6, 0.0), Pose2D(0.1, 1.0, 0.0)],
+    ids=["outside-west", "far-away", "inside-table-legs", "in-the-shelf"],
+)
+def test_invalid_poses_raise(renderer: Renderer, pose: Pose2D) -> None:
+    if pose.x == 1.5:  # the table's footprint: legs at the corners, the robot collides with one
+        pose = Pose2D(1.5 - 0.6 + 0.05, 2.6 - 0.4 + 0.05, 0.0)
+    with pytest.raises(InvalidPoseError, match=r"\("):
+        renderer.render(pose)
+
+
+def test_unknown_lighting_and_quality_raise(renderer: Renderer) -> None:
+    with pytest.raises(InputError, match="lighting"):
+        renderer.render(POSE, lighting="dusk")
+    with pytest.raises(InputError, match="quality"):
+        renderer.render(POSE, quality="ultra")
+
+
+def test_full_resolution_camera(renderer: Renderer) -> None:
+    r = Renderer(renderer.world, EquidistantFisheye(), RenderParams())
+    rad, _ = r.render_radiance(POSE, lighting="night")
+    assert rad.shape == (1024, 1280)
