@@ -19,13 +19,16 @@ desktop medians (Core i7-4790K, 2014) from ``thesis-tables.yaml``.
 
 from __future__ import annotations
 
+import os
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 import cv2
 import numpy as np
 import yaml
 
-from floorbot.benchmarking import BenchRow, format_table, time_call
+from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
 from floorbot.errors import InputError
 from floorbot.vision.minwarp import MinWarping, MinWarpingParams, RelativePose
 
@@ -46,6 +49,23 @@ def _panorama(rng: np.random.Generator, shape: tuple[int, int]) -> np.ndarray:
     wrapped = np.concatenate([noise[:, -8:], noise, noise[:, :8]], axis=1)
     img = cv2.GaussianBlur(wrapped, (0, 0), 1.5, borderType=cv2.BORDER_REPLICATE)[:, 8:-8]
     return cv2.equalizeHist(np.clip(np.rint(img), 0, 255).astype(np.uint8))
+
+
+def _cpu_time_call(fn: Callable[[], object], repeats: int) -> TimingStats:
+    """Like ``time_call`` but with this process's CPU time (less sensitive to a loaded machine:
+    time spent waiting for a core is not counted; shared-core slowdown still is)."""
+    fn()
+    samples = np.empty(repeats)
+    for i in range(repeats):
+        t0 = time.process_time()
+        fn()
+        samples[i] = (time.process_time() - t0) * 1e3
+    return TimingStats(
+        median_ms=float(np.median(samples)),
+        p95_ms=float(np.percentile(samples, 95)),
+        min_ms=float(samples.min()),
+        repeats=repeats,
+    )
 
 
 def main(repeats: int = 15) -> None:
@@ -79,41 +99,50 @@ def main(repeats: int = 15) -> None:
     def homing() -> None:
         mw.search(mw.scale_plane_stack(mw.prepare(current_img), snapshot))
 
-    rows = [
-        BenchRow(
+    phases: list[tuple[str, Callable[[], object], float | None, str]] = [
+        (
             "(a) column distances (9-plane scale-plane stack)",
-            time_call(lambda: mw.scale_plane_stack(current, snapshot), repeats=repeats),
+            lambda: mw.scale_plane_stack(current, snapshot),
             t39["distances_median"],
             "Table 3.9 desktop",
         ),
-        BenchRow(
+        (
             "(b) search, compass 0.3 (29 x 96 hypotheses)",
-            time_call(lambda: mw.search(stack), repeats=repeats),
+            lambda: mw.search(stack),
             t39["search_median"],
             "Table 3.9 desktop",
         ),
-        BenchRow(
+        (
             "(b') search, restricted to 1/4 alpha x 1/4 psi (24 x 24)",
-            time_call(lambda: mw.search(stack, prediction), repeats=repeats),
+            lambda: mw.search(stack, prediction),
+            None,
+            "",
         ),
-        BenchRow(
+        (
             "prepare one image (edge filter + 5 magnifications)",
-            time_call(lambda: mw.prepare(current_img), repeats=repeats),
+            lambda: mw.prepare(current_img),
+            None,
+            "",
         ),
-        BenchRow(
+        (
             "(a) + (b) distances + search (target <= 6.7 ms)",
-            time_call(lambda: mw.estimate(current, snapshot), repeats=repeats),
+            lambda: mw.estimate(current, snapshot),
             t39["distances_median"] + t39["search_median"],
             "Table 3.9 desktop, sum",
         ),
-        BenchRow(
+        (
             "(c) homing minus unfolding: prepare + distances + search",
-            time_call(homing, repeats=repeats),
+            homing,
             t310["desktop_median"],
             "Table 3.10 desktop (incl. ~1.1 ms unfolding)",
         ),
     ]
-    print(format_table("Min-warping, one core (Section 3.3.2)", rows))
+    load = os.getloadavg()[0]
+    wall = [BenchRow(n, time_call(f, repeats=repeats), r, lab) for n, f, r, lab in phases]
+    print(format_table(f"Min-warping, wall clock (load average {load:.1f})", wall))
+    print()
+    cpu = [BenchRow(n, _cpu_time_call(f, repeats), r, lab) for n, f, r, lab in phases]
+    print(format_table("Min-warping, process CPU time", cpu))
 
 
 if __name__ == "__main__":

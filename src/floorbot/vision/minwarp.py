@@ -273,8 +273,9 @@ class MinWarpingResult:
     match_value : float
         Mean over the informative columns of the best column distance at the estimate (average of
         NSAD and NSADA, in [0, 1]); lower is a better match. Usable as an image distance.
-    match_raw : int
-        The minimal match sum in post-scaled 8-bit units (average of both sums for double search).
+    match_raw : float
+        The minimal match sum in post-scaled 8-bit units, an integer (for double search the mean
+        of both sums, possibly a half-integer).
     alpha_col, psi_col : int
         The estimate as column offsets (bearing = alpha_col * 2 pi / w, likewise psi).
     n_hypotheses : int
