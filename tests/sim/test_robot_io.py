@@ -50,8 +50,8 @@ def test_camera_source_hook_receives_truth(make_room):
     frames = [io.step() for _ in range(9)]
     assert [c[2] for c in calls] == [3, 6, 9]
     assert all(isinstance(c[0], Pose2D) and isinstance(c[1], TiltState) for c in calls)
-    # robot centre on the threshold: both main wheels at (1.05, 2 +- 0.152) are on it
+    # robot centre on the threshold: both main wheels at (1.05, 2 +- r_w) are on it
     assert calls[0][1].left_m == 0.005 and calls[0][1].right_m == 0.005
-    assert calls[0][1].caster_m == 0.0  # caster at x = 1.05 - 0.139, off the threshold
+    assert calls[0][1].caster_m == 0.0  # caster at x = 1.05 - r_c, off the threshold
     assert frames[2].camera is not None and frames[2].camera[0, 0] == 3
     assert frames[0].camera is None
