@@ -402,6 +402,7 @@ def test_search_value_equals_direct_match(mw, pairs):
         stack = mw.scale_plane_stack(mw.prepare(cur_img), mw.prepare(snap_img))
         res = mw.search(stack)
         assert res.match_raw == mw.match_at(stack, res.alpha_col, res.psi_col)
+        assert float(res.match_raw).is_integer()
         assert 0.0 < res.match_value < 1.0
         assert res.match_value == pytest.approx(res.match_raw / (227.552 * (W - 2)))
 
@@ -447,3 +448,27 @@ def test_relative_pose_from_poses_and_inverse():
     assert rr.bearing_rad == pytest.approx(rel.bearing_rad)
     with pytest.raises(InputError):
         RelativePose(float("nan"), 0.0)
+
+
+def test_interpolation_and_restricted_double_search(pairs):
+    """The optional variants run and stay accurate: linear-interpolation magnification, and the
+    restricted search combined with double search (reproducing the full double search)."""
+    mw_i = MinWarping(MinWarpingParams(interpolation=True))
+    mw_d = MinWarping(MinWarpingParams(double_search=True, compass_search_fraction=1.0))
+    for snap_img, cur_img, truth in pairs[:4]:
+        res = mw_i.estimate(mw_i.prepare(cur_img), mw_i.prepare(snap_img))
+        eo, eb = errors_deg(res.relative_pose, truth)
+        assert eo < 4.0 and eb < 10.0
+        stack = mw_d.scale_plane_stack(mw_d.prepare(cur_img), mw_d.prepare(snap_img))
+        full = mw_d.search(stack)
+        restricted = mw_d.search(stack, prediction=full.relative_pose)
+        assert (restricted.alpha_col, restricted.psi_col) == (full.alpha_col, full.psi_col)
+        assert (
+            restricted.match_raw
+            == full.match_raw
+            == mw_d.match_at(stack, full.alpha_col, full.psi_col)
+        )
+    # interpolated magnification differs from nearest-row magnification
+    img = pairs[0][0]
+    assert not np.array_equal(mw_i.prepare(img).edges[1:], MinWarping().prepare(img).edges[1:])
+    np.testing.assert_array_equal(mw_i.prepare(img).edges[0], MinWarping().prepare(img).edges[0])

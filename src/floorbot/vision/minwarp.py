@@ -656,8 +656,14 @@ class MinWarping:
             n_hypotheses=int(match.size),
         )
 
-    def match_at(self, stack: ScalePlaneStack, alpha_col: int, psi_col: int) -> int:
-        """Match sum of one hypothesis given as column offsets (double search: both sums)."""
+    def match_at(self, stack: ScalePlaneStack, alpha_col: int, psi_col: int) -> float:
+        """Match value of one hypothesis given as column offsets, in the units of
+        :attr:`MinWarpingResult.match_raw` (double search: mean of both sums)."""
+        n_sums = 2 if self.params.double_search else 1
+        return self._match_sum(stack, alpha_col, psi_col) / n_sums
+
+    def _match_sum(self, stack: ScalePlaneStack, alpha_col: int, psi_col: int) -> int:
+        """Match sum at full column resolution (double search: sum of both sums)."""
         t = self._template
         w = self.params.image_width_px
         total = int(
@@ -682,7 +688,7 @@ class MinWarping:
             for da in range(-ra, ra + 1):
                 if da == 0 and dp == 0:
                     continue
-                v = self.match_at(stack, j_alpha + da, j_psi + dp)
+                v = self._match_sum(stack, j_alpha + da, j_psi + dp)
                 if v < best:
                     best, best_a, best_p = v, j_alpha + da, j_psi + dp
         return best_a % w, best_p % w, best
