@@ -199,11 +199,6 @@ def test_empty_file_is_not_a_mapping(tmp_path):
         load_world(p)
 
 
-@pytest.mark.xfail(
-    reason="io.py bug: load_world catches only OSError around read_text; a file that is not "
-    "UTF-8 (e.g. a PNG renamed .yaml) raises UnicodeDecodeError, a traceback in the CLI",
-    strict=True,
-)
 def test_binary_file_is_a_world_format_error(tmp_path):
     p = tmp_path / "image.yaml"
     p.write_bytes(b"\x89PNG\r\n\x1a\n\xff\xfe")

@@ -194,11 +194,6 @@ def test_lights_in_sets():
         w.lights_in("dusk")
 
 
-@pytest.mark.xfail(
-    reason="model.py bug: World.lights_in raises a bare ValueError, not a FloorbotError, "
-    "so a bad --lighting value would end in a traceback instead of a one-line CLI error",
-    strict=True,
-)
 def test_lights_in_unknown_set_is_a_floorbot_error():
     with pytest.raises(FloorbotError):
         _box_world().lights_in("dusk")
@@ -220,14 +215,6 @@ def test_floor_polygon_without_rooms_from_exactly_meeting_walls():
     assert w.floor_polygon.area == pytest.approx(12.0)
 
 
-@pytest.mark.xfail(
-    reason="model.py bug: World.floor_polygon without rooms polygonizes un-noded wall lines; "
-    "walls lengthened by half their thickness to close corners (as the R2V importer and the "
-    "built-in designer make them) cross instead of meeting at end points, polygonize finds "
-    "nothing and the convex hull is returned (14.7 m² instead of 12 m² for this L shape); "
-    "fix: shapely.polygonize(shapely.union_all(lines).geoms)",
-    strict=True,
-)
 def test_floor_polygon_without_rooms_from_overlapping_corner_walls():
     pts = [(0, 0), (4, 0), (4, 2), (2, 2), (2, 4), (0, 4)]
     walls = []

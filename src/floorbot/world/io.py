@@ -44,6 +44,8 @@ from floorbot.world.model import (
 )
 
 FORMAT_VERSION = 1
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_SafeDumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 T = TypeVar("T")
 
 
@@ -430,7 +432,7 @@ def world_to_dict(world: World) -> dict[str, Any]:
 
 
 def _num(x: float) -> float:
-    """Round to 0.1 mm / 1e-6 rad so files stay readable and diff-friendly."""
+    """Round to 1e-6 (1 um, 1 urad) so files stay readable and diff-friendly."""
     return float(round(float(x), 6))
 
 
@@ -447,8 +449,10 @@ def load_world(path: str | os.PathLike[str]) -> World:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
         raise WorldFormatError(str(p), f"cannot read file ({exc.strerror})") from exc
+    except UnicodeDecodeError as exc:
+        raise WorldFormatError(str(p), "not a text file (not UTF-8)") from exc
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_SafeLoader)
     except yaml.YAMLError as exc:
         raise WorldFormatError(str(p), f"not valid YAML ({exc})".replace("\n", " ")) from exc
     return world_from_dict(data, str(p))
@@ -456,5 +460,11 @@ def load_world(path: str | os.PathLike[str]) -> World:
 
 def save_world(world: World, path: str | os.PathLike[str]) -> None:
     """Write a world as YAML atomically (temporary file + rename)."""
-    text = yaml.safe_dump(world_to_dict(world), sort_keys=False, default_flow_style=None, width=100)
+    text = yaml.dump(
+        world_to_dict(world),
+        Dumper=_SafeDumper,
+        sort_keys=False,
+        default_flow_style=None,
+        width=100,
+    )
     atomic_write_text(path, text)

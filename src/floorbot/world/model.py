@@ -27,6 +27,7 @@ import shapely
 from shapely.geometry import LineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
+from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
 
 Point2 = tuple[float, float]
@@ -407,7 +408,8 @@ class World:
         if self.rooms:
             return shapely.union_all([r.shape for r in self.rooms])
         lines = [LineString([w.start, w.end]) for w in self.walls]
-        polys = list(shapely.polygonize(lines).geoms)
+        noded = shapely.union_all(lines)  # node crossing walls before polygonizing
+        polys = list(shapely.polygonize(getattr(noded, "geoms", [noded])).geoms)
         if not polys:
             return shapely.convex_hull(shapely.union_all(lines))
         return shapely.union_all(polys)
@@ -436,8 +438,9 @@ class World:
     def lights_in(self, lighting_set: str) -> tuple[Light, ...]:
         """The lights of one lighting set (``"day"`` or ``"night"``)."""
         if lighting_set not in LIGHTING_SETS:
-            raise ValueError(
-                f"unknown lighting set {lighting_set!r}; expected one of {LIGHTING_SETS}"
+            raise InputError(
+                "lighting",
+                f"unknown lighting set {lighting_set!r}; expected one of {LIGHTING_SETS}",
             )
         return tuple(light for light in self.lights if lighting_set in light.sets)
 
