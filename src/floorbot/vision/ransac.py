@@ -261,15 +261,16 @@ def consensus_probability_stopping(
 def uniform_sample(rng: np.random.Generator, n_data: int, min_samples: int) -> NDArray[np.intp]:
     """Draw ``min_samples`` distinct indices uniformly from ``range(n_data)``.
 
-    For small samples from many data, i.i.d. draws are rejected until distinct (uniform over
-    ordered distinct tuples and much faster than ``Generator.choice``); otherwise
+    For small samples from many data, i.i.d. draws ``floor(n_data * U[0, 1))`` are rejected
+    until distinct (uniform over ordered distinct tuples up to the 2^-53 resolution of ``U``, and
+    several times faster than ``Generator.choice`` or ``Generator.integers``); otherwise
     ``Generator.choice(..., replace=False)`` is used.
     """
     if 4 * min_samples <= n_data:
         while True:
-            idx = rng.integers(0, n_data, size=min_samples)
+            idx = (rng.random(min_samples) * n_data).astype(np.intp)
             if len(set(idx.tolist())) == min_samples:
-                return idx.astype(np.intp, copy=False)
+                return idx
     return rng.choice(n_data, size=min_samples, replace=False).astype(np.intp, copy=False)
 
 

@@ -65,6 +65,7 @@ from typing import Any, ClassVar, Literal, Protocol
 
 import numpy as np
 import poselib
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
@@ -90,8 +91,6 @@ __all__ = [
 ]
 
 EstimatorName = Literal["two-point", "five-point"]
-
-_TINY = 1e-300
 
 
 class BearingCamera(Protocol):
@@ -138,6 +137,58 @@ def _rotvec_matrix(w: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.eye(3) + a * k + b * (k @ k)
 
 
+@njit(cache=True, nogil=True, boundscheck=False)
+def _errors_kernel(
+    rotations: NDArray[np.float64],
+    translations: NDArray[np.float64],
+    f1: NDArray[np.float64],
+    f2: NDArray[np.float64],
+) -> NDArray[np.float64]:  # pragma: no cover - compiled
+    k_count, n = rotations.shape[0], f1.shape[0]
+    out = np.empty((k_count, n))
+    for k in range(k_count):
+        r = rotations[k]
+        tx, ty, tz = translations[k, 0], translations[k, 1], translations[k, 2]
+        for i in range(n):
+            ax, ay, az = f1[i, 0], f1[i, 1], f1[i, 2]
+            # current bearing in the snapshot frame
+            bx = r[0, 0] * f2[i, 0] + r[0, 1] * f2[i, 1] + r[0, 2] * f2[i, 2]
+            by = r[1, 0] * f2[i, 0] + r[1, 1] * f2[i, 1] + r[1, 2] * f2[i, 2]
+            bz = r[2, 0] * f2[i, 0] + r[2, 1] * f2[i, 1] + r[2, 2] * f2[i, 2]
+            c = ax * bx + ay * by + az * bz
+            det = c * c - 1.0  # A = [[1, -c], [c, -1]] for unit vectors
+            if det > -1e-12:
+                # (anti)parallel rays: OpenGV's system is singular (NaN); we put the point at
+                # infinity along f1, which reprojects as f1 into both views
+                e = 0.5 * ((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2)
+            else:
+                b0 = tx * ax + ty * ay + tz * az
+                b1 = tx * bx + ty * by + tz * bz
+                lam0 = (c * b1 - b0) / det
+                lam1 = (b1 - c * b0) / det
+                px = 0.5 * (lam0 * ax + tx + lam1 * bx)  # midpoint, snapshot frame
+                py = 0.5 * (lam0 * ay + ty + lam1 * by)
+                pz = 0.5 * (lam0 * az + tz + lam1 * bz)
+                n1 = math.sqrt(px * px + py * py + pz * pz)
+                qx, qy, qz = px - tx, py - ty, pz - tz
+                n2 = math.sqrt(qx * qx + qy * qy + qz * qz)
+                if n1 < 1e-300 or n2 < 1e-300:
+                    e = 4.0
+                else:
+                    # 1 - f·r = |f - r|^2 / 2 for unit f, r; the second term compared after
+                    # rotating the current bearing into the snapshot frame
+                    e = 0.5 * (
+                        (ax - px / n1) ** 2
+                        + (ay - py / n1) ** 2
+                        + (az - pz / n1) ** 2
+                        + (bx - qx / n2) ** 2
+                        + (by - qy / n2) ** 2
+                        + (bz - qz / n2) ** 2
+                    )
+            out[k, i] = e if math.isfinite(e) else 4.0
+    return out
+
+
 def _errors(
     rotations: NDArray[np.float64],
     translations: NDArray[np.float64],
@@ -145,26 +196,13 @@ def _errors(
     f2: NDArray[np.float64],
 ) -> NDArray[np.float64]:
     """OpenGV reprojection errors (K, N) of K hypotheses (K, 3, 3), (K, 3) on N bearings."""
-    f2u = np.einsum("kij,nj->kni", rotations, f2)  # current bearings in the snapshot frame
-    t = translations[:, None, :]
-    b0 = np.einsum("ki,ni->kn", translations, f1)
-    b1 = np.einsum("ki,kni->kn", translations, f2u)
-    c = np.einsum("ni,kni->kn", f1, f2u)
-    det = np.minimum(c * c - 1.0, -1e-12)  # A = [[1, -c], [c, -1]] for unit vectors
-    lam0 = (c * b1 - b0) / det
-    lam1 = (b1 - c * b0) / det
-    point = 0.5 * (lam0[..., None] * f1 + t + lam1[..., None] * f2u)  # midpoint, snapshot frame
-    r1 = point / np.maximum(np.linalg.norm(point, axis=-1, keepdims=True), _TINY)
-    rel = point - t
-    r2 = rel / np.maximum(np.linalg.norm(rel, axis=-1, keepdims=True), _TINY)
-    # 1 - f·r = |f - r|^2 / 2 for unit f, r; the second term is compared in the snapshot frame
-    e = 0.5 * (np.sum((f1 - r1) ** 2, axis=-1) + np.sum((f2u - r2) ** 2, axis=-1))
-    # (anti)parallel rays: OpenGV's 2x2 system is singular (NaN there); we place the point at
-    # infinity along f1, which reprojects exactly into the snapshot and as f1 into the current view
-    parallel = 1.0 - c * c < 1e-12
-    if parallel.any():
-        e = np.where(parallel, 0.5 * np.sum((f1 - f2u) ** 2, axis=-1), e)
-    return np.where(np.isfinite(e), e, 4.0)
+    result: NDArray[np.float64] = _errors_kernel(
+        np.ascontiguousarray(rotations, dtype=np.float64),
+        np.ascontiguousarray(translations, dtype=np.float64),
+        np.ascontiguousarray(f1, dtype=np.float64),
+        np.ascontiguousarray(f2, dtype=np.float64),
+    )
+    return result
 
 
 def central_reprojection_error(
@@ -234,20 +272,6 @@ def _has_repeats(f: NDArray[np.float64]) -> bool:
     return bool((g > 1.0 - 1e-12).any())
 
 
-def _best_candidate(
-    rotations: NDArray[np.float64],
-    translations: NDArray[np.float64],
-    f1: NDArray[np.float64],
-    f2: NDArray[np.float64],
-) -> int | None:
-    """Index of the candidate with the lowest summed error on the sample (OpenGV)."""
-    if rotations.shape[0] == 0:
-        return None
-    quality = _errors(rotations, translations, f1, f2).sum(axis=1)
-    k = int(np.argmin(quality))
-    return k if np.isfinite(quality[k]) else None
-
-
 class PlanarTwoPointModel(_CentralRelativePose):
     """Planar-motion relative pose from two correspondences, after Booij and Zivkovic [17].
 
@@ -291,54 +315,104 @@ class PlanarTwoPointModel(_CentralRelativePose):
         n = p.shape[0]
         if n < cls.solver_samples:
             return None
-        rows = slice(0, cls.solver_samples) if n <= cls.min_samples else slice(None)
-        ps, qs = p[rows], q[rows]
-        a = np.stack(
-            [ps[:, 0] * qs[:, 2], -ps[:, 1] * qs[:, 2], ps[:, 2] * qs[:, 0], ps[:, 2] * qs[:, 1]],
-            axis=1,
+        n_rows = cls.solver_samples if n <= cls.min_samples else n
+        ps, qs = p[:n_rows], q[:n_rows]
+        a = np.column_stack(
+            [ps[:, 0] * qs[:, 2], -ps[:, 1] * qs[:, 2], ps[:, 2] * qs[:, 0], ps[:, 2] * qs[:, 1]]
         )
         if not np.isfinite(a).all():
             return None
-        _, sv, vt = np.linalg.svd(a, full_matrices=True)
-        if sv[0] < 1e-12 or (sv.size > 1 and sv[1] < 1e-9 * sv[0]):
+        _, sv, vt = np.linalg.svd(a)
+        if sv[0] < 1e-12 or sv[1] < 1e-9 * sv[0]:
             return None  # rank < 2: the null space is larger than two-dimensional
-        n1, n2 = vt[2], vt[3]
-        sign = np.array([1.0, 1.0, -1.0, -1.0])
-        m = np.array([[n1 @ (sign * n1), n1 @ (sign * n2)], [n1 @ (sign * n2), n2 @ (sign * n2)]])
-        lam, vec = np.linalg.eigh(m)
-        scale = max(abs(lam[0]), abs(lam[1]))
-        if scale == 0.0:
-            return None  # every e in the null space satisfies the constraint: degenerate
-        tol = 1e-12 * scale
-        if lam[0] > tol or lam[1] < -tol:
-            return None  # definite: no real solution
-        xy = []
-        a0, a1 = math.sqrt(max(lam[1], 0.0)), math.sqrt(max(-lam[0], 0.0))
-        xy.append(a0 * vec[:, 0] + a1 * vec[:, 1])
-        if a1 > 0.0 and a0 > 0.0:
-            xy.append(a0 * vec[:, 0] - a1 * vec[:, 1])
-        candidates = []
-        for x, y in xy:
-            e = x * n1 + y * n2
-            norm_a = math.hypot(e[0], e[1])
-            if norm_a < 1e-12:
-                continue
-            e = e / norm_a
-            alpha = math.atan2(e[0], e[1])
-            psi = alpha + math.atan2(e[2], e[3])
-            candidates.append((psi, alpha))
-            candidates.append((psi, alpha + math.pi))
-        if not candidates:
-            return None
-        rots = np.stack([_rot_z(psi) for psi, _ in candidates])
-        trans = np.array([[math.cos(al), math.sin(al), 0.0] for _, al in candidates])
-        k = _best_candidate(rots, trans, p, q)
-        if k is None:
-            return None
-        return cls(*candidates[k])
+        ok, psi, alpha = _two_point_finish(
+            np.ascontiguousarray(vt[2]),
+            np.ascontiguousarray(vt[3]),
+            np.ascontiguousarray(p, dtype=np.float64),
+            np.ascontiguousarray(q, dtype=np.float64),
+        )
+        return cls(psi, alpha) if ok else None
 
 
-_W = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+@njit(cache=True, nogil=True, boundscheck=False)
+def _two_point_finish(
+    n1: NDArray[np.float64], n2: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]
+) -> tuple[bool, float, float]:  # pragma: no cover - compiled
+    """Solve the quadratic constraint on the null space ``x n1 + y n2`` and pick the candidate
+    with the lowest summed error on the sample (see :class:`PlanarTwoPointModel`)."""
+    m11 = n1[0] * n1[0] + n1[1] * n1[1] - n1[2] * n1[2] - n1[3] * n1[3]
+    m12 = n1[0] * n2[0] + n1[1] * n2[1] - n1[2] * n2[2] - n1[3] * n2[3]
+    m22 = n2[0] * n2[0] + n2[1] * n2[1] - n2[2] * n2[2] - n2[3] * n2[3]
+    # eigen-decomposition of the symmetric [[m11, m12], [m12, m22]], ascending
+    mean = 0.5 * (m11 + m22)
+    rad = math.hypot(0.5 * (m11 - m22), m12)
+    lam0, lam1 = mean - rad, mean + rad
+    scale = max(abs(lam0), abs(lam1))
+    if scale == 0.0:
+        return False, 0.0, 0.0  # every e in the null space satisfies the constraint
+    tol = 1e-12 * scale
+    if lam0 > tol or lam1 < -tol:
+        return False, 0.0, 0.0  # definite: no real solution
+    # eigenvector of lam0 from the better-conditioned row of (M - lam0 I) v = 0
+    va = (m12, lam0 - m11)
+    vb = (lam0 - m22, m12)
+    v = va if math.hypot(va[0], va[1]) >= math.hypot(vb[0], vb[1]) else vb
+    nv = math.hypot(v[0], v[1])
+    if nv <= 1e-300:  # M = lam I (then lam = 0, handled above); keep the axes
+        u0x, u0y = 1.0, 0.0
+    else:
+        u0x, u0y = v[0] / nv, v[1] / nv
+    u1x, u1y = -u0y, u0x  # eigenvector of lam1
+    a0 = math.sqrt(max(lam1, 0.0))
+    a1 = math.sqrt(max(-lam0, 0.0))
+    n_sol = 2 if (a0 > 0.0 and a1 > 0.0) else 1
+    rots = np.zeros((4, 3, 3))
+    trans = np.zeros((4, 3))
+    psis = np.empty(4)
+    alphas = np.empty(4)
+    m = 0
+    for j in range(n_sol):
+        sgn = 1.0 if j == 0 else -1.0
+        x = a0 * u0x + sgn * a1 * u1x
+        y = a0 * u0y + sgn * a1 * u1y
+        e = x * n1 + y * n2
+        norm_a = math.hypot(e[0], e[1])
+        if norm_a < 1e-12:
+            continue
+        alpha = math.atan2(e[0] / norm_a, e[1] / norm_a)
+        psi = alpha + math.atan2(e[2] / norm_a, e[3] / norm_a)
+        c, s = math.cos(psi), math.sin(psi)
+        for flip in range(2):  # -e: same psi, reversed translation
+            al = alpha + math.pi * flip
+            rots[m, 0, 0] = c
+            rots[m, 0, 1] = -s
+            rots[m, 1, 0] = s
+            rots[m, 1, 1] = c
+            rots[m, 2, 2] = 1.0
+            trans[m, 0] = math.cos(al)
+            trans[m, 1] = math.sin(al)
+            psis[m] = psi
+            alphas[m] = al
+            m += 1
+    if m == 0:
+        return False, 0.0, 0.0
+    best = _argmin_quality(_errors_kernel(rots[:m], trans[:m], p, q))
+    if best < 0:
+        return False, 0.0, 0.0
+    return True, psis[best], alphas[best]
+
+
+@njit(cache=True, nogil=True)
+def _argmin_quality(err: NDArray[np.float64]) -> int:  # pragma: no cover - compiled
+    """Row with the lowest finite sum of errors (OpenGV's sample quality), -1 if none."""
+    best = -1
+    best_q = np.inf
+    for k in range(err.shape[0]):
+        qk = err[k].sum()
+        if qk < best_q:
+            best_q = qk
+            best = k
+    return best
 
 
 class FivePointModel(_CentralRelativePose):
@@ -384,10 +458,11 @@ class FivePointModel(_CentralRelativePose):
         t = u[:, :, 2]
         rots = np.concatenate([ra, rb, ra, rb])
         trans = np.concatenate([t, t, -t, -t])
-        k = _best_candidate(rots, trans, p, q)
-        if k is None:
-            return None
-        return cls(rots[k], trans[k])
+        best = _argmin_quality(_errors(rots, trans, p, q))
+        return cls(rots[best], trans[best]) if best >= 0 else None
+
+
+_W = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
 
 
 ESTIMATORS: dict[str, type[PlanarTwoPointModel] | type[FivePointModel]] = {
