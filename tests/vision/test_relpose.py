@@ -10,6 +10,7 @@ import pytest
 from floorbot.errors import EstimationFailure, InputError
 from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.vision.features import Features
+from floorbot.vision.minwarp import RelativePose
 from floorbot.vision.ransac import RansacFailure
 from floorbot.vision.relpose import (
     FivePointModel,
@@ -381,6 +382,11 @@ def test_estimate_relative_pose_through_camera_with_extrinsic_rotation(estimator
     assert ang_err(est.bearing_rad, true_alpha) < 1e-6
     assert est.method == "ORB-500"
     assert est.n_inliers >= 180
+    # the same quantities as min-warping's ground truth
+    truth = RelativePose.from_poses(snapshot, current)
+    rp = est.as_relative_pose()
+    assert ang_err(rp.bearing_rad, truth.bearing_rad) < 1e-6
+    assert ang_err(rp.orientation_rad, truth.orientation_rad) < 1e-6
 
 
 def test_bearings_in_robot_undo_the_extrinsic_rotation():

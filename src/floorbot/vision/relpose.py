@@ -61,7 +61,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, ClassVar, Literal, Protocol
+from typing import TYPE_CHECKING, Any, ClassVar, Literal, Protocol
 
 import numpy as np
 import poselib
@@ -73,6 +73,9 @@ from floorbot.errors import EstimationFailure, InputError
 from floorbot.geometry import wrap_angle
 from floorbot.vision.features import Features, match_features
 from floorbot.vision.ransac import RansacFailure, RansacResult, ransac
+
+if TYPE_CHECKING:
+    from floorbot.vision.minwarp import RelativePose
 
 __all__ = [
     "ESTIMATORS",
@@ -603,6 +606,12 @@ class FeatureRelativePose:
     rotation_snapshot_from_current: NDArray[np.float64]
     translation_in_snapshot: NDArray[np.float64]
     inliers: NDArray[np.bool_]
+
+    def as_relative_pose(self) -> RelativePose:
+        """The planar (α, ψ) as min-warping's :class:`~floorbot.vision.minwarp.RelativePose`."""
+        from floorbot.vision.minwarp import RelativePose
+
+        return RelativePose(bearing_rad=self.bearing_rad, orientation_rad=self.orientation_rad)
 
 
 class RelativePoseFailure(EstimationFailure):
