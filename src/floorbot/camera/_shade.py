@@ -228,3 +228,15 @@ def shade(
                     e += l_int[li] * lobe * cos_s * vis / (r2 + l_soft2[li])
             irr += e
         out[j] = emit + albedo * irr * _INV_PI
+
+
+@numba.njit(cache=True, fastmath=True)
+def rotate_rays(rays: NDArray[np.float64], rotation: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``rays @ rotation.T`` for (N, 3) rays, single-threaded (no BLAS thread pool)."""
+    n = rays.shape[0]
+    out = np.empty((n, 3))
+    for i in range(n):
+        x, y, z = rays[i, 0], rays[i, 1], rays[i, 2]
+        for k in range(3):
+            out[i, k] = rotation[k, 0] * x + rotation[k, 1] * y + rotation[k, 2] * z
+    return out

@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 from shapely.geometry import Point
 
 from floorbot.body import RobotGeometry
-from floorbot.camera._shade import shade
+from floorbot.camera._shade import rotate_rays, shade
 from floorbot.camera.exposure import ExposureParams, expose
 from floorbot.camera.lighting import LightingParams, SceneLighting, scene_lighting
 from floorbot.camera.model import CameraModel, EquidistantFisheye
@@ -109,7 +109,9 @@ class RenderResult:
     exposure_gain : float
         The gain ``a`` of the exposure control (Section 5.3.1).
     timings_ms : dict[str, float]
-        Wall-clock time of the stages (rays, cast, shadows, shade, lens, expose, total).
+        Wall-clock time of the stages: rays, cast, shadows, shade, lens, expose and their
+        total; ``prepare`` is the one-off time of building the 3D model and the
+        light-visibility grid on first use (not part of ``total``).
     """
 
     image: NDArray[np.uint8]
@@ -267,8 +269,10 @@ class Renderer:
         """Linear radiance image (H, W) float32 (after vignetting and lens blur) and timings."""
         if quality not in QUALITIES:
             raise InputError("quality", f"unknown quality {quality!r}; expected one of {QUALITIES}")
+        t_prep = time.perf_counter()
         light = self.lighting(lighting)
         self.check_pose(pose)
+        _ = self.scene, light.grid  # built on first use, then cached
         alpha, beta = (float(tilt[0]), float(tilt[1]))
         if not (math.isfinite(alpha) and math.isfinite(beta)):
             raise InputError("tilt", f"tilt must be finite, got {tilt!r}")
@@ -279,7 +283,7 @@ class Renderer:
         scene = self.scene
         grid = light.grid
         rotation, origin = self.camera_in_world(pose, (alpha, beta))
-        dirs = bundle.rays_in_camera @ rotation.T
+        dirs = rotate_rays(bundle.rays_in_camera, rotation)
         t1 = time.perf_counter()
         prim, dist = scene.cast(origin, dirs)
         t2 = time.perf_counter()
@@ -355,6 +359,7 @@ class Renderer:
             img = np.asarray(blurred, dtype=np.float32)
         t5 = time.perf_counter()
         timings.update(
+            prepare=(t0 - t_prep) * 1e3,
             rays=(t1 - t0) * 1e3,
             cast=(t2 - t1) * 1e3,
             shadows=(t3 - t2) * 1e3,
@@ -404,7 +409,7 @@ class Renderer:
         )
         t2 = time.perf_counter()
         timings["expose"] = (t2 - t1) * 1e3
-        timings["total"] = (t2 - t0) * 1e3
+        timings["total"] = (t2 - t0) * 1e3 - timings["prepare"]
         return RenderResult(exposed.image, radiance, exposed.gain, timings)
 
     @cached_property

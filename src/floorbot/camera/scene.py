@@ -19,8 +19,10 @@ build such a model from a :class:`~floorbot.world.model.World`:
 Each face carries a material index and a world-anchored planar texture mapping
 ``s = p . s_axis + s_offset``, ``t = p . t_axis + t_offset`` (metres): for vertical faces ``s`` runs
 horizontally along the face and ``t`` is ``z``; for horizontal faces ``(s, t) = (x, y)``. The
-scene is cached per world (:func:`scene_for`), together with the Embree intersectors of all faces
-and of the occluders that cast shadows (panes, lamps and posters do not).
+scene is cached per world (:func:`scene_for`), together with its Embree scenes (embreex, the
+engine of trimesh's ``RayMeshIntersector``, queried directly so that one call returns face ids and
+hit distances) of all faces and of the occluders that cast shadows (panes, lamps, posters, floor
+and ceiling do not).
 """
 
 from __future__ import annotations
@@ -36,7 +38,6 @@ import shapely
 import trimesh
 from numpy.typing import NDArray
 from shapely.geometry import Point
-from trimesh.ray.ray_pyembree import RayMeshIntersector
 
 from floorbot.camera.textures import (
     Texture,
@@ -355,27 +356,13 @@ class Scene:
         return len(self.face_material)
 
     @cached_property
-    def intersector(self) -> RayMeshIntersector:
-        """Embree intersector over all faces (primary rays)."""
-        return RayMeshIntersector(self.mesh, scale_to_box=False)
+    def _embree(self) -> _Embree:
+        return _Embree(np.asarray(self.mesh.vertices), np.asarray(self.mesh.faces))
 
     @cached_property
-    def occluder_mesh(self) -> trimesh.Trimesh:
-        """The faces that cast shadows."""
-        faces = self.mesh.faces[self.face_occluder]
-        return trimesh.Trimesh(self.mesh.vertices, faces, process=False)
-
-    @cached_property
-    def occluder_intersector(self) -> RayMeshIntersector:
-        """Embree intersector over the occluders (shadow rays)."""
-        return RayMeshIntersector(self.occluder_mesh, scale_to_box=False)
-
-    @cached_property
-    def occluder_plane(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Normals (K, 3) and plane offsets (K,) of the occluder faces."""
-        return (
-            self.face_normal[self.face_occluder].astype(np.float64),
-            self.face_plane_d[self.face_occluder],
+    def _embree_occluders(self) -> _Embree:
+        return _Embree(
+            np.asarray(self.mesh.vertices), np.asarray(self.mesh.faces)[self.face_occluder]
         )
 
     def cast(
@@ -383,53 +370,84 @@ class Scene:
     ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
         """First hits of rays: face index (-1 for a miss) and distance (inf for a miss).
 
+        One Embree query for all rays (no per-ray Python loop).
+
         Parameters
         ----------
         origins : (N, 3) or (3,) float
         directions : (N, 3) float, unit length
         """
-        d = np.asarray(directions, dtype=np.float64)
-        o = np.broadcast_to(np.asarray(origins, dtype=np.float64), d.shape)
-        tri = np.asarray(self.intersector.intersects_first(o, d), dtype=np.int64)
-        return tri, _plane_distance(tri, o, d, self.face_normal, self.face_plane_d)
+        return self._embree.first(origins, directions)
 
     def occluded(
         self, points: NDArray[np.floating], light_position: NDArray[np.floating]
     ) -> NDArray[np.bool_]:
         """Whether the segment from a light to each point (N, 3) is blocked by an occluder.
 
-        Rays are cast from the light towards the points (one Embree query); a point counts as
-        occluded if an occluder lies between, more than 2 mm before the point.
+        One Embree occlusion query from the light towards the points; an occluder counts if it
+        lies more than 2 mm before the point.
         """
         p = np.asarray(points, dtype=np.float64)
         lp = np.asarray(light_position, dtype=np.float64)
         vec = p - lp
         dist = np.linalg.norm(vec, axis=-1)
         d = vec / np.maximum(dist, 1e-12)[:, None]
-        o = np.broadcast_to(lp, p.shape)
-        tri = np.asarray(self.occluder_intersector.intersects_first(o, d), dtype=np.int64)
-        n, pd = self.occluder_plane
-        t = _plane_distance(tri, o, d, n, pd)
-        return t < dist - 2e-3
+        return self._embree_occluders.occluded(lp, d, np.maximum(dist - 2e-3, 0.0))
 
 
-def _plane_distance(
-    tri: NDArray[np.int64],
-    origins: NDArray[np.float64],
-    directions: NDArray[np.float64],
-    normals: NDArray[np.floating],
-    plane_d: NDArray[np.float64],
-) -> NDArray[np.float64]:
-    hit = tri >= 0
-    t = np.full(len(tri), np.inf)
-    idx = tri[hit]
-    n = normals[idx].astype(np.float64)
-    denom = np.einsum("ij,ij->i", n, directions[hit])
-    num = plane_d[idx] - np.einsum("ij,ij->i", n, origins[hit])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        th = num / denom
-    t[hit] = np.where(np.isfinite(th) & (th >= 0), th, 0.0)
-    return t
+class _Embree:
+    """An Embree scene (embreex, the engine behind trimesh's ``RayMeshIntersector``).
+
+    Vertices are stored relative to their minimum corner in float32; queries return Embree's
+    hit distance directly.
+    """
+
+    def __init__(self, vertices: NDArray[np.float64], faces: NDArray[np.int64]) -> None:
+        from embreex import rtcore_scene
+        from embreex.mesh_construction import TriangleMesh
+
+        self.origin = vertices.min(axis=0) if len(vertices) else np.zeros(3)
+        self.scene = rtcore_scene.EmbreeScene()
+        self.n_faces = len(faces)
+        if self.n_faces:
+            TriangleMesh(
+                scene=self.scene,
+                vertices=np.ascontiguousarray(vertices - self.origin, dtype=np.float32),
+                indices=np.ascontiguousarray(faces, dtype=np.int32),
+            )
+
+    def _rays(
+        self, origins: NDArray[np.floating], directions: NDArray[np.floating]
+    ) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+        d = np.ascontiguousarray(directions, dtype=np.float32)
+        o = np.asarray(origins, dtype=np.float64) - self.origin
+        o32 = np.ascontiguousarray(np.broadcast_to(o.astype(np.float32), d.shape))
+        return o32, d
+
+    def first(
+        self, origins: NDArray[np.floating], directions: NDArray[np.floating]
+    ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        o, d = self._rays(origins, directions)
+        if self.n_faces == 0:
+            return np.full(len(d), -1, np.int64), np.full(len(d), np.inf)
+        res = self.scene.run(o, d, output=1)
+        prim = res["primID"].astype(np.int64)
+        dist = np.where(prim >= 0, res["tfar"].astype(np.float64), np.inf)
+        return prim, dist
+
+    def occluded(
+        self,
+        origins: NDArray[np.floating],
+        directions: NDArray[np.floating],
+        max_dist: NDArray[np.floating],
+    ) -> NDArray[np.bool_]:
+        o, d = self._rays(origins, directions)
+        if self.n_faces == 0:
+            return np.zeros(len(d), bool)
+        hit = self.scene.run(
+            o, d, dists=np.ascontiguousarray(max_dist, dtype=np.float32), query="OCCLUDED"
+        )
+        return np.asarray(hit) >= 0
 
 
 # ----------------------------------------------------------------------------- building

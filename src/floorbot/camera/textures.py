@@ -30,6 +30,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 from numpy.typing import NDArray
+from PIL import Image
 
 from floorbot.errors import InputError
 
@@ -92,9 +93,13 @@ def _photo_gray(name: str) -> NDArray[np.float32]:
 
     fname = _PHOTO_FILES.get(name, name)
     path = Path(skimage.data.__file__).parent / fname
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if img is None:
-        raise InputError("textures", f"bundled scikit-image photo {fname!r} is not available")
+    try:
+        with Image.open(path) as im:
+            img = np.asarray(im.convert("L"))
+    except OSError as exc:
+        raise InputError(
+            "textures", f"bundled scikit-image photo {fname!r} is not available"
+        ) from exc
     gray = img.astype(np.float32) / np.float32(255.0)
     # A compromise between the encoded values and linear sRGB (exponent 2.4 would make prints
     # look much darker than on a real wall under the exposure control).

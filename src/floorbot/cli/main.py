@@ -14,11 +14,12 @@ from collections.abc import Sequence
 
 from floorbot import __version__
 from floorbot.cli import bench as bench_cli
+from floorbot.cli import render as render_cli
 from floorbot.cli import sim as sim_cli
 from floorbot.cli import world as world_cli
 from floorbot.errors import FloorbotError
 
-COMMAND_MODULES = (bench_cli, sim_cli, world_cli)
+COMMAND_MODULES = (bench_cli, render_cli, sim_cli, world_cli)
 
 
 def build_parser() -> argparse.ArgumentParser:
