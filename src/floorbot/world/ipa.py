@@ -29,8 +29,8 @@ mirrored) and covers +-0.025 m around it.
   are filled). All are labelled ``"room"`` (the ground truth has no categories).
 * **Doors**: pixels free in ``NAME.png`` but dark in the ground truth are the drawn door lines;
   a thin elongated component whose two ends touch occupied pixels becomes an :class:`Opening` of
-  kind ``"door"`` spanning exactly the free gap (depth below the line's width, so it never cuts a
-  wall box).
+  kind ``"door"`` (``"passage"`` above ``passage_min_width_m``, 2 m) spanning exactly the free
+  gap; its depth is the line's width, reduced where needed so it cuts no wall box beside it.
 * **Home**: the free pixel farthest from any obstacle in the largest room (first in raster order
   on ties), heading 0.
 * **Lights**: ceiling lamps on a ``lamp_spacing_m`` grid in every room (at least one per room),
@@ -40,6 +40,7 @@ mirrored) and covers +-0.025 m around it.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -82,6 +83,8 @@ class IpaParams:
         Door-line components thicker than this (short side) are not door lines.
     door_min_length_m : float
         Shortest door.
+    passage_min_width_m : float
+        Door lines wider than this are passageways without lintel (open halls).
     ceiling_height_m : float
         Ceiling and wall height.
     lamp_spacing_m : float
@@ -101,6 +104,7 @@ class IpaParams:
     simplify_px: float = 1.0
     door_max_width_px: int = 6
     door_min_length_m: float = 0.5
+    passage_min_width_m: float = 2.0
     ceiling_height_m: float = 2.5
     lamp_spacing_m: float = 4.0
     lamp_below_ceiling_m: float = 0.1
@@ -172,7 +176,7 @@ def import_ipa(
             str(gt_path), f"ground truth has no white region larger than {params.min_room_px} px"
         )
     door_lines = (base >= params.free_min_value) & ~rooms_mask
-    openings = _doors(door_lines, occupied, h_px, params)
+    openings = _safe_openings(_doors(door_lines, occupied, h_px, params), walls)
     home = _home(free, room_masks, h_px, params)
     if home is None:
         raise FloorPlanImportError(str(base_path), "no room has space for the robot's home pose")
@@ -382,16 +386,48 @@ def _doors(
         else:
             xx = fixed * res
             start, end = (xx, (h_px - 1 - b - 0.5) * res), (xx, (h_px - 1 - a + 0.5) * res)
+        width_m = (b - a + 1) * res
         out.append(
             Opening(
                 (_r(start[0]), _r(start[1])),
                 (_r(end[0]), _r(end[1])),
-                "door",
+                "passage" if width_m > params.passage_min_width_m else "door",
                 2.0,
-                # thinner than the drawn line, so it never reaches a wall box beside the door
-                _r(max(0.005, 0.8 * min(w, h) * res)),
+                _r(max(0.01, min(w, h) * res)),
             )
         )
+    return out
+
+
+def _safe_openings(openings: list[Opening], walls: list[Wall]) -> list[Opening]:
+    """Thin each opening so that it cuts no wall box (World.wall_pieces' overlap rule).
+
+    An opening removes a wall that runs along it (within 15 deg) when both its end points lie
+    within half the summed thicknesses of the wall's centre line and it overlaps the wall; here
+    every such wall lies beside the door line, so the opening's depth is reduced below
+    ``2 d - t_wall`` for each; an opening that would need less than 5 mm is dropped.
+    """
+    if not openings:
+        return []
+    ws = np.array([[w.start, w.end] for w in walls])
+    wt = np.array([w.thickness_m for w in walls])
+    a, d = ws[:, 0], ws[:, 1] - ws[:, 0]
+    length = np.hypot(d[:, 0], d[:, 1])
+    u = d / length[:, None]
+    out = []
+    for o in openings:
+        seg = np.array([o.start, o.end])
+        v = (seg[1] - seg[0]) / o.width_m
+        parallel = np.abs(u @ v) >= np.cos(np.radians(15.0))
+        rel = seg[None, :, :] - a[:, None, :]
+        along = (rel * u[:, None, :]).sum(-1)
+        across = np.abs(rel[..., 0] * u[:, None, 1] - rel[..., 1] * u[:, None, 0]).max(1)
+        overlap = np.minimum(along.max(1), length) - np.maximum(along.min(1), 0.0)
+        risky = parallel & (overlap > 1e-6)
+        limit = 2.0 * across[risky] - wt[risky] - 1e-4
+        t = o.thickness_m if not limit.size else min(o.thickness_m, float(limit.min()))
+        if t >= 0.005:
+            out.append(dataclasses.replace(o, thickness_m=_r(t)))
     return out
 
 

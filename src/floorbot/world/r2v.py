@@ -22,14 +22,16 @@ Pipeline (all choices are ours; the dissertation is silent on imported plans):
    between several), or one inferred from its fixtures (bathtub -> bathroom, ...), else
    ``"unknown"``. Unlabelled polygons narrower than ``sliver_width_m`` are wall interiors and are
    dropped. A closet rectangle covering at least half of its polygon makes that polygon a room
-   labelled ``closet``, otherwise it is a wardrobe; a pipe-shaft polygon is no room. Balconies stay
+   labelled ``closet``, otherwise it is a wardrobe; a walled pipe shaft is a room labelled
+   ``pipe_shaft`` filled by a column to the ceiling. Balconies stay
    rooms labelled ``balcony`` (outside the flat's envelope, but part of the plan); the home pose is
    never on a balcony. Rooms with holes are cut open along a 1 mm slit so every room is one simple
    ring (the world format's room polygons have no holes).
 4. **Walls**: the noded wall lines, each classified from the rooms on its two sides: exterior
    (one side outside or balcony) 0.15 m, interior 0.10 m, balcony railing (balcony/outside only)
    0.10 m and 1.1 m high; pieces meeting other walls are extended by half their thickness so
-   corners close.
+   corners close. The rooms are then polygonised once more from these final walls and the
+   openings, so that rooms and walls agree exactly.
 5. **Openings**: every door segment is an :class:`Opening`; wider than ``passage_min_width_m``
    (1.2 m) it is a ``"passage"`` without lintel, else a ``"door"`` with a lintel at 2.0 m.
 6. **Fixtures**: furniture boxes (cabinet builder) clipped to the room side of the walls.
@@ -88,6 +90,7 @@ LABEL_PRIORITY: tuple[str, ...] = (
     "closet",
     "storage",
     "balcony",
+    "pipe_shaft",
 )
 #: Label inferred for an unlabelled polygon from the fixtures whose centre it contains.
 FIXTURE_ROOM_LABEL: dict[str, str] = {
@@ -141,7 +144,7 @@ class R2VParams:
         Polygons smaller than this are dropped.
     fixture_room_fraction : float
         A closet or pipe-shaft rectangle covering this share of its polygon makes the polygon a
-        closet room (or no room, for a pipe shaft) instead of a fixture inside a room.
+        closet room (or a ``pipe_shaft`` room) instead of a fixture inside a room.
     closet_room_max_area_m2 : float
         A closet or pipe-shaft rectangle in a polygon at most this large does the same.
     window_labels : tuple of str
@@ -266,6 +269,15 @@ def import_r2v(
     rng = np.random.default_rng(seed)
     walls = _make_walls(wall_lines, rooms, params)
     openings = _make_openings(door_segs, walls, params)
+    # the rooms are the regions the final walls (closed at the corners) and doors enclose
+    final_lines = [LineString([w.start, w.end]) for w in walls]
+    final_lines += [LineString([o.start, o.end]) for o in openings]
+    polys = shapely.get_parts(
+        shapely.polygonize(shapely.get_parts(shapely.union_all(final_lines)))
+    ).tolist()
+    rooms, fixture_rects = _label_rooms([p for p in polys if p.area > 1e-9], rects, params)
+    if not rooms:
+        raise FloorPlanImportError(src, "no enclosed region is large enough to be a room")
     wall_area = shapely.union_all(
         [LineString([w.start, w.end]).buffer(w.thickness_m / 2.0, cap_style="flat") for w in walls]
     )
@@ -279,7 +291,7 @@ def import_r2v(
             ("night",),
         )
         for _, label, shape in rooms
-        if label != "balcony"
+        if label not in ("balcony", "pipe_shaft")
     ]
     room_objs = tuple(
         Room(name, label, _ring(shape))  # one simple ring each
@@ -517,7 +529,6 @@ def _label_rooms(
     tree = shapely.STRtree(polys)
     labels: list[list[str]] = [[] for _ in polys]
     fixture_hint: list[list[str]] = [[] for _ in polys]
-    shaft = [False] * len(polys)
     fixtures: list[tuple[str, Polygon]] = []
 
     def host(r: Polygon) -> int | None:
@@ -544,8 +555,9 @@ def _label_rooms(
             if big and h is not None:
                 if cat == "closet":
                     labels[h].append("closet")
-                else:
-                    shaft[h] = True
+                else:  # a walled pipe shaft: a room of its own, filled by the shaft's column
+                    labels[h].append("pipe_shaft")
+                    fixtures.append((cat, r))
             else:
                 fixtures.append((cat, r))
                 if h is not None and cat in FIXTURE_ROOM_LABEL:
@@ -558,8 +570,6 @@ def _label_rooms(
     rank = {lab: i for i, lab in enumerate(LABEL_PRIORITY)}
     rooms: list[tuple[str, str, Polygon]] = []
     for i, p in enumerate(polys):
-        if shaft[i] and not labels[i]:
-            continue
         if p.area < params.min_room_area_m2:
             continue
         cand = labels[i] or fixture_hint[i]

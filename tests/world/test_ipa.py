@@ -1,0 +1,184 @@
+"""Tests of the ipa occupancy-map importer (synthetic maps and the 12 shared maps)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from floorbot.errors import FloorPlanImportError
+from floorbot.world.io import validate_world, world_to_dict
+from floorbot.world.ipa import IpaParams, import_ipa, read_gray_png, wall_rectangles
+from floorbot.world.model import World
+
+DATA = Path(__file__).parents[2] / ".." / "shared" / "data" / "floorplans" / "ipa"
+MAPS = (
+    sorted(p for p in DATA.glob("*.png") if not p.stem.endswith(("_furnitures", "_segmentation")))
+    if DATA.is_dir()
+    else []
+)
+RES = 0.05
+
+
+def _obstacle_mask(world: World, shape: tuple[int, int]) -> np.ndarray:
+    """Rasterise the robot-height obstacle footprints (axis-aligned boxes) back to pixels."""
+    h_px = shape[0]
+    mask = np.zeros(shape, bool)
+    for o in world.obstacles():
+        x0, y0, x1, y1 = o.polygon.bounds
+        assert o.polygon.area == pytest.approx((x1 - x0) * (y1 - y0), rel=1e-6)  # axis-aligned
+        c0, c1 = round(x0 / RES + 0.5), round(x1 / RES - 0.5)
+        r0, r1 = round(h_px - 1 - (y1 / RES - 0.5)), round(h_px - 1 - (y0 / RES + 0.5))
+        mask[r0 : r1 + 1, c0 : c1 + 1] = True
+    return mask
+
+
+def _gt_regions(gt: np.ndarray) -> list[int]:
+    _n, _, stats, _ = cv2.connectedComponentsWithStats((gt > 250).astype(np.uint8), connectivity=4)
+    return sorted(int(a) for a in stats[1:, 4] if a > 100)
+
+
+def _write_map(folder: Path, name: str, occ: np.ndarray, gt: np.ndarray) -> Path:
+    base = folder / f"{name}.png"
+    cv2.imwrite(str(base), occ)
+    cv2.imwrite(str(folder / f"{name}_gt_segmentation.png"), gt)
+    cv2.imwrite(str(folder / f"{name}_furnitures.png"), occ)
+    return base
+
+
+@pytest.fixture
+def two_rooms(tmp_path: Path) -> Path:
+    """60 x 100 px: two rooms split by a wall with a 20 px doorway, a door line drawn across."""
+    occ = np.full((60, 100), 255, np.uint8)
+    occ[:3, :] = occ[-3:, :] = 0
+    occ[:, :3] = occ[:, -3:] = 0
+    occ[:, 49:52] = 0
+    occ[20:40, 49:52] = 255  # the doorway
+    occ[5:8, 10:14] = 100  # a small occupied box in the left room (a hole in the room)
+    gt = occ.copy()
+    gt[20:40, 50] = 0  # the door line
+    return _write_map(tmp_path, "two", occ, gt)
+
+
+def test_synthetic_map(two_rooms: Path) -> None:
+    w = import_ipa(two_rooms)
+    assert len(w.rooms) == 2
+    occ = read_gray_png(two_rooms)
+    np.testing.assert_array_equal(_obstacle_mask(w, occ.shape), occ < 250)
+    areas = sorted(round(r.shape.area / RES**2) for r in w.rooms)
+    gt = read_gray_png(two_rooms.parent / "two_gt_segmentation.png")
+    assert areas == _gt_regions(gt)
+    assert len(w.openings) == 1
+    door = w.openings[0]
+    assert door.kind == "door" and door.width_m == pytest.approx(20 * RES)
+    assert door.center[0] == pytest.approx(50 * RES)
+    # y points up: image row 30 (centre of the doorway) is y = (H - 1 - 30) * res
+    assert door.center[1] == pytest.approx((59 - 29.5) * RES)
+    validate_world(w)
+    assert w.lights and all(light.kind == "lamp" for light in w.lights)
+    assert all(w.room_at(light.position[0], light.position[1]) for light in w.lights)
+
+
+def test_wall_rectangles_cover_mask_exactly() -> None:
+    rng = np.random.default_rng(0)
+    mask = rng.random((40, 50)) < 0.3
+    rects = wall_rectangles(mask, 4)
+    cover = np.zeros(mask.shape, int)
+    for r0, r1, c0, c1 in rects:
+        assert min(r1 - r0, c1 - c0) + 1 <= 4
+        cover[r0 : r1 + 1, c0 : c1 + 1] += 1
+    np.testing.assert_array_equal(cover, mask.astype(int))
+    big = np.ones((100, 100), bool)
+    assert all(min(r1 - r0, c1 - c0) + 1 <= 40 for r0, r1, c0, c1 in wall_rectangles(big, 40))
+
+
+def test_image_mode_errors(tmp_path: Path, two_rooms: Path) -> None:
+    occ = read_gray_png(two_rooms)
+    colour = np.stack([occ, occ, occ], axis=-1)
+    colour[10, 10] = (0, 0, 255)
+    p = tmp_path / "colour.png"
+    cv2.imwrite(str(p), colour)
+    with pytest.raises(FloorPlanImportError, match="BGR colour"):
+        read_gray_png(p)
+    p16 = tmp_path / "deep.png"
+    cv2.imwrite(str(p16), occ.astype(np.uint16) * 257)
+    with pytest.raises(FloorPlanImportError, match="16-bit"):
+        import_ipa(p16)
+    # gray stored as three equal channels is accepted
+    cv2.imwrite(str(p), np.stack([occ, occ, occ], axis=-1))
+    np.testing.assert_array_equal(read_gray_png(p), occ)
+    junk = tmp_path / "junk.png"
+    junk.write_bytes(b"not a png at all")
+    with pytest.raises(FloorPlanImportError, match="cannot read"):
+        import_ipa(junk)
+
+
+def test_missing_and_broken_inputs(tmp_path: Path, two_rooms: Path) -> None:
+    with pytest.raises(FloorPlanImportError, match="does not exist"):
+        import_ipa(tmp_path / "nothing.png")
+    (tmp_path / "two_furnitures.png").unlink()
+    import_ipa(two_rooms)  # the base variant does not need it
+    with pytest.raises(FloorPlanImportError, match="companion") as exc:
+        import_ipa(two_rooms, furnished=True)
+    assert "two_furnitures.png" in str(exc.value)
+    free = np.full((30, 30), 255, np.uint8)
+    with pytest.raises(FloorPlanImportError, match="no occupied pixels"):
+        import_ipa(_write_map(tmp_path, "free", free, free))
+    occ = read_gray_png(two_rooms)
+    with pytest.raises(FloorPlanImportError, match="no white region"):
+        import_ipa(_write_map(tmp_path, "dark", occ, np.zeros_like(occ)))
+    with pytest.raises(FloorPlanImportError, match="px, base map is"):
+        import_ipa(_write_map(tmp_path, "size", occ, occ[:, :50].copy()))
+
+
+def test_determinism(two_rooms: Path) -> None:
+    assert world_to_dict(import_ipa(two_rooms, seed=4)) == world_to_dict(
+        import_ipa(two_rooms, seed=4)
+    )
+    contrasts = {import_ipa(two_rooms, seed=s).passage_contrast for s in range(8)}
+    assert len(contrasts) > 1
+
+
+# ---------------------------------------------------------------------- the shared maps
+@pytest.fixture(scope="module")
+def imported() -> dict[tuple[str, bool], World]:
+    if len(MAPS) != 12:
+        pytest.skip(f"the 12 ipa maps were not found at {DATA}")
+    return {(p.stem, f): import_ipa(p, furnished=f) for p in MAPS for f in (False, True)}
+
+
+@pytest.mark.parametrize("furnished", [False, True])
+def test_shared_maps(imported: dict[tuple[str, bool], World], furnished: bool) -> None:
+    params = IpaParams()
+    worst = 0.0
+    for p in MAPS:
+        w = imported[(p.stem, furnished)]
+        gt = read_gray_png(DATA / f"{p.stem}_gt_segmentation.png")
+        regions = _gt_regions(gt)
+        areas = sorted(r.shape.area / RES**2 for r in w.rooms)
+        assert len(areas) == len(regions), p.stem
+        for a, b in zip(areas, regions, strict=True):
+            worst = max(worst, abs(a - b) / b)
+            assert a == pytest.approx(b, rel=0.02), p.stem
+        source = read_gray_png(DATA / (f"{p.stem}_furnitures.png" if furnished else p.name))
+        occupied = source < params.free_min_value
+        mask = _obstacle_mask(w, source.shape)
+        # every free pixel stays free, every occupied pixel next to free space is an obstacle
+        assert not (mask & ~occupied).any(), p.stem
+        band = cv2.dilate((~occupied).astype(np.uint8), np.ones((21, 21), np.uint8)) > 0
+        np.testing.assert_array_equal(mask, occupied & band)
+        assert not w.footprint_collides(w.home.x, w.home.y)
+        assert w.room_at(w.home.x, w.home.y) is not None
+    print(f"ipa ({'furnished' if furnished else 'base'}): worst room area error {worst:.4%}")
+
+
+def test_shared_maps_have_doors(imported: dict[tuple[str, bool], World]) -> None:
+    counts = {stem: len(w.openings) for (stem, f), w in imported.items() if not f}
+    print("ipa doors per map:", counts)
+    assert sum(c > 0 for c in counts.values()) >= 10
+    for w in imported.values():
+        for o in w.openings:
+            assert o.width_m >= 0.5
+            assert (o.kind == "passage") == (o.width_m > IpaParams().passage_min_width_m)
