@@ -14,6 +14,8 @@ Run: ``floorbot bench import [--repeats N]``.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +23,7 @@ import numpy as np
 from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
 from floorbot.world.furnish import furnish
 from floorbot.world.ipa import import_ipa
+from floorbot.world.model import World
 from floorbot.world.r2v import import_r2v
 
 DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "floorplans"
@@ -36,11 +39,15 @@ def _stats(per_item_ms: list[float], repeats: int) -> TimingStats:
     )
 
 
-def _median_ms(fn: object, repeats: int) -> float:
+def _import_furnished(path: Path, seed: int) -> World:
+    return furnish(import_r2v(path, seed=seed), np.random.default_rng(seed))
+
+
+def _median_ms(fn: Callable[[], object], repeats: int) -> float:
     samples = []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        fn()  # type: ignore[operator]
+        fn()
         samples.append((time.perf_counter() - t0) * 1e3)
     return float(np.median(samples))
 
@@ -56,13 +63,8 @@ def main(repeats: int = 3) -> None:
         plans = [plans[i] for i in sorted(idx)]
     imp, full = [], []
     for i, p in enumerate(plans):
-        imp.append(_median_ms(lambda p=p, i=i: import_r2v(p, seed=i), repeats))
-        full.append(
-            _median_ms(
-                lambda p=p, i=i: furnish(import_r2v(p, seed=i), np.random.default_rng(i)),
-                repeats,
-            )
-        )
+        imp.append(_median_ms(partial(import_r2v, p, seed=i), repeats))
+        full.append(_median_ms(partial(_import_furnished, p, i), repeats))
     label = f"{len(plans)} plans, per-plan median of {repeats}"
     rows = [
         BenchRow(f"import_r2v ({label})", _stats(imp, repeats), 500.0, "issue target"),
@@ -78,7 +80,7 @@ def main(repeats: int = 3) -> None:
     ipa_rows = []
     for p in maps:
         for furnished in (False, True):
-            st = time_call(lambda p=p, f=furnished: import_ipa(p, furnished=f), repeats, warmup=0)
+            st = time_call(partial(import_ipa, p, furnished=furnished), repeats, warmup=0)
             name = f"import_ipa {p.stem}{' (furnished)' if furnished else ''}"
             ipa_rows.append(BenchRow(name, st, None, ""))
     if ipa_rows:
