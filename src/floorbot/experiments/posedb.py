@@ -1,0 +1,228 @@
+"""The four pose-grid image databases of Section 3.2.1 (``floorbot db build``).
+
+``LabD``, ``LabN``, ``OfficeD``, ``OfficeN``: rendered from the built-in ``lab`` and ``office``
+worlds on the 16 x 12 grid (15 cm) x 4 headings = 768 images, with small random placement errors
+(:class:`~floorbot.experiments.imagedb.PoseGridParams`), in the ``day`` and ``night`` lighting
+sets, at full (1280 x 1024) and half (640 x 512) resolution. Each is a self-describing directory
+(:mod:`floorbot.experiments.imagedb`) named ``<base>-<resolution>`` (e.g. ``LabD-half``);
+``--quick`` databases use a coarse 4 x 3 grid at 75 cm (48 images) and carry a ``-quick`` suffix,
+so they never mix with the full ones.
+
+The images are rendered with the simulator's *true* lens (:func:`~floorbot.camera.calibration.
+robot_lens`); evaluations use the *calibrated* model (:func:`~floorbot.camera.calibration.
+calibrated_robot_camera`), as the dissertation did with its real camera. Each database has its own
+placement seed (the real grids were recorded separately for day and night); the grid origin is
+:func:`floorbot.world.catalog.image_grid_origin`. Rendering runs in parallel through joblib
+(chunks of poses per worker; each worker keeps one renderer per world and resolution), and the
+result does not depend on the number of workers (every image has its own noise seed).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import asdict
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from joblib import Parallel, delayed
+
+from floorbot.errors import InputError
+from floorbot.experiments.imagedb import (
+    ImageDatabase,
+    PoseGridParams,
+    Value,
+    pose_grid,
+    write_database,
+)
+from floorbot.geometry import Pose2D
+
+Resolution = Literal["full", "half"]
+
+BASES: dict[str, tuple[str, str]] = {
+    "LabD": ("lab", "day"),
+    "LabN": ("lab", "night"),
+    "OfficeD": ("office", "day"),
+    "OfficeN": ("office", "night"),
+}
+"""Database base name -> (built-in world, lighting set), Section 3.2.1."""
+
+DAY_NIGHT: tuple[tuple[str, str], ...] = (("LabD", "LabN"), ("OfficeD", "OfficeN"))
+"""The cross-database (day, night) pairs of Section 3.3.3."""
+
+RESOLUTIONS: tuple[Resolution, ...] = ("full", "half")
+
+QUICK_GRID = PoseGridParams(n_x=4, n_y=3, spacing_m=0.75)
+"""Coarse grid of the ``--quick`` databases: 4 x 3 locations x 4 headings = 48 images."""
+
+COLUMNS = ["grid_i", "grid_j", "heading_index", "x", "y", "theta"]
+
+
+def database_name(base: str, resolution: str, *, quick: bool = False) -> str:
+    """Directory name of a database, e.g. ``database_name("LabD", "half") == "LabD-half"``.
+
+    Raises
+    ------
+    InputError
+        Unknown base name or resolution.
+    """
+    if base not in BASES:
+        raise InputError("database", f"unknown database {base!r}; known: {', '.join(BASES)}")
+    if resolution not in RESOLUTIONS:
+        raise InputError("resolution", f"expected 'full' or 'half', got {resolution!r}")
+    return f"{base}-{resolution}" + ("-quick" if quick else "")
+
+
+def database_seed(base: str, seed: int) -> int:
+    """Placement/noise seed of one database (distinct per database, fixed by ``seed``)."""
+    return seed * 10 + list(BASES).index(base)
+
+
+@lru_cache(maxsize=4)
+def _renderer(world_name: str, resolution: str) -> Any:
+    from floorbot.camera.calibration import robot_lens
+    from floorbot.camera.render import Renderer
+    from floorbot.world.resolve import resolve_world
+
+    return Renderer(resolve_world(world_name), robot_lens(resolution))  # type: ignore[arg-type]
+
+
+def _render_chunk(
+    world_name: str, lighting: str, resolution: str, poses: list[tuple[float, float, float, int]]
+) -> list[np.ndarray]:
+    """Render ``(x, y, theta, noise_seed)`` poses in one worker (single-threaded OpenCV)."""
+    import cv2
+
+    cv2.setNumThreads(1)
+    r = _renderer(world_name, resolution)
+    return [r.render(Pose2D(x, y, th), lighting=lighting, seed=s).image for x, y, th, s in poses]
+
+
+def grid_origin(world_name: str) -> tuple[float, float]:
+    """World position of grid location (0, 0) in a built-in world."""
+    from floorbot.world.catalog import image_grid_origin
+    from floorbot.world.resolve import resolve_world
+
+    o = image_grid_origin(resolve_world(world_name))
+    return (float(o[0]), float(o[1]))
+
+
+def build_database(
+    db_dir: str | os.PathLike[str],
+    base: str,
+    resolution: Resolution,
+    *,
+    grid: PoseGridParams | None = None,
+    quick: bool = False,
+    seed: int = 0,
+    workers: int = 1,
+    overwrite: bool = False,
+    render_chunk: Callable[..., list[np.ndarray]] | None = None,
+    origin_xy: tuple[float, float] | None = None,
+) -> ImageDatabase:
+    """Render and write one database (Section 3.2.1).
+
+    Parameters
+    ----------
+    db_dir : path-like
+        Parent directory; the database goes to ``db_dir / database_name(base, resolution)``.
+    base : str
+        ``"LabD"``, ``"LabN"``, ``"OfficeD"`` or ``"OfficeN"``.
+    resolution : {"full", "half"}
+    grid : PoseGridParams, optional
+        The grid (the dissertation's 16 x 12 x 4 by default; ``QUICK_GRID`` for ``quick``).
+    quick : bool
+        Only changes the name suffix (``-quick``).
+    seed : int
+        Base seed; the database's own seed is :func:`database_seed`.
+    workers : int
+        joblib ``n_jobs`` for rendering.
+    render_chunk, origin_xy : optional
+        Replace the renderer (``render_chunk(world, lighting, resolution, poses) -> images``)
+        and the grid origin; for tests with synthetic images.
+    """
+    name = database_name(base, resolution, quick=quick)
+    target = Path(db_dir) / name
+    if target.exists() and not overwrite:
+        return ImageDatabase(target)
+    grid = PoseGridParams() if grid is None else grid
+    world_name, lighting = BASES[base]
+    db_seed = database_seed(base, seed)
+    origin = grid_origin(world_name) if origin_xy is None else origin_xy
+    poses = pose_grid(origin, grid, np.random.default_rng(db_seed))
+    jobs = [
+        (float(p["x"]), float(p["y"]), float(p["theta"]), db_seed * 100_003 + n)
+        for n, p in enumerate(poses)
+    ]
+    n_chunks = max(1, min(len(jobs), 4 * max(1, workers)))
+    chunks = [list(c) for c in np.array_split(np.arange(len(jobs)), n_chunks) if len(c)]
+    fn = render_chunk or _render_chunk
+    parts = Parallel(n_jobs=workers)(
+        delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
+    )
+    images = [img for part in parts for img in part]
+    meta: dict[str, Any] = {
+        "kind": "pose-grid",
+        "name": name,
+        "database": base,
+        "world": world_name,
+        "lighting": lighting,
+        "resolution": resolution,
+        "seed": db_seed,
+        "grid": asdict(grid),
+        "grid_origin_xy_m": list(origin),
+        "pose_frame": "true camera pose in the world frame (x east, y north, theta from x), m/rad",
+        "section": "Fleer 2018, Section 3.2.1",
+    }
+    items: list[tuple[dict[str, Value], np.ndarray]] = list(zip(poses, images, strict=True))
+    return write_database(target, meta, COLUMNS, items, overwrite=overwrite)
+
+
+def build_databases(
+    db_dir: str | os.PathLike[str],
+    *,
+    bases: Sequence[str] = tuple(BASES),
+    resolutions: Sequence[Resolution] = RESOLUTIONS,
+    quick: bool = False,
+    seed: int = 0,
+    workers: int = 1,
+    overwrite: bool = False,
+    progress: Callable[[str], None] | None = None,
+) -> list[ImageDatabase]:
+    """Build (or reuse existing) databases for every base name and resolution."""
+    grid = QUICK_GRID if quick else PoseGridParams()
+    out = []
+    for res in resolutions:
+        for base in bases:
+            db = build_database(
+                db_dir,
+                base,
+                res,
+                grid=grid,
+                quick=quick,
+                seed=seed,
+                workers=workers,
+                overwrite=overwrite,
+            )
+            if progress is not None:
+                progress(f"{db.path}: {len(db)} images {db.shape[1]}x{db.shape[0]}")
+            out.append(db)
+    return out
+
+
+def open_database(
+    db_dir: str | os.PathLike[str], base: str, resolution: str, *, quick: bool = False
+) -> ImageDatabase:
+    """Open an existing database, or raise a clear error telling to run ``floorbot db build``."""
+    name = database_name(base, resolution, quick=quick)
+    path = Path(db_dir) / name
+    if not (path / "meta.json").is_file():
+        flags = " --quick" if quick else ""
+        raise InputError(
+            str(path),
+            f"database missing; run 'floorbot db build --db-dir {db_dir}{flags} "
+            f"--resolution {resolution}' first",
+        )
+    return ImageDatabase(path)
