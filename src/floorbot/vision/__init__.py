@@ -74,3 +74,26 @@ __all__ += [
     "ransac",
     "required_trials",
 ]
+
+# tilt estimation from single panoramic images (Chapter 4)
+from floorbot.vision.tilt import (  # noqa: E402  (after the __all__ of the blocks above)
+    EdgePixels,
+    TiltCorrection,
+    TiltEstimate,
+    TiltFailure,
+    TiltParams,
+    estimate_tilt_image_space,
+    estimate_tilt_vector_consensus,
+    extract_edge_pixels,
+)
+
+__all__ += [
+    "EdgePixels",
+    "TiltCorrection",
+    "TiltEstimate",
+    "TiltFailure",
+    "TiltParams",
+    "estimate_tilt_image_space",
+    "estimate_tilt_vector_consensus",
+    "extract_edge_pixels",
+]
