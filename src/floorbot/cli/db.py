@@ -1,0 +1,71 @@
+"""``floorbot db``: the image databases of Section 3.2.1.
+
+* ``floorbot db build [--db-dir DIR] [--quick] [--resolution full|half|both]
+  [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]`` — render the
+  pose-grid databases (``LabD-half``, ...; ``--quick``: the coarse 48-image ``-quick`` variants)
+  into ``DIR`` (default ``out/db``). Existing databases are kept unless ``--overwrite``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any, cast
+
+from floorbot.errors import InputError
+
+
+def parse_workers(value: int) -> int:
+    """Validate ``--workers``."""
+    if value < 1:
+        raise InputError("--workers", f"must be >= 1, got {value}")
+    return value
+
+
+def _build(args: argparse.Namespace) -> int:
+    from floorbot.experiments.posedb import BASES, build_databases
+
+    workers = parse_workers(args.workers)
+    bases = [b.strip() for b in args.databases.split(",") if b.strip()]
+    for b in bases:
+        if b not in BASES:
+            raise InputError("--databases", f"unknown database {b!r}; known: {', '.join(BASES)}")
+    res = ("full", "half") if args.resolution == "both" else (args.resolution,)
+    t0 = time.perf_counter()
+    dbs = build_databases(
+        args.db_dir,
+        bases=bases,
+        resolutions=cast(Any, res),
+        quick=args.quick,
+        seed=args.seed,
+        workers=workers,
+        overwrite=args.overwrite,
+        progress=print,
+    )
+    print(f"{len(dbs)} databases in {args.db_dir} ({time.perf_counter() - t0:.0f} s)")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``db build``."""
+    p = sub.add_parser("db", help="image databases (Section 3.2.1)")
+    dsub = p.add_subparsers(dest="db_command", metavar="DB_COMMAND")
+
+    def _help(_args: argparse.Namespace) -> int:
+        p.print_help()
+        return 1
+
+    p.set_defaults(func=_help)
+    b = dsub.add_parser("build", help="render LabD/LabN/OfficeD/OfficeN at full/half resolution")
+    b.add_argument("--db-dir", default="out/db", help="parent directory (default out/db)")
+    b.add_argument("--quick", action="store_true", help="coarse 4 x 3 x 4 grid (48 images)")
+    b.add_argument(
+        "--resolution", choices=("full", "half", "both"), default="both", help="(default both)"
+    )
+    b.add_argument(
+        "--databases", default="LabD,LabN,OfficeD,OfficeN", help="comma-separated base names"
+    )
+    b.add_argument("--workers", type=int, default=1, help="parallel render jobs (default 1)")
+    b.add_argument("--seed", type=int, default=0, help="placement/noise seed (default 0)")
+    b.add_argument("--overwrite", action="store_true", help="re-render existing databases")
+    b.set_defaults(func=_build)

@@ -1,0 +1,108 @@
+"""``floorbot eval``: the dissertation's evaluations.
+
+* ``floorbot eval pose [--quick] [--workers N] [--db-dir DIR] [--pairs N]
+  [--resolutions full,half] [--no-build] [--seed S] --out OUT`` — the relative-pose comparison of
+  Chapter 3 (:mod:`floorbot.experiments.pose_eval`): reads the databases from ``DIR`` (default
+  ``out/db``), rendering missing ones first unless ``--no-build`` (then a missing database is a
+  one-line error telling to run ``floorbot db build``), and writes ``pairs.csv``, ``images.csv``,
+  the tables (Markdown, the dissertation's values beside ours), the figures (PNG) and
+  ``summary.json`` into ``OUT``. ``--quick``: coarse half-resolution databases, 50 pairs per set.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import time
+
+import numpy as np
+
+from floorbot.cli.db import parse_workers
+from floorbot.errors import InputError
+
+
+def _pose(args: argparse.Namespace) -> int:
+    from floorbot.experiments.pose_eval import (
+        PoseEvalParams,
+        load_databases,
+        run_pose_eval,
+        write_outputs,
+    )
+
+    workers = parse_workers(args.workers)
+    params = PoseEvalParams.quick() if args.quick else PoseEvalParams()
+    changes: dict[str, object] = {"seed": args.seed}
+    if args.pairs is not None:
+        if args.pairs < 1:
+            raise InputError("--pairs", f"must be >= 1, got {args.pairs}")
+        changes["n_pairs"] = args.pairs
+    if args.resolutions is not None:
+        wanted = tuple(r.strip() for r in args.resolutions.split(",") if r.strip())
+        for r in wanted:
+            if r not in ("full", "half"):
+                raise InputError("--resolutions", f"expected full and/or half, got {r!r}")
+        changes["resolutions"] = wanted
+        if "full" not in wanted:
+            changes["tilt_resolution"] = "half"
+    params = dataclasses.replace(params, **changes)  # type: ignore[arg-type]
+    t0 = time.perf_counter()
+    dbs = {
+        r: load_databases(
+            args.db_dir,
+            r,
+            quick=args.quick,
+            build_missing=not args.no_build,
+            workers=workers,
+            seed=args.seed,
+            progress=print,
+        )
+        for r in params.all_resolutions
+    }
+    res = run_pose_eval(dbs, params, workers=workers, progress=print)
+    ref = dbs[params.all_resolutions[0]]
+    poses = {
+        b: np.stack([d.column("x"), d.column("y"), d.column("theta")], axis=1)
+        for b, d in ref.items()
+    }
+    doc = write_outputs(res, args.out, poses)
+    n = len(res.pairs)
+    print(
+        f"{args.out}: {n} estimates, {len(doc['figures'])} figures, {len(doc['tables'])} tables "
+        f"({time.perf_counter() - t0:.0f} s)"
+    )
+    for m, s in doc["same_db"].items():
+        if "unavailable" in s:
+            print(f"  {m:22s} {s['unavailable']}")
+        else:
+            print(
+                f"  {m:22s} same_db orient med {_f(s['orient_median'])} p95 {_f(s['orient_p95'])}"
+                f"  bearing med {_f(s['bearing_median'])} p95 {_f(s['bearing_p95'])} deg,"
+                f" homing {_f(s['homing_ms_median'])} ms"
+            )
+    return 0
+
+
+def _f(v: object) -> str:
+    return "-" if v is None else f"{float(v):.2f}"  # type: ignore[arg-type]
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``eval pose``."""
+    p = sub.add_parser("eval", help="the dissertation's evaluations")
+    esub = p.add_subparsers(dest="eval_command", metavar="EVAL_COMMAND")
+
+    def _help(_args: argparse.Namespace) -> int:
+        p.print_help()
+        return 1
+
+    p.set_defaults(func=_help)
+    e = esub.add_parser("pose", help="Chapter 3: min-warping vs. feature methods")
+    e.add_argument("--quick", action="store_true", help="smoke run (a few minutes on 2 cores)")
+    e.add_argument("--workers", type=int, default=1, help="joblib jobs (default 1)")
+    e.add_argument("--db-dir", default="out/db", help="database directory (default out/db)")
+    e.add_argument("--pairs", type=int, default=None, help="pairs per database (default 10000)")
+    e.add_argument("--resolutions", default=None, help="comma-separated: full,half")
+    e.add_argument("--no-build", action="store_true", help="fail if a database is missing")
+    e.add_argument("--seed", type=int, default=0, help="pair/RANSAC seed (default 0)")
+    e.add_argument("--out", required=True, help="output directory")
+    e.set_defaults(func=_pose)
