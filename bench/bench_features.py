@@ -19,6 +19,7 @@ Table 3.3, and RANSAC time depends strongly on the inlier ratio.
 from __future__ import annotations
 
 import math
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -300,6 +301,11 @@ def main(repeats: int = 7) -> None:
             notes += n
         print(format_table(f"Feature methods, {res} resolution ({cam.width}x{cam.height})", rows))
         print()
+        load = os.getloadavg()
+        print(
+            f"Wall-clock times; load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on "
+            f"{os.cpu_count()} CPUs while measuring (shared machines inflate medians)."
+        )
         print(
             "Homing rows add the three medians (no p95). 'All 1000 trials' disables the adaptive"
             " stop (our scene has far more inliers than the real databases, Table 3.3)."

@@ -265,14 +265,17 @@ class _CentralRelativePose:
         return float(wrap_angle(math.atan2(self.translation[1], self.translation[0])))
 
 
-def _has_repeats(f: NDArray[np.float64]) -> bool:
-    """Whether two rows of the (k, 3) unit bearings coincide (a degenerate minimal sample).
+@njit(cache=True, nogil=True, boundscheck=False)
+def _has_repeats(f: NDArray[np.float64], k: int) -> bool:  # pragma: no cover - compiled
+    """Whether two of the first ``k`` unit bearings coincide (a degenerate minimal sample).
 
     Detectors often report several keypoints at one position (pyramid levels, orientations).
     """
-    g = f @ f.T
-    np.fill_diagonal(g, 0.0)
-    return bool((g > 1.0 - 1e-12).any())
+    for i in range(k):
+        for j in range(i + 1, k):
+            if f[i, 0] * f[j, 0] + f[i, 1] * f[j, 1] + f[i, 2] * f[j, 2] > 1.0 - 1e-12:
+                return True
+    return False
 
 
 class PlanarTwoPointModel(_CentralRelativePose):
@@ -297,7 +300,9 @@ class PlanarTwoPointModel(_CentralRelativePose):
     up to four candidates are ranked on the whole sample (2 + 1 correspondences) by the OpenGV
     error, which rejects reversed translations through cheirality.
 
-    Given more than ``min_samples`` rows, the null space is the least-squares one of all rows.
+    For a RANSAC sample the null space of the first two rows comes from Gram-Schmidt; given more
+    than ``min_samples`` rows, it is the least-squares one (two smallest right-singular vectors)
+    of all rows.
     """
 
     min_samples: ClassVar[int] = 3
@@ -318,10 +323,13 @@ class PlanarTwoPointModel(_CentralRelativePose):
         n = p.shape[0]
         if n < cls.solver_samples:
             return None
-        n_rows = cls.solver_samples if n <= cls.min_samples else n
-        ps, qs = p[:n_rows], q[:n_rows]
+        p = np.ascontiguousarray(p, dtype=np.float64)
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        if n <= cls.min_samples:
+            ok, psi, alpha = _two_point_minimal(p, q)
+            return cls(psi, alpha) if ok else None
         a = np.column_stack(
-            [ps[:, 0] * qs[:, 2], -ps[:, 1] * qs[:, 2], ps[:, 2] * qs[:, 0], ps[:, 2] * qs[:, 1]]
+            [p[:, 0] * q[:, 2], -p[:, 1] * q[:, 2], p[:, 2] * q[:, 0], p[:, 2] * q[:, 1]]
         )
         if not np.isfinite(a).all():
             return None
@@ -329,12 +337,54 @@ class PlanarTwoPointModel(_CentralRelativePose):
         if sv[0] < 1e-12 or sv[1] < 1e-9 * sv[0]:
             return None  # rank < 2: the null space is larger than two-dimensional
         ok, psi, alpha = _two_point_finish(
-            np.ascontiguousarray(vt[2]),
-            np.ascontiguousarray(vt[3]),
-            np.ascontiguousarray(p, dtype=np.float64),
-            np.ascontiguousarray(q, dtype=np.float64),
+            np.ascontiguousarray(vt[2]), np.ascontiguousarray(vt[3]), p, q
         )
         return cls(psi, alpha) if ok else None
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _two_point_minimal(
+    p: NDArray[np.float64], q: NDArray[np.float64]
+) -> tuple[bool, float, float]:  # pragma: no cover - compiled
+    """Null space of the 2 x 4 system of the first two rows by Gram-Schmidt, then solve."""
+    r = np.empty((2, 4))
+    for i in range(2):
+        r[i, 0] = p[i, 0] * q[i, 2]
+        r[i, 1] = -p[i, 1] * q[i, 2]
+        r[i, 2] = p[i, 2] * q[i, 0]
+        r[i, 3] = p[i, 2] * q[i, 1]
+    if not np.isfinite(r).all():
+        return False, 0.0, 0.0
+    size = max(math.sqrt(np.sum(r[0] ** 2)), math.sqrt(np.sum(r[1] ** 2)))
+    if size < 1e-12:
+        return False, 0.0, 0.0
+    basis = np.zeros((4, 4))  # orthonormal rows: the two constraint rows, then the null space
+    count = 0
+    for i in range(2):
+        v = r[i].copy()
+        for j in range(count):
+            v -= np.dot(v, basis[j]) * basis[j]
+        nv = math.sqrt(np.sum(v * v))
+        if nv < 1e-9 * size:
+            return False, 0.0, 0.0  # rank < 2: the null space is larger than two-dimensional
+        basis[count] = v / nv
+        count += 1
+    for _ in range(2):  # complete with the axis that keeps most of its length
+        best_k, best_n = -1, -1.0
+        best_v = np.zeros(4)
+        for k in range(4):
+            v = np.zeros(4)
+            v[k] = 1.0
+            for j in range(count):
+                v -= np.dot(v, basis[j]) * basis[j]
+            nv = math.sqrt(np.sum(v * v))
+            if nv > best_n:
+                best_k, best_n, best_v = k, nv, v
+        if best_k < 0 or best_n < 1e-6:
+            return False, 0.0, 0.0
+        basis[count] = best_v / best_n
+        count += 1
+    return _two_point_finish(basis[2].copy(), basis[3].copy(), p, q)
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
@@ -425,9 +475,10 @@ class FivePointModel(_CentralRelativePose):
     RANSAC is not used: it works on image-plane points and loses rays 90° or more off-axis). It
     is called as ``essential_matrix_5pt(x1=current, x2=snapshot)``, which returns the up to ten
     ``E = [t]× R`` with ``snapshot^T E current = 0`` in our (OpenGV) convention. Each E is
-    decomposed as in OpenGV's ``CentralRelativePoseSacProblem``: SVD ``E = U S V^T``,
-    ``R ∈ {U W V^T, U W^T V^T}`` (sign-fixed to det +1), ``t = ±U[:, 2]``; of all candidates the
-    one with the lowest summed OpenGV error over the whole sample (5 + 3 correspondences) wins.
+    decomposed into the four candidates of OpenGV's ``CentralRelativePoseSacProblem`` (the
+    twisted pair of rotations, each with ``±t``; we use Horn's closed form, see
+    ``_five_point_finish``, instead of the SVD); of all candidates the one with the lowest
+    summed OpenGV error over the whole sample (5 + 3 correspondences) wins.
 
     Only the first five rows feed the solver; the others only disambiguate. A sample whose five
     solver bearings repeat a direction in either view is degenerate (``None``).
@@ -443,29 +494,82 @@ class FivePointModel(_CentralRelativePose):
         p, q = data
         if p.shape[0] < cls.solver_samples:
             return None
-        ps = np.ascontiguousarray(p[: cls.solver_samples])
-        qs = np.ascontiguousarray(q[: cls.solver_samples])
-        if not (np.isfinite(ps).all() and np.isfinite(qs).all()):
+        p = np.ascontiguousarray(p, dtype=np.float64)
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        k = cls.solver_samples
+        if not (np.isfinite(p[:k]).all() and np.isfinite(q[:k]).all()):
             return None
-        if _has_repeats(ps) or _has_repeats(qs):
+        if _has_repeats(p, k) or _has_repeats(q, k):
             return None
-        essentials = poselib.essential_matrix_5pt(qs, ps)
+        essentials = poselib.essential_matrix_5pt(q[:k], p[:k])
         if not essentials:
             return None
-        e = np.asarray(essentials, dtype=np.float64).reshape(-1, 3, 3)
-        u, _, vt = np.linalg.svd(e)
-        ra = u @ _W @ vt
-        rb = u @ _W.T @ vt
-        ra *= np.sign(np.linalg.det(ra))[:, None, None]
-        rb *= np.sign(np.linalg.det(rb))[:, None, None]
-        t = u[:, :, 2]
-        rots = np.concatenate([ra, rb, ra, rb])
-        trans = np.concatenate([t, t, -t, -t])
-        best = _argmin_quality(_errors(rots, trans, p, q))
-        return cls(rots[best], trans[best]) if best >= 0 else None
+        ok, rot, tr = _five_point_finish(np.array(essentials, dtype=np.float64), p, q)
+        return cls(rot, tr) if ok else None
 
 
-_W = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+@njit(cache=True, nogil=True, boundscheck=False)
+def _five_point_finish(
+    essentials: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]
+) -> tuple[bool, NDArray[np.float64], NDArray[np.float64]]:  # pragma: no cover - compiled
+    """Decompose each E into its four (R, t) and keep the best on the sample (OpenGV's rule).
+
+    Closed form of Horn (1990) instead of OpenGV's SVD (the same four candidates): with E scaled
+    to ``|E|_F^2 = 2``, t is the unit left null vector of E (the longest cross product of two of
+    its columns) and the twisted pair is ``R = cof(E) ∓ [t]× E``.
+    """
+    n_e = essentials.shape[0]
+    rots = np.empty((4 * n_e, 3, 3))
+    trans = np.empty((4 * n_e, 3))
+    m = 0
+    for i in range(n_e):
+        e = essentials[i]
+        fro = math.sqrt(np.sum(e * e))
+        if not fro > 0.0:
+            continue
+        e = e * (math.sqrt(2.0) / fro)
+        best_n = -1.0
+        t = np.zeros(3)
+        for a in range(3):
+            b = (a + 1) % 3
+            cx = e[1, a] * e[2, b] - e[2, a] * e[1, b]
+            cy = e[2, a] * e[0, b] - e[0, a] * e[2, b]
+            cz = e[0, a] * e[1, b] - e[1, a] * e[0, b]
+            n = math.sqrt(cx * cx + cy * cy + cz * cz)
+            if n > best_n:
+                best_n = n
+                t[0], t[1], t[2] = cx, cy, cz
+        if not best_n > 0.0:
+            continue
+        t = t / best_n
+        cof = np.empty((3, 3))
+        for r in range(3):
+            r1, r2 = (r + 1) % 3, (r + 2) % 3
+            for c in range(3):
+                c1, c2 = (c + 1) % 3, (c + 2) % 3
+                cof[r, c] = e[r1, c1] * e[r2, c2] - e[r1, c2] * e[r2, c1]
+        te = np.empty((3, 3))  # [t]x E
+        for c in range(3):
+            te[0, c] = t[1] * e[2, c] - t[2] * e[1, c]
+            te[1, c] = t[2] * e[0, c] - t[0] * e[2, c]
+            te[2, c] = t[0] * e[1, c] - t[1] * e[0, c]
+        ra = cof - te
+        rb = cof + te
+        rots[m] = ra
+        trans[m] = t
+        rots[m + 1] = rb
+        trans[m + 1] = t
+        rots[m + 2] = ra
+        trans[m + 2] = -t
+        rots[m + 3] = rb
+        trans[m + 3] = -t
+        m += 4
+    if m == 0:
+        return False, np.eye(3), np.zeros(3)
+    best = _argmin_quality(_errors_kernel(rots[:m], trans[:m], p, q))
+    if best < 0:
+        return False, np.eye(3), np.zeros(3)
+    return True, rots[best].copy(), trans[best].copy()
 
 
 ESTIMATORS: dict[str, type[PlanarTwoPointModel] | type[FivePointModel]] = {
