@@ -48,6 +48,7 @@ The result carries fixtures only; :func:`floorbot.world.furnish.furnish` adds mo
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass
@@ -785,8 +786,6 @@ def _make_windows(
 
 
 def _with_home(world: World, home: Pose2D) -> World:
-    import dataclasses
-
     new = dataclasses.replace(world, home=home)
     # carry over the geometry caches (they do not depend on the home pose)
     for key in ("wall_pieces", "_obstacle_cache", "_union_cache"):
