@@ -133,6 +133,8 @@ def test_unknown_method_and_bad_images(textured):
         FeatureMask.from_array(np.zeros((4, 4), dtype=bool))
     with pytest.raises(InputError, match="bool"):
         FeatureMask.from_array(np.ones((4, 4), dtype=np.uint8))
+    with pytest.raises(InputError, match="expected a FeatureMask"):
+        extract_features(img, "ORB-500", [[True]])
 
 
 def test_rgb_input_and_determinism(textured):

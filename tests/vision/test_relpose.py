@@ -215,6 +215,22 @@ def test_recovers_planar_pose_with_outliers(estimator, psi, alpha):
 
 
 @pytest.mark.parametrize("estimator", ESTIMATORS)
+def test_adaptive_termination_uses_fewer_trials_with_more_inliers(estimator):
+    trials = {}
+    for ratio in (0.1, 0.45):
+        f1, f2, _ = scene(np.random.default_rng(20), 0.5, -2.0, outlier_ratio=ratio)
+        est = estimate_relative_pose_from_bearings(estimator, f1, f2, np.random.default_rng(1))
+        trials[ratio] = est.n_trials
+        assert ang_err(est.orientation_rad, 0.5) < 1e-6
+    assert trials[0.1] < trials[0.45] < 1000
+    # the limit holds when the adaptive rule would need more
+    f1, f2, _ = scene(np.random.default_rng(21), 0.5, -2.0, outlier_ratio=0.8)
+    p = RelativePoseParams(max_trials=25)
+    est = estimate_relative_pose_from_bearings(estimator, f1, f2, np.random.default_rng(1), p)
+    assert est.n_trials == 25
+
+
+@pytest.mark.parametrize("estimator", ESTIMATORS)
 def test_rays_beyond_90_degrees_off_axis(estimator):
     """Every bearing below the horizon: more than 90° from the upward optical axis."""
     rng = np.random.default_rng(6)

@@ -376,8 +376,12 @@ def extract_features(
         fmask = mask
     elif isinstance(mask, np.ndarray):
         fmask = FeatureMask.from_array(mask)
-    else:
+    elif hasattr(mask, "unproject") and hasattr(mask, "camera_from_robot"):
         fmask = FeatureMask.from_camera(mask)
+    else:
+        raise InputError(
+            "mask", f"expected a FeatureMask, a bool array or a camera, got {type(mask).__name__}"
+        )
     if fmask is not None and fmask.mask.shape != (h, w):
         raise ImageFormatError(
             "image", f"shape {(h, w)} does not match the mask's {fmask.mask.shape}"
