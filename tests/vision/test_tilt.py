@@ -206,13 +206,15 @@ def test_untilted_vertical_edges_have_zero_offset(camera):
 def test_cosine_model_exact_and_degenerate():
     phi = np.array([0.3, 1.4, 2.5, 0.9])
     a, b = 3.0, -2.0
-    data = (np.cos(phi), np.sin(phi), a * np.cos(phi) + b * np.sin(phi))
-    model = CosineShiftModel.from_estimate(tuple(d[:2] for d in data))
+    data = (np.stack([np.cos(phi), np.sin(phi), a * np.cos(phi) + b * np.sin(phi)], axis=-1),)
+    model = CosineShiftModel.from_estimate((data[0][:2],))
     assert model is not None
     assert (model.a, model.b) == pytest.approx((a, b))
     np.testing.assert_allclose(model.residuals(data), 0.0, atol=1e-12)
-    same = (np.cos([0.5, 0.5]), np.sin([0.5, 0.5]), np.array([1.0, 2.0]))
-    assert CosineShiftModel.from_estimate(same) is None
+    same = np.array([[math.cos(0.5), math.sin(0.5), 1.0], [math.cos(0.5), math.sin(0.5), 2.0]])
+    assert CosineShiftModel.from_estimate((same,)) is None
+    refit = CosineShiftModel.from_estimate(data)
+    assert refit is not None and (refit.a, refit.b) == pytest.approx((a, b))
 
 
 def test_orientation_model_recovers_the_common_direction():

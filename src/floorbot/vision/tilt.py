@@ -646,34 +646,34 @@ def _fit_cosine(
 class CosineShiftModel:
     """RANSAC model of Equation (4.19) for the image-space method (Section 4.2.1.4).
 
-    Data are ``(cos φ_k, sin φ_k, s_k)``; a sample of two pixels gives ``(A, B)`` exactly, the
-    residual is ``δ_k = A cos φ_k + B sin φ_k - s_k`` (Equations (4.32)-(4.33)).
+    Data are one (N, 3) array of rows ``(cos φ_k, sin φ_k, s_k)``; a sample of two pixels gives
+    ``(A, B)`` exactly, the residual is ``δ_k = A cos φ_k + B sin φ_k - s_k`` (Equations
+    (4.32)-(4.33)), one matrix-vector product.
     """
 
-    __slots__ = ("a", "b")
+    __slots__ = ("_coef", "a", "b")
 
     def __init__(self, a: float, b: float) -> None:
         self.a = a
         self.b = b
+        self._coef = np.array([a, b, -1.0])
 
     @classmethod
     def from_estimate(cls, data: tuple[NDArray[np.float64], ...]) -> CosineShiftModel | None:
         """Fit ``(A, B)`` to two or more pixels; ``None`` for (nearly) parallel gradients."""
-        c, s, y = data
-        if c.shape[0] == 2:
-            det = float(c[0] * s[1] - c[1] * s[0])  # sin(φ_j - φ_i)
+        rows = data[0]
+        if rows.shape[0] == 2:
+            (c0, s0, y0), (c1, s1, y1) = rows.tolist()
+            det = c0 * s1 - c1 * s0  # sin(φ_j - φ_i)
             if abs(det) < 1e-3:
                 return None
-            return cls(
-                float(s[1] * y[0] - s[0] * y[1]) / det, float(c[0] * y[1] - c[1] * y[0]) / det
-            )
-        ab = _fit_cosine(c, s, y)
+            return cls((s1 * y0 - s0 * y1) / det, (c0 * y1 - c1 * y0) / det)
+        ab = _fit_cosine(rows[:, 0], rows[:, 1], rows[:, 2])
         return None if ab is None else cls(*ab)
 
     def residuals(self, data: tuple[NDArray[np.float64], ...]) -> NDArray[np.float64]:
         """δ_k of every pixel."""
-        c, s, y = data
-        return self.a * c + self.b * s - y
+        return np.asarray(data[0] @ self._coef, dtype=np.float64)
 
 
 def _refine_cosine(
@@ -812,7 +812,7 @@ def estimate_tilt_image_space(
     else:
         assert rng is not None
         result: RansacResult = ransac(
-            (c_f, s_f, y_f),
+            (np.stack([c_f, s_f, y_f], axis=-1),),
             CosineShiftModel,
             2,
             params.ransac_threshold_px,
@@ -887,11 +887,12 @@ class VerticalOrientationModel:
         """Orientation from two (cross product) or more (least squares) normals."""
         m = data[0]
         if m.shape[0] == 2:
-            o = np.cross(m[0], m[1])
-            norm = float(np.linalg.norm(o))
+            (x0, y0, z0), (x1, y1, z1) = m.tolist()
+            ox, oy, oz = y0 * z1 - z0 * y1, z0 * x1 - x0 * z1, x0 * y1 - y0 * x1
+            norm = math.sqrt(ox * ox + oy * oy + oz * oz)
             if not norm > 1e-9:
                 return None
-            return cls(o / norm)
+            return cls(np.array([ox / norm, oy / norm, oz / norm]))
         o_ls = _orientation_lstsq(m)
         return None if o_ls is None else cls(o_ls)
 
