@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 import os
 import re
-from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
@@ -89,16 +88,26 @@ def _phase_tables(md: Path) -> dict[str, dict[str, tuple[float, float, float]]]:
     return out
 
 
-@dataclass(frozen=True)
 class Fisheye:
-    """Equidistant fisheye looking up (r = f theta), no extrinsic rotation."""
+    """Equidistant fisheye looking up (r = f theta), no extrinsic rotation.
 
-    width: int
-    height: int
-    focal_px_per_rad: float
-    centre_u: float
-    centre_v: float
-    max_theta_rad: float = math.radians(92.5)
+    A plain class rather than a dataclass: ``floorbot bench`` executes this file without
+    registering it in ``sys.modules``, which dataclasses need.
+    """
+
+    def __init__(
+        self,
+        width: int,
+        height: int,
+        focal_px_per_rad: float,
+        centre_u: float,
+        centre_v: float,
+        max_theta_rad: float = math.radians(92.5),
+    ) -> None:
+        self.width, self.height = width, height
+        self.focal_px_per_rad = focal_px_per_rad
+        self.centre_u, self.centre_v = centre_u, centre_v
+        self.max_theta_rad = max_theta_rad
 
     @property
     def camera_from_robot(self) -> np.ndarray:
