@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import sys
 from pathlib import Path
 
 from floorbot.errors import InputError
@@ -42,6 +43,7 @@ def _run(args: argparse.Namespace) -> int:
     if spec is None or spec.loader is None:
         raise InputError(str(path), "cannot load benchmark module")
     module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses defined in the benchmark need their module
     spec.loader.exec_module(module)
     if args.repeats is None:
         module.main()
