@@ -135,3 +135,24 @@ def test_pipeline_on_tiny_synthetic_database(tiny_db, tmp_path) -> None:
     assert (tmp_path / "out" / "report.md").read_text().startswith("# Tilt estimation")
     lines = (tmp_path / "out" / "per_image.csv").read_text().splitlines()
     assert len(lines) == 1 + len(ROWS) * 14
+
+
+def test_cli_quick_run_writes_summary_and_figures(tiny_db, tmp_path) -> None:
+    import shutil
+
+    from floorbot.cli.main import main
+
+    db_dir = tmp_path / "db"
+    shutil.copytree(tiny_db.path, db_dir / "tilt-half")
+    out = tmp_path / "out"
+    code = main(
+        ["eval", "tilt", "--quick", "--no-pose", "--no-build", "--db-dir", str(db_dir),
+         "--out", str(out)]
+    )  # fmt: skip
+    assert code == 0
+    data = json.loads((out / "summary.json").read_text())
+    assert set(data["methods"]) == set(ROWS)
+    for name in data["figures"]:
+        assert (out / name).stat().st_size > 1000
+    assert main(["eval", "tilt", "--no-build", "--db-dir", str(tmp_path / "none"),
+                 "--out", str(out)]) == 2  # fmt: skip

@@ -87,7 +87,7 @@ def _f(v: object) -> str:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    """Add ``eval pose``."""
+    """Add ``eval pose`` (and ``eval tilt`` from :mod:`floorbot.cli.eval_tilt`)."""
     p = sub.add_parser("eval", help="the dissertation's evaluations")
     esub = p.add_subparsers(dest="eval_command", metavar="EVAL_COMMAND")
 
@@ -106,3 +106,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     e.add_argument("--seed", type=int, default=0, help="pair/RANSAC seed (default 0)")
     e.add_argument("--out", required=True, help="output directory")
     e.set_defaults(func=_pose)
+
+    from floorbot.cli.eval_tilt import register_eval_tilt
+
+    register_eval_tilt(esub)

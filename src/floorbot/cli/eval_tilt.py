@@ -1,0 +1,123 @@
+"""``floorbot eval tilt``: the tilt-estimation experiment of Chapter 4.
+
+* ``floorbot eval tilt [--quick] [--db-dir DIR] [--no-build] [--no-pose] [--pairs N] [--seed S]
+  --out OUT`` — builds the tilt database of Section 4.2.3 into ``DIR/tilt-half`` (default
+  ``out/db``; 301 half-resolution renders) unless it exists (``--no-build``: a missing database is
+  an error), runs the parameter grid of Table 4.2 for every method and variant with
+  location-wise cross-validated correction factors (:mod:`floorbot.experiments.tilt_eval`), and
+  writes ``summary.json`` (per method/variant ``mean``, ``median``, ``p95`` in degrees and
+  ``time_ms_median``), ``report.md`` (Tables 4.3/4.4 beside the dissertation's, the confidence
+  report), ``grid.csv``, ``per_image.csv`` and Figures 4.20-4.23, 4.27 into ``OUT``; then the
+  pose-versus-tilt experiment of Figure 4.25 (``pose_tilt.csv``, ``figure_4_25_pose_vs_tilt.png``,
+  ``summary.json["pose_vs_tilt"]``) unless ``--no-pose``. ``--quick``: a reduced grid around
+  Table 4.3's optima and 6 pose pairs per world. Timing runs OpenCV and numba on one thread.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from floorbot.errors import InputError
+
+
+def _single_thread() -> None:
+    import cv2
+
+    cv2.setNumThreads(1)
+    try:
+        import numba
+
+        numba.set_num_threads(1)
+    except (ImportError, ValueError):  # pragma: no cover - numba is a dependency
+        pass
+
+
+def _tilt(args: argparse.Namespace) -> int:
+    from floorbot.atomic import atomic_write_text
+    from floorbot.camera.calibration import calibrated_robot_camera
+    from floorbot.experiments.tilt_eval import (
+        PoseTiltParams,
+        TiltGrid,
+        evaluate_pose_vs_tilt,
+        evaluate_tilt,
+        pose_tilt_summary,
+        write_outputs,
+    )
+    from floorbot.experiments.tilt_figures import figure_4_25, write_tilt_figures
+    from floorbot.experiments.tiltdb import build_tilt_database, open_tilt_database
+
+    if args.pairs is not None and args.pairs < 1:
+        raise InputError("--pairs", f"must be >= 1, got {args.pairs}")
+    _single_thread()
+    t0 = time.perf_counter()
+    db_path = Path(args.db_dir) / "tilt-half"
+    if not (db_path / "meta.json").is_file():
+        if args.no_build:
+            raise InputError(str(db_path), "tilt database missing (run without --no-build)")
+        print(f"building {db_path} (301 renders)")
+        build_tilt_database(
+            db_path,
+            seed=args.seed,
+            progress=lambda d, n: print(f"  {d}/{n}") if d % 50 == 0 or d == n else None,
+        )
+    db = open_tilt_database(db_path)
+    grid = TiltGrid.quick() if args.quick else TiltGrid()
+    result = evaluate_tilt(
+        db, calibrated_robot_camera("half"), grid=grid, seed=args.seed, progress=print
+    )
+    out = Path(args.out)
+    summ = write_outputs(result, out)
+    figures = write_tilt_figures(result, out)
+    if not args.no_pose:
+        best = result.best["image-space/reject-refit"]
+        factor = float(sum(best.factor) / len(best.factor))
+        tilt_params = replace(best.combination.tilt_params(), correction_px_per_rad=factor)
+        pose_params = PoseTiltParams.quick() if args.quick else PoseTiltParams()
+        pose_params = replace(pose_params, seed=args.seed)
+        if args.pairs is not None:
+            pose_params = replace(pose_params, pairs_per_world=args.pairs)
+        rows = evaluate_pose_vs_tilt(pose_params, tilt_params, progress=print)
+        buf = io.StringIO()
+        writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+        atomic_write_text(out / "pose_tilt.csv", buf.getvalue())
+        pts = pose_tilt_summary(rows)
+        figure_4_25(pts, out / "figure_4_25_pose_vs_tilt.png")
+        figures.append("figure_4_25_pose_vs_tilt.png")
+        summ["pose_vs_tilt"] = {
+            "tilt_estimator": f"image-space reject-refit, {best.combination.label}, a={factor:.1f}",
+            "pairs_per_world": pose_params.pairs_per_world,
+            "worlds": list(pose_params.worlds),
+            "methods": pts,
+        }
+    summ["figures"] = figures
+    summ["elapsed_s"] = time.perf_counter() - t0
+    atomic_write_text(out / "summary.json", json.dumps(summ, indent=2) + "\n")
+    print(f"{out}: {len(db)} images, {len(result.evaluated)} combinations, {len(figures)} figures")
+    for row, e in summ["methods"].items():
+        ref = e.get("thesis", {})
+        print(
+            f"  {row:28s} {e['params']:22s} mean {e['mean']:.2f} (thesis {ref.get('mean', '-')})"
+            f" median {e['median']:.2f} p95 {e['p95']:.2f} deg, {e['time_ms_median']:.2f} ms"
+        )
+    return 0
+
+
+def register_eval_tilt(eval_subparsers: argparse._SubParsersAction) -> None:
+    """Add ``tilt`` to the sub-commands of ``floorbot eval``."""
+    e = eval_subparsers.add_parser("tilt", help="Chapter 4: tilt estimation (Tables 4.3, 4.4)")
+    e.add_argument("--quick", action="store_true", help="reduced grid and 6 pose pairs per world")
+    e.add_argument("--db-dir", default="out/db", help="database directory (default out/db)")
+    e.add_argument("--no-build", action="store_true", help="fail if the tilt database is missing")
+    e.add_argument("--no-pose", action="store_true", help="skip the Figure 4.25 experiment")
+    e.add_argument("--pairs", type=int, default=None, help="pose pairs per world (default 20)")
+    e.add_argument("--seed", type=int, default=0, help="database/RANSAC seed (default 0)")
+    e.add_argument("--out", required=True, help="output directory")
+    e.set_defaults(func=_tilt)
