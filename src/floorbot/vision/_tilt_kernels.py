@@ -15,40 +15,39 @@ from numpy.typing import NDArray
 
 @numba.njit(cache=True, nogil=True)
 def select_edge_pixels(
-    gx: NDArray[np.float32],
-    gy: NDArray[np.float32],
-    mask: NDArray[np.bool_],
+    gx: NDArray[np.int16],
+    gy: NDArray[np.int16],
+    band_index: NDArray[np.intp],
     threshold_sq: float,
     row0: int,
     col0: int,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """(u, v, g_x, g_y) of the masked pixels with ``g_x² + g_y² >= threshold_sq`` (row-major)."""
-    h, w = mask.shape
-    count = 0
-    for i in range(h):
-        for j in range(w):
-            if mask[i, j]:
-                a = gx[i, j]
-                b = gy[i, j]
-                if a * a + b * b >= threshold_sq:
-                    count += 1
-    u = np.empty(count)
-    v = np.empty(count)
-    ox = np.empty(count)
-    oy = np.empty(count)
-    k = 0
-    for i in range(h):
-        for j in range(w):
-            if mask[i, j]:
-                a = gx[i, j]
-                b = gy[i, j]
-                if a * a + b * b >= threshold_sq:
-                    u[k] = j + col0
-                    v[k] = i + row0
-                    ox[k] = a
-                    oy[k] = b
-                    k += 1
-    return u, v, ox, oy
+    """(u, v, g_x, g_y) of the band pixels with ``g_x² + g_y² >= threshold_sq``.
+
+    ``band_index`` holds the flat (row-major) indices into the C-contiguous gradient images of
+    the pixels inside the elevation band, in increasing order; one pass, row-major output.
+    """
+    n = band_index.shape[0]
+    width = gx.shape[1]
+    gxf = gx.ravel()
+    gyf = gy.ravel()
+    u = np.empty(n)
+    v = np.empty(n)
+    ox = np.empty(n)
+    oy = np.empty(n)
+    j = 0
+    for t in range(n):
+        k = band_index[t]
+        a = np.float64(gxf[k])
+        b = np.float64(gyf[k])
+        if a * a + b * b >= threshold_sq:
+            r = k // width
+            u[j] = k - r * width + col0
+            v[j] = r + row0
+            ox[j] = a
+            oy[j] = b
+            j += 1
+    return u[:j].copy(), v[:j].copy(), ox[:j].copy(), oy[:j].copy()
 
 
 @numba.njit(cache=True, nogil=True)

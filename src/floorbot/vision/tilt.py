@@ -454,13 +454,13 @@ class _CameraGeometry:
     row1: int
     col0: int
     col1: int
-    mask: NDArray[np.bool_]  # (row1 - row0, col1 - col0) elevation band inside the box
     p_c: NDArray[np.float64]  # (2,) Equation (4.2)
     jacobian: NDArray[np.float64]  # (2, 2) d pixel / d (x, y) of the ray (x, y, 1) at the axis
     jacobian_inv: NDArray[np.float64]
     a0: float  # a_0 of Equation (4.26)
     robot_from_camera: NDArray[np.float64]  # R of Section 4.2.1.3
     n_masked: int
+    band_index: NDArray[np.intp]  # flat row-major indices of the band pixels inside the box
     gain: NDArray[np.float64] | None  # per-pixel κ of offset_model="tilt" (Scaramuzza only)
 
 
@@ -491,13 +491,13 @@ def _camera_geometry(
         row1=r1,
         col0=c0,
         col1=c1,
-        mask=np.ascontiguousarray(band[r0:r1, c0:c1]),
         p_c=p_c,
         jacobian=jac,
         jacobian_inv=np.linalg.inv(jac),
         a0=a0,
         robot_from_camera=np.asarray(camera.camera_from_robot, dtype=np.float64).T.copy(),
         n_masked=int(np.count_nonzero(band)),
+        band_index=np.flatnonzero(band[r0:r1, c0:c1]).astype(np.intp),
         gain=_offset_gain(camera, r0, r1, c0, c1, a0)
         if isinstance(camera, ScaramuzzaCamera)
         else None,
@@ -587,10 +587,11 @@ def extract_edge_pixels(
     img = _check_image(image, camera)
     geo = _geometry(camera, params)
     roi = img[geo.row0 : geo.row1, geo.col0 : geo.col1]
-    gx = np.asarray(cv2.Scharr(roi, cv2.CV_32F, 1, 0), dtype=np.float32)
-    gy = np.asarray(cv2.Scharr(roi, cv2.CV_32F, 0, 1), dtype=np.float32)
+    # 16-bit output is exact for 8-bit input (|g| <= 16 * 255) and faster than float.
+    gx = np.asarray(cv2.Scharr(roi, cv2.CV_16S, 1, 0), dtype=np.int16)
+    gy = np.asarray(cv2.Scharr(roi, cv2.CV_16S, 0, 1), dtype=np.int16)
     u, v, ex, ey = _k.select_edge_pixels(
-        gx, gy, geo.mask, float(params.gradient_threshold) ** 2, geo.row0, geo.col0
+        gx, gy, geo.band_index, float(params.gradient_threshold) ** 2, geo.row0, geo.col0
     )
     return EdgePixels(u_px=u, v_px=v, gx=ex, gy=ey, n_masked=geo.n_masked)
 
