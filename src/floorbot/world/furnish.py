@@ -6,7 +6,8 @@ with chairs the robot drives under (Figure 2.28), shelves and cabinets. Imported
 label, drawn from a ``numpy.random.Generator``:
 
 * ``bedroom``: a bed (double if the room has at least ``double_bed_min_area_m2``) with its
-  headboard against a wall and a nightstand beside the head; with ``desk_probability`` a desk with
+  headboard against a wall and a nightstand beside the head (if that does not fit: the bed
+  alone, then the bed with its long side against a wall); with ``desk_probability`` a desk with
   a chair; with ``shelf_probability`` a shelf;
 * ``living_room``: a sofa against a wall; with ``table_probability`` a table with chairs; with
   ``shelf_probability`` a shelf;
@@ -61,7 +62,9 @@ class FurnishParams:
     home_clearance_m : float
         No furniture (at any height) within this distance of the robot disc at home.
     tries_per_piece : int
-        Random candidates drawn per piece before giving up on it.
+        Candidates fully checked per piece before giving up on it.
+    scan_step_m : float
+        Spacing of the candidate positions along the walls.
     double_bed_min_area_m2 : float
         Bedrooms at least this large get a double bed (2.0 x 1.4 m), others a single (2.0 x 0.9 m).
     desk_probability, shelf_probability, table_probability : float
@@ -79,6 +82,7 @@ class FurnishParams:
     robot_height_m: float = RobotGeometry().height_m
     home_clearance_m: float = 0.3
     tries_per_piece: int = 30
+    scan_step_m: float = 0.1
     double_bed_min_area_m2: float = 9.0
     desk_probability: float = 0.5
     shelf_probability: float = 0.6
@@ -96,6 +100,7 @@ class _State:
         static = [o.polygon for o in world.obstacles(0.0, world.ceiling_height_m)]
         self.static_tree = shapely.STRtree(static)
         self.placed: list[BaseGeometry] = []
+        self.rejections: dict[str, int] = {}
         zones = [
             LineString([o.start, o.end]).buffer(params.door_clearance_m, cap_style="flat")
             for o in world.openings
@@ -128,33 +133,37 @@ class _State:
     def _reaches(free: BaseGeometry, room: Room) -> bool:
         return bool(free.intersects(room.shape) and free.intersection(room.shape).area > 1e-3)
 
+    def _reject(self, reason: str) -> bool:
+        self.rejections[reason] = self.rejections.get(reason, 0) + 1
+        return False
+
     def try_place(self, room_index: int, group: list[Furniture]) -> bool:
         """Accept ``group`` if it satisfies every constraint; then record it."""
         room = self.rooms[room_index]
         corners = np.concatenate([p.corners() for f in group for p in f.parts])
         full = shapely.convex_hull(shapely.multipoints(corners))
         if not self.room_zone[room_index].contains(full):
-            return False
+            return self._reject("outside room")
         if self.door_zone.intersects(full) or self.home_zone.intersects(full):
-            return False
+            return self._reject("door or home zone")
         if len(self.static_tree.query(full, predicate="intersects")):
-            return False
+            return self._reject("walls or fixtures")
         if any(full.intersects(p) for p in self.placed):
-            return False
+            return self._reject("other furniture")
         low_parts = [
             p.footprint() for f in group for p in f.parts if p.z_min_m < self.params.robot_height_m
         ]
         low = shapely.union_all(low_parts) if low_parts else Polygon()
         cover = self.cover[room_index] + float(low.area)
         if cover > self.params.max_cover_fraction * room.shape.area:
-            return False
+            return self._reject("floor cover")
         if not low.is_empty:
             free = self._component(self.free.difference(low.buffer(self.params.robot_radius_m, 8)))
             if free.is_empty:
-                return False
+                return self._reject("reachability")
             for r, was in zip(self.rooms, self.reached, strict=True):
                 if was and not self._reaches(free, r):
-                    return False
+                    return self._reject("reachability")
             self.free = free
         self.cover[room_index] = cover
         self.placed.append(full)
@@ -245,6 +254,9 @@ def _bedroom(
     out: list[Furniture] = []
     side = 1.0 if rng.random() < 0.5 else -1.0
 
+    def make_bed_alone(c: tuple[float, float], n: float) -> list[Furniture]:
+        return [bed(_pt(c), (2.0, width), _r(n))]
+
     def make_bed(c: tuple[float, float], n: float) -> list[Furniture]:
         # headboard (local -x) against the wall: local +x along the inward normal
         bed_f = bed(_pt(c), (2.0, width), _r(n))
@@ -259,7 +271,16 @@ def _bedroom(
 
     # the bed's extent along the wall includes the nightstand; depth is the bed's length
     along = width + 2.0 * (0.05 + 0.45)
-    out += _place_wall_piece(state, i, rng, along, 2.0, make_bed)
+    placed = _place_wall_piece(state, i, rng, along, 2.0, make_bed)
+    if not placed:  # no room for the nightstand: the bed alone
+        placed = _place_wall_piece(state, i, rng, width + 0.1, 2.0, make_bed_alone)
+    if not placed:  # long side against the wall
+
+        def make_bed_side(c: tuple[float, float], n: float) -> list[Furniture]:
+            return [bed(_pt(c), (2.0, width), _yaw_back_minus_y(n))]
+
+        placed = _place_wall_piece(state, i, rng, 2.0, width, make_bed_side)
+    out += placed
     if rng.random() < params.desk_probability:
 
         def make_desk(c: tuple[float, float], n: float) -> list[Furniture]:
@@ -275,7 +296,8 @@ def _bedroom(
 
 def _room_edges(room: Room, min_len: float) -> list[tuple[np.ndarray, np.ndarray, float]]:
     """Edges (start, unit direction, length) of the room ring with the interior on the left."""
-    ring = room.shape.exterior
+    # merge collinear edges (the ring has a vertex at every wall junction and door end)
+    ring = room.shape.simplify(0.005).exterior
     pts = np.asarray(ring.coords)
     if not ring.is_ccw:
         pts = pts[::-1]
@@ -295,27 +317,50 @@ def _place_wall_piece(
     along_m: float,
     depth_m: float,
     make: _Maker,
-    offset_along: float = 0.0,
     depth_center: float | None = None,
 ) -> list[Furniture]:
     """Place a piece with its back to a wall of room ``i``; ``[]`` if no candidate fits.
 
     ``make(center, normal_rad)`` builds the pieces for a centre at ``depth_center`` (default half
-    the depth) in front of the wall face, ``normal_rad`` pointing into the room.
+    the depth) in front of the wall face, ``normal_rad`` pointing into the room; the pieces must
+    fit in the ``along_m`` x ``depth_m`` rectangle in front of the wall. Candidate centres every
+    ``scan_step_m`` along every long-enough room edge are screened with that rectangle (room,
+    openings, home, walls, fixtures, furniture); up to ``tries_per_piece`` of the survivors, in
+    random order, get the full check.
     """
     room = state.rooms[i]
     edges = _room_edges(room, along_m + 0.1)
     if not edges:
         return []
-    weights = np.array([e[2] for e in edges])
-    weights /= weights.sum()
     dc = depth_m / 2.0 if depth_center is None else depth_center
-    for _ in range(state.params.tries_per_piece):
-        a, u, length = edges[int(rng.choice(len(edges), p=weights))]
-        s = float(rng.uniform(along_m / 2.0, length - along_m / 2.0))
+    off = state.wall_inset_m + state.params.wall_gap_m
+    step = state.params.scan_step_m
+    centres, normals, rects = [], [], []
+    for a, u, length in edges:
         n = np.array([-u[1], u[0]])
-        c = a + u * (s - offset_along) + n * (state.wall_inset_m + state.params.wall_gap_m + dc)
-        group = make((float(c[0]), float(c[1])), math.atan2(n[1], n[0]))
+        s_vals = np.arange(along_m / 2.0, length - along_m / 2.0 + 1e-9, step)
+        for s_ in s_vals:
+            base = a + u * s_
+            c = base + n * (off + dc)
+            p0 = base + n * off
+            p1 = base + n * (off + depth_m)
+            h = u * along_m / 2.0
+            rects.append([p0 - h, p0 + h, p1 + h, p1 - h])
+            centres.append(c)
+            normals.append(math.atan2(n[1], n[0]))
+    if not rects:
+        return []
+    polys = shapely.polygons(np.asarray(rects))
+    ok = shapely.contains(state.room_zone[i], polys)
+    ok &= ~shapely.intersects(state.door_zone, polys) & ~shapely.intersects(state.home_zone, polys)
+    hit = state.static_tree.query(polys, predicate="intersects")
+    ok[np.unique(hit[0])] = False
+    for placed in state.placed:
+        ok &= ~shapely.intersects(placed, polys)
+    cand = np.nonzero(ok)[0]
+    rng.shuffle(cand)
+    for k in cand[: state.params.tries_per_piece]:
+        group = make((float(centres[k][0]), float(centres[k][1])), normals[k])
         if state.try_place(i, group):
             return group
     return []

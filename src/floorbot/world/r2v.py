@@ -126,7 +126,11 @@ class R2VParams:
     min_scale_m_per_px, max_scale_m_per_px : float
         Plausible scale range the door rule is clamped to.
     fallback_scale_m_per_px : float
-        Scale of a plan without doors (collection median door 43-46 px ~ 1.8 cm/px).
+        Scale of a plan without doors and fixtures (collection median door 43-46 px ~ 1.8 cm/px).
+    use_fixture_cues : bool
+        Also estimate the scale from standard fixture sizes (see :func:`plan_scale_m_per_px`).
+    fixture_lengths_m : tuple of (str, float)
+        Real long-side length of each fixture category used as a scale cue.
     snap_px : float
         End points closer than this (pixels) to another end point or segment are joined.
     interior_wall_thickness_m, exterior_wall_thickness_m : float
@@ -150,6 +154,8 @@ class R2VParams:
         A closet or pipe-shaft rectangle in a polygon at most this large does the same.
     window_labels : tuple of str
         Room labels that get windows on their exterior walls.
+    glazed_labels : tuple of str
+        Door segments from rooms with these labels to the outside of the plan are windows.
     window_min_stretch_m : float
         Shortest exterior wall stretch that gets a window.
     window_width_m : (float, float)
@@ -170,6 +176,12 @@ class R2VParams:
     min_scale_m_per_px: float = 0.012
     max_scale_m_per_px: float = 0.028
     fallback_scale_m_per_px: float = 0.018
+    use_fixture_cues: bool = True
+    fixture_lengths_m: tuple[tuple[str, float], ...] = (
+        ("bathtub", 1.2),
+        ("toilet", 0.72),
+        ("washing_basin", 0.6),
+    )
     snap_px: float = 4.0
     interior_wall_thickness_m: float = 0.10
     exterior_wall_thickness_m: float = 0.15
@@ -182,6 +194,7 @@ class R2VParams:
     fixture_room_fraction: float = 0.5
     closet_room_max_area_m2: float = 3.0
     window_labels: tuple[str, ...] = ("living_room", "bedroom")
+    glazed_labels: tuple[str, ...] = ("living_room", "bedroom", "dining_room")
     window_min_stretch_m: float = 1.0
     window_width_m: tuple[float, float] = (0.8, 1.8)
     window_light_inset_m: float = 0.4
@@ -270,6 +283,8 @@ def import_r2v(
     rng = np.random.default_rng(seed)
     walls = _make_walls(wall_lines, rooms, params)
     openings = _make_openings(door_segs, walls, params)
+    openings, glazed, extra_walls = _glaze_exterior_openings(openings, walls, rooms, params)
+    walls += extra_walls
     # the rooms are the regions the final walls (closed at the corners) and doors enclose
     final_lines = [LineString([w.start, w.end]) for w in walls]
     final_lines += [LineString([o.start, o.end]) for o in openings]
@@ -283,7 +298,7 @@ def import_r2v(
         [LineString([w.start, w.end]).buffer(w.thickness_m / 2.0, cap_style="flat") for w in walls]
     )
     furniture = _make_fixtures(fixture_rects, wall_area, params)
-    windows, window_lights = _make_windows(walls, openings, rooms, rng, params)
+    windows, window_lights = _make_windows(walls, openings, glazed, rooms, rng, params)
     lamps = [
         Light(
             "lamp",
@@ -324,20 +339,37 @@ def import_r2v(
 def plan_scale_m_per_px(
     annotations: list[_Annotation] | str | os.PathLike[str], params: R2VParams = R2VParams()
 ) -> float:
-    """The plan's scale in metres per pixel: median door length maps to ``door_width_m``.
+    """The plan's scale in metres per pixel, from its doors and standard fixtures.
 
-    Clamped to ``[min_scale_m_per_px, max_scale_m_per_px]``; ``fallback_scale_m_per_px`` when the
-    plan has no door of positive length. Accepts parsed annotations or a plan path.
+    Each cue gives one estimate: the median door-segment length maps to ``door_width_m``
+    (0.8 m); if ``use_fixture_cues``, the median long side of the bathtubs, toilets and washing
+    basins maps to ``fixture_lengths_m`` (1.2 m, 0.72 m, 0.6 m: a Japanese unit bath, a toilet
+    with cistern, a basin; over the collection their median ratios to the door rule are 1.47,
+    0.91 and 0.74). The scale is the median of the available estimates, clamped to
+    ``[min_scale_m_per_px, max_scale_m_per_px]``; ``fallback_scale_m_per_px`` when the plan has
+    neither doors nor fixtures. Accepts parsed annotations or a plan path.
     """
     anns = annotations if isinstance(annotations, list) else _parse(Path(annotations))
-    lengths = [
+    estimates = []
+    doors = [
         math.hypot(a.x1 - a.x0, a.y1 - a.y0)
         for a in anns
         if a.category == "door" and (a.x1 != a.x0 or a.y1 != a.y0)
     ]
-    if not lengths:
+    if doors:
+        estimates.append(params.door_width_m / float(np.median(doors)))
+    if params.use_fixture_cues:
+        for cat, size_m in params.fixture_lengths_m:
+            sides = [
+                max(abs(a.x1 - a.x0), abs(a.y1 - a.y0))
+                for a in anns
+                if a.category == cat and max(abs(a.x1 - a.x0), abs(a.y1 - a.y0)) > 0
+            ]
+            if sides:
+                estimates.append(size_m / float(np.median(sides)))
+    if not estimates:
         return params.fallback_scale_m_per_px
-    s = params.door_width_m / float(np.median(lengths))
+    s = float(np.median(estimates))
     return float(np.clip(s, params.min_scale_m_per_px, params.max_scale_m_per_px))
 
 
@@ -720,16 +752,75 @@ def _make_fixtures(
     return out
 
 
+def _glaze_exterior_openings(
+    openings: list[Opening],
+    walls: list[Wall],
+    rooms: list[tuple[str, str, Polygon]],
+    params: R2VParams,
+) -> tuple[list[Opening], list[Window], list[Wall]]:
+    """Turn door segments from a habitable room to the outside into windows in a wall.
+
+    A door segment with the outside of the plan on one side (no room within 0.1 m) and a room
+    labelled one of ``glazed_labels`` on the other is a window or a French window (the flat is
+    entered through its entrance, corridor or kitchen): it becomes a :class:`Window` in an
+    exterior wall (added where no wall runs along it), so the robot cannot leave the plan there.
+    """
+    shapes = [sh for _, _, sh in rooms]
+    labels = [lab for _, lab, _ in rooms]
+    tree = shapely.STRtree(shapes)
+    wall_lines = [LineString([w.start, w.end]) for w in walls]
+    kept: list[Opening] = []
+    glazed: list[Window] = []
+    extra: list[Wall] = []
+    for o in openings:
+        a, b = np.asarray(o.start), np.asarray(o.end)
+        u = (b - a) / o.width_m
+        n = np.array([-u[1], u[0]])
+        mid = (a + b) / 2.0
+        sides = []
+        for sgn in (1.0, -1.0):
+            idx = tree.query(Point(*(mid + sgn * 0.1 * n)), predicate="covered_by")
+            sides.append(labels[int(idx[0])] if len(idx) else None)
+        if None not in sides or not any(sd in params.glazed_labels for sd in sides):
+            kept.append(o)
+            continue
+        glazed.append(Window(o.start, o.end))
+        seg = LineString([o.start, o.end])
+        covered = sum(
+            wl.intersection(seg.buffer(0.01, cap_style="flat")).length for wl in wall_lines
+        )
+        if covered < 0.95 * o.width_m:
+            extra.append(Wall(o.start, o.end, params.exterior_wall_thickness_m))
+    return kept, glazed, extra
+
+
 def _make_windows(
     walls: list[Wall],
     openings: list[Opening],
+    glazed: list[Window],
     rooms: list[tuple[str, str, Polygon]],
     rng: np.random.Generator,
     params: R2VParams,
 ) -> tuple[list[Window], list[Light]]:
     windows: list[Window] = []
     lights: list[Light] = []
+    shapes = [sh for _, _, sh in rooms]
+    for win in glazed:
+        a, b = np.asarray(win.start), np.asarray(win.end)
+        u = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+        n = np.array([-u[1], u[0]])
+        mid = (a + b) / 2.0
+        inset = params.window_light_inset_m + params.exterior_wall_thickness_m / 2.0
+        q = mid + inset * n
+        if not any(sh.contains(Point(*q)) for sh in shapes):
+            q = mid - inset * n
+        windows.append(win)
+        z = (win.sill_height_m + win.top_height_m) / 2.0
+        lights.append(
+            Light("window", (round(float(q[0]), 4), round(float(q[1]), 4), z), 2.0, ("day",))
+        )
     door_lines = [LineString([o.start, o.end]).buffer(0.05) for o in openings]
+    door_lines += [LineString([w.start, w.end]).buffer(0.05) for w in glazed]
     ext = [w for w in walls if w.thickness_m == params.exterior_wall_thickness_m]
     ext_lines = [LineString([w.start, w.end]) for w in ext]
     tree = shapely.STRtree(ext_lines)
