@@ -93,10 +93,14 @@ def test_confidence_report_perfect_and_useless_scores() -> None:
 @pytest.fixture(scope="module")
 def tiny_db(tmp_path_factory: pytest.TempPathFactory):
     from floorbot.camera.calibration import robot_lens
-    from floorbot.vision.tilt import random_synthetic_scene, render_synthetic_scene
+    from floorbot.vision.tilt import (
+        SyntheticScene,
+        random_synthetic_scene,
+        render_synthetic_scene,
+    )
 
     lens = robot_lens("half")
-    scenes = {}
+    scenes: dict[str, SyntheticScene] = {}
 
     def render(world: str, pose: Pose2D, tilt: tuple[float, float], seed: int) -> np.ndarray:
         if world not in scenes:

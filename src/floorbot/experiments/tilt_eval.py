@@ -92,6 +92,9 @@ THESIS_ROWS: dict[str, tuple[str, str]] = {
 }
 """Our row key -> (row of ``table_4_3_tilt_error_deg``, row of ``table_4_4_tilt_time_ms``)."""
 
+MEASURES: tuple[str, ...] = ("support_fraction", "sector_coverage", "inlier_fraction")
+"""Alternative reliability measures reported beside ``confidence``."""
+
 FLAG_THRESHOLD_DEG = 2.0
 """Estimates with ε above this are "unreliable" for the confidence report (Section 4.4)."""
 
@@ -334,6 +337,7 @@ class Evaluated:
     confidence: NDArray[np.float64]
     factor: NDArray[np.float64]
     time_ms: NDArray[np.float64]
+    measures: dict[str, NDArray[np.float64]] = field(default_factory=dict)
 
     def stats_deg(self) -> dict[str, float]:
         """Mean, σ, median and 95th percentile of ε in degrees."""
@@ -365,7 +369,15 @@ def evaluate_combination(c: Combination, raw: RawResults, truth: Truth) -> Evalu
     alpha = np.where(np.isfinite(alpha), alpha, 0.0)
     err = tilt_errors_rad(truth.alpha_rad, truth.beta_rad, alpha, beta)
     conf = np.array([e.confidence for e in est], dtype=np.float64)
-    return Evaluated(c, alpha, beta, alpha_unc, err, ok, conf, factor, raw.time_ms)
+    measures = {
+        "support_fraction": np.array([e.support_fraction for e in est], dtype=np.float64),
+        "sector_coverage": np.array([e.sector_coverage for e in est], dtype=np.float64),
+        "inlier_fraction": np.array(
+            [e.n_inliers / e.n_prefiltered if e.ok and e.n_prefiltered else 0.0 for e in est],
+            dtype=np.float64,
+        ),
+    }
+    return Evaluated(c, alpha, beta, alpha_unc, err, ok, conf, factor, raw.time_ms, measures)
 
 
 def best_per_row(evaluated: Sequence[Evaluated]) -> dict[str, Evaluated]:
@@ -515,6 +527,14 @@ def evaluate_tilt(
     conf = {}
     for row, ev in best.items():
         conf[row] = confidence_report(ev.confidence, ev.error_rad, truth.location)
+        conf[row]["alternatives"] = {
+            name: {
+                k: v
+                for k, v in confidence_report(values, ev.error_rad, truth.location).items()
+                if k in ("roc_auc", "average_precision")
+            }
+            for name, values in ev.measures.items()
+        }
     info = {
         "database": str(db.path),
         "images": len(db),
@@ -635,6 +655,17 @@ def report_markdown(summ: dict[str, Any]) -> str:
             f"{cv['recall']:.2f} | {cv['mean_error_kept_deg']:.2f} / "
             f"{cv['mean_error_all_deg']:.2f} |"
         )
+    lines += [
+        "",
+        "ROC AUC of the factors and of the inlier fraction (Section 4.6's suggestion):",
+        "",
+    ]
+    for row, c in summ["confidence"].items():
+        alt = ", ".join(
+            f"{name} {v.get('roc_auc', float('nan')):.2f}"
+            for name, v in c.get("alternatives", {}).items()
+        )
+        lines.append(f"- {row}: {alt}")
     return "\n".join(lines) + "\n"
 
 
@@ -672,13 +703,14 @@ def write_outputs(result: TiltEvalResult, out_dir: str | os.PathLike[str]) -> di
                     f"{math.degrees(ev.alpha_rad[i]):.4f}", f"{math.degrees(ev.beta_rad[i]):.4f}",
                     f"{math.degrees(ev.alpha_uncorrected_rad[i]):.4f}",
                     f"{math.degrees(ev.error_rad[i]):.4f}", f"{ev.confidence[i]:.4f}",
+                    *(f"{ev.measures[k][i]:.4f}" for k in MEASURES),
                     f"{result.best_time_ms[row][i]:.4f}",
                 ]
             )  # fmt: skip
     atomic_write_text(out / "per_image.csv", _csv(
         ["row", "image", "location", "environment", "alpha_true_deg", "beta_true_deg",
          "alpha_deg", "beta_deg", "alpha_uncorrected_deg", "error_deg", "confidence",
-         "time_ms"], per_image))  # fmt: skip
+         *MEASURES, "time_ms"], per_image))  # fmt: skip
     return summ
 
 
