@@ -464,3 +464,42 @@ def test_confidence_is_lower_when_vertical_edges_are_drowned_out(camera, image_s
     assert all(e.ok for e in clean + clutter)
     assert max(e.confidence for e in clutter) < min(e.confidence for e in clean)
     assert max(e.support_fraction for e in clutter) < min(e.support_fraction for e in clean)
+
+
+def test_correction_is_a_sklearn_estimator(image_space_correction):
+    import pickle
+
+    from sklearn.base import clone
+
+    fresh = clone(image_space_correction)
+    assert not hasattr(fresh, "factor_")
+    assert fresh.get_params()["variant"] == "reject-refit"
+    restored = pickle.loads(pickle.dumps(image_space_correction))
+    assert restored.factor_ == image_space_correction.factor_
+
+
+def test_ransac_rejects_near_vertical_clutter_and_confidence_flags_errors(camera):
+    """Scenes with as many slanted (near-vertical) as vertical panels, alpha = 3 deg: RANSAC's
+    consensus beats plain least squares on average, and the confidence of reject-refit is
+    anti-correlated with its error (Section 4.6)."""
+    errors: dict[str, list[float]] = {"lsq": [], "ransac": [], "reject-refit": []}
+    confidence = []
+    for seed in range(6):
+        b_deg = float(np.random.default_rng(seed).uniform(-180.0, 180.0))
+        img = rendered(400 + seed, 3.0, b_deg, n_vertical=8, n_slanted=8)
+        for variant, errs in errors.items():
+            params = dataclasses.replace(
+                TiltParams.table_4_3("image-space", variant), correction_px_per_rad=220.0
+            )
+            est = estimate_tilt_image_space(img, camera, params, variant, np.random.default_rng(0))
+            assert est.ok
+            errs.append(
+                tilt_error_rad(math.radians(3.0), math.radians(b_deg), est.alpha_rad, est.beta_rad)
+            )
+            if variant == "reject-refit":
+                confidence.append(est.confidence)
+    assert np.mean(errors["ransac"]) < np.mean(errors["lsq"])
+    rank_conf = np.argsort(np.argsort(confidence))
+    rank_err = np.argsort(np.argsort(errors["reject-refit"]))
+    rho = np.corrcoef(rank_conf, rank_err)[0, 1]
+    assert rho < -0.3
