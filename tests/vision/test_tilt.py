@@ -503,3 +503,25 @@ def test_ransac_rejects_near_vertical_clutter_and_confidence_flags_errors(camera
     rank_err = np.argsort(np.argsort(errors["reject-refit"]))
     rho = np.corrcoef(rank_conf, rank_err)[0, 1]
     assert rho < -0.3
+
+
+def test_generic_camera_models_work_where_the_method_allows(camera):
+    """Any CameraModel works (here the true lens itself); the per-pixel gain needs f(rho)."""
+    lens = robot_lens("half")
+    img = rendered(8, 2.0, -30.0)
+    est = estimate_tilt_vector_consensus(
+        img,
+        lens,
+        TiltParams(gradient_threshold=600.0, plane_normal_mode="tangent"),
+        np.random.default_rng(0),
+    )
+    assert est.ok
+    assert (
+        math.degrees(
+            tilt_error_rad(math.radians(2.0), math.radians(-30.0), est.alpha_rad, est.beta_rad)
+        )
+        < 0.6
+    )
+    assert estimate_tilt_image_space(img, lens).ok
+    with pytest.raises(InputError):
+        estimate_tilt_image_space(img, lens, TiltParams(offset_model="tilt"))
