@@ -10,11 +10,11 @@ seen.
 
 Pipeline (all choices are ours; the dissertation is silent on imported plans):
 
-1. **Scale** (:func:`plan_scale_m_per_px`): the median door-segment length maps to
-   ``R2VParams.door_width_m`` (0.8 m, the door width of Section 5.2.2.3), clamped to
-   ``[min_scale, max_scale]`` (1.2-2.8 cm/px); a plan without doors uses the collection median
-   1.8 cm/px. Pixel ``(u, v)`` maps to ``x = (u - u_min) s``, ``y = (v_max - v) s`` (y north, so
-   the plan is not mirrored).
+1. **Scale** (:func:`plan_scale_m_per_px`): the median of the per-cue estimates: median door
+   segment = ``door_width_m`` (0.8 m, the door width of Section 5.2.2.3) and median long side of
+   bathtubs / toilets / washing basins = 1.2 / 0.72 / 0.6 m; clamped to 1.2-2.8 cm/px; a plan
+   with neither doors nor fixtures uses the collection median 1.8 cm/px. Pixel ``(u, v)`` maps to
+   ``x = (u - u_min) s``, ``y = (v_max - v) s`` (y north, so the plan is not mirrored).
 2. **Snapping**: wall and door end points closer than ``snap_px`` are merged, and dangling end
    points closer than ``snap_px`` to another segment are moved onto it (annotations have gaps).
 3. **Rooms**: the noded wall and door segments are polygonised; every enclosed polygon is a room
@@ -33,10 +33,14 @@ Pipeline (all choices are ours; the dissertation is silent on imported plans):
    corners close. The rooms are then polygonised once more from these final walls and the
    openings, so that rooms and walls agree exactly.
 5. **Openings**: every door segment is an :class:`Opening`; wider than ``passage_min_width_m``
-   (1.2 m) it is a ``"passage"`` without lintel, else a ``"door"`` with a lintel at 2.0 m.
+   (1.2 m) it is a ``"passage"`` without lintel, else a ``"door"`` with a lintel at 2.0 m. A door
+   segment from a living room, bedroom or dining room to the outside of the plan is a window
+   (or French window) instead: a :class:`Window` in an exterior wall, so the robot cannot drive
+   out of the plan.
 6. **Fixtures**: furniture boxes (cabinet builder) clipped to the room side of the walls.
-7. **Windows and lights**: R2V has no windows; exterior wall stretches of living rooms and
-   bedrooms get windows (seeded positions and widths) with a day-set window light 0.4 m inside;
+7. **Windows and lights**: R2V has no window category; besides the glazed door segments,
+   exterior wall stretches of living rooms and bedrooms get windows (seeded positions and
+   widths); each window has a day-set window light 0.4 m inside;
    every room but balconies gets one night-set ceiling lamp at ``ceiling - 0.1 m``.
    ``passage_contrast`` and ``lighting`` are drawn uniformly from the seed.
 8. **Home**: the most clear point (pole of inaccessibility of the free room area) of the largest
