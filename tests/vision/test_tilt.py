@@ -525,3 +525,11 @@ def test_generic_camera_models_work_where_the_method_allows(camera):
     assert estimate_tilt_image_space(img, lens).ok
     with pytest.raises(InputError):
         estimate_tilt_image_space(img, lens, TiltParams(offset_model="tilt"))
+
+
+def test_edge_pixels_validate_their_arrays():
+    ok = np.zeros(3)
+    with pytest.raises(InputError):
+        EdgePixels(u_px=ok, v_px=np.zeros(4), gx=ok, gy=ok, n_masked=3)
+    with pytest.raises(InputError):
+        EdgePixels(u_px=ok, v_px=ok, gx=ok.astype(np.float32), gy=ok, n_masked=3)

@@ -323,6 +323,22 @@ class EdgePixels:
     gy: NDArray[np.float64]
     n_masked: int
 
+    def __post_init__(self) -> None:
+        arrays = {"u_px": self.u_px, "v_px": self.v_px, "gx": self.gx, "gy": self.gy}
+        n = np.shape(self.u_px)
+        for name, a in arrays.items():
+            if (
+                not isinstance(a, np.ndarray)
+                or a.ndim != 1
+                or a.shape != n
+                or a.dtype != np.float64
+            ):
+                raise InputError(
+                    "EdgePixels",
+                    f"expected (N,) float64 arrays of one length, got {np.shape(a)}",
+                    name,
+                )
+
     def __len__(self) -> int:
         return int(self.u_px.shape[0])
 
