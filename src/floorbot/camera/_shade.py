@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 _INV_PI = 1.0 / math.pi
 
 
-@numba.njit(cache=True, fastmath=True, inline="always")
+@numba.njit(cache=True, fastmath=True)
 def _texel(
     texels: NDArray[np.float32],
     level_start: NDArray[np.int32],
@@ -50,10 +50,14 @@ def _texel(
     r0f = math.floor(ft)
     ws = fs - c0f
     wt = ft - r0f
-    c0 = int(c0f) % w
-    r0 = int(r0f) % h
-    c1 = (c0 + 1) % w
-    r1 = (r0 + 1) % h
+    c0 = int(c0f - w * math.floor(c0f / w))
+    r0 = int(r0f - h * math.floor(r0f / h))
+    if c0 >= w:
+        c0 -= w
+    if r0 >= h:
+        r0 -= h
+    c1 = c0 + 1 if c0 + 1 < w else 0
+    r1 = r0 + 1 if r0 + 1 < h else 0
     off = level_offset[li]
     a = texels[off + r0 * w + c0]
     b = texels[off + r0 * w + c1]
@@ -139,19 +143,43 @@ def shade(
         s = px * face_sa[f, 0] + py * face_sa[f, 1] + pz * face_sa[f, 2] + face_so[f]
         tt = px * face_ta[f, 0] + py * face_ta[f, 1] + pz * face_ta[f, 2] + face_to[f]
         fp = t * pix_angle[j] / math.sqrt(max(cosv, 0.05))
-        albedo = mat_albedo[m] * _texel(
-            texels,
-            level_start,
-            level_count,
-            level_offset,
-            level_h,
-            level_w,
-            level_inv,
-            mat_tex_a[m],
-            s,
-            tt,
-            fp,
-        )
+        # albedo texture, written out here: numba does not inline a helper taking the atlas
+        # arrays, and the call (with reference counting of seven arrays) would cost more than
+        # the lookup itself
+        albedo = mat_albedo[m]
+        tex = mat_tex_a[m]
+        if tex >= 0:
+            base = level_start[tex]
+            x = fp * level_inv[base]
+            lev = 0
+            top = level_count[tex] - 1
+            while x >= 2.0 and lev < top:
+                x *= 0.5
+                lev += 1
+            li_t = base + lev
+            inv = level_inv[li_t]
+            th = level_h[li_t]
+            tw = level_w[li_t]
+            fs = s * inv - 0.5
+            ft = tt * inv - 0.5
+            c0f = math.floor(fs)
+            r0f = math.floor(ft)
+            ws = fs - c0f
+            wt = ft - r0f
+            c0 = int(c0f - tw * math.floor(c0f / tw))
+            r0 = int(r0f - th * math.floor(r0f / th))
+            if c0 >= tw:
+                c0 -= tw
+            if r0 >= th:
+                r0 -= th
+            c1 = c0 + 1 if c0 + 1 < tw else 0
+            r1 = r0 + 1 if r0 + 1 < th else 0
+            off = level_offset[li_t]
+            ta = texels[off + r0 * tw + c0]
+            tb = texels[off + r0 * tw + c1]
+            tc = texels[off + r1 * tw + c0]
+            td = texels[off + r1 * tw + c1]
+            albedo *= (ta * (1.0 - ws) + tb * ws) * (1.0 - wt) + (tc * (1.0 - ws) + td * ws) * wt
         emit = 0.0
         if mat_emit[m] > 0.0:
             emit = mat_emit[m] * _texel(
@@ -182,13 +210,20 @@ def shade(
             k0 += 1
         wz = (qz - gheights[k0]) / (gheights[k0 + 1] - gheights[k0])
         wz = min(max(wz, 0.0), 1.0)
+        kn = k0 if wz < 0.5 else k0 + 1
+        jn = j0 if wy < 0.5 else j0 + 1
+        i_n = i0 if wx < 0.5 else i0 + 1
         for li in range(n_l):
+            # the blurred visibility is zero where no light of this lamp or window can arrive
+            # (farther than the blur's reach from any cell it sees directly): skip it
+            visb = grid[li, kn, jn, i_n, 1] if inside else 0.0
+            if visb <= 0.0:
+                continue
             lx = l_pos[li, 0] - px
             ly = l_pos[li, 1] - py
             lz = l_pos[li, 2] - pz
             r2 = lx * lx + ly * ly + lz * lz
-            r = math.sqrt(r2)
-            inv_r = 1.0 / max(r, 1e-6)
+            inv_r = 1.0 / math.sqrt(max(r2, 1e-12))
             lx *= inv_r
             ly *= inv_r
             lz *= inv_r
@@ -199,28 +234,29 @@ def shade(
                 if lz < 0.0:  # the point lies above the light (daylight travels downward)
                     lobe *= l_up[li]
             cos_s = nxf * lx + nyf * ly + nzf * lz
-            e = 0.0
-            if inside:
-                # indirect: blurred visibility (nearest cell), from the light's bounce centroid
-                kn = k0 if wz < 0.5 else k0 + 1
-                jn = j0 if wy < 0.5 else j0 + 1
-                iN = i0 if wx < 0.5 else i0 + 1
-                visb = grid[li, kn, jn, iN, 1]
-                if visb > 0.0:
-                    bx = l_ipos[li, 0] - px
-                    by = l_ipos[li, 1] - py
-                    bz = l_ipos[li, 2] - pz
-                    e = k_indirect * l_int[li] * visb / (bx * bx + by * by + bz * bz + r_ind2)
+            # indirect: blurred visibility (nearest cell), from the light's bounce centroid
+            bx = l_ipos[li, 0] - px
+            by = l_ipos[li, 1] - py
+            bz = l_ipos[li, 2] - pz
+            e = k_indirect * l_int[li] * visb / (bx * bx + by * by + bz * bz + r_ind2)
             if cos_s > 0.0 and lobe > 0.0:
                 vis = 0.0
                 if use_exact:
                     vis = vis_exact[j, li]
                 elif inside:
-                    g = grid[li]
-                    v000 = g[k0, j0, i0, 0] * (1 - wx) + g[k0, j0, i0 + 1, 0] * wx
-                    v010 = g[k0, j0 + 1, i0, 0] * (1 - wx) + g[k0, j0 + 1, i0 + 1, 0] * wx
-                    v100 = g[k0 + 1, j0, i0, 0] * (1 - wx) + g[k0 + 1, j0, i0 + 1, 0] * wx
-                    v110 = g[k0 + 1, j0 + 1, i0, 0] * (1 - wx) + g[k0 + 1, j0 + 1, i0 + 1, 0] * wx
+                    v000 = grid[li, k0, j0, i0, 0] * (1 - wx) + grid[li, k0, j0, i0 + 1, 0] * wx
+                    v010 = (
+                        grid[li, k0, j0 + 1, i0, 0] * (1 - wx)
+                        + grid[li, k0, j0 + 1, i0 + 1, 0] * wx
+                    )
+                    v100 = (
+                        grid[li, k0 + 1, j0, i0, 0] * (1 - wx)
+                        + grid[li, k0 + 1, j0, i0 + 1, 0] * wx
+                    )
+                    v110 = (
+                        grid[li, k0 + 1, j0 + 1, i0, 0] * (1 - wx)
+                        + grid[li, k0 + 1, j0 + 1, i0 + 1, 0] * wx
+                    )
                     vis = (v000 * (1 - wy) + v010 * wy) * (1 - wz) + (
                         v100 * (1 - wy) + v110 * wy
                     ) * wz

@@ -265,7 +265,8 @@ class SceneLighting:
             vis = ~self.scene.occluded(pts, self.lights.position[i].astype(np.float64))
             v = vis.reshape(len(heights), ny, nx).astype(np.float32)
             values[i, ..., 0] = v
-            values[i, ..., 1] = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest")
+            blurred = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest")
+            values[i, ..., 1] = np.where(blurred < 1e-3, 0.0, blurred)
         return VisibilityGrid(values, float(x0), float(y0), float(cell), heights)
 
 

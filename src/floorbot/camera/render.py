@@ -135,6 +135,16 @@ class RayBundle:
     lid: NDArray[np.bool_]
     samples_per_pixel: int
 
+    @cached_property
+    def cast_index(self) -> NDArray[np.int64]:
+        """Indices of the rays that do not meet the lid (those are cast into the scene)."""
+        return np.nonzero(~self.lid)[0]
+
+    @cached_property
+    def lid_count(self) -> int:
+        """Number of rays that meet the lid."""
+        return int(self.lid.sum())
+
 
 def ray_bundle(camera: CameraModel, params: RenderParams, samples: int = 1) -> RayBundle:
     """The rays of every exposed pixel of ``camera`` (``samples x samples`` per pixel)."""
@@ -285,7 +295,14 @@ class Renderer:
         rotation, origin = self.camera_in_world(pose, (alpha, beta))
         dirs = rotate_rays(bundle.rays_in_camera, rotation)
         t1 = time.perf_counter()
-        prim, dist = scene.cast(origin, dirs)
+        if bundle.lid_count:  # rays that meet the robot's own lid need no casting
+            prim = np.full(len(dirs), -1, np.int64)
+            dist = np.full(len(dirs), np.inf)
+            prim[bundle.cast_index], dist[bundle.cast_index] = scene.cast(
+                origin, dirs[bundle.cast_index]
+            )
+        else:
+            prim, dist = scene.cast(origin, dirs)
         t2 = time.perf_counter()
         lights = light.lights
         if quality == "high" and lights.count:
