@@ -8,12 +8,16 @@ limited to one thread, numba kernels are single-threaded and Embree is queried r
 
 from __future__ import annotations
 
+import functools
+import time
+
 import cv2
 import numpy as np
 from threadpoolctl import threadpool_limits
 
 from floorbot.benchmarking import BenchRow, format_table, time_call
 from floorbot.camera.render import Renderer
+from floorbot.geometry import Pose2D
 from floorbot.world.resolve import resolve_world
 
 
@@ -28,6 +32,14 @@ def main(repeats: int = 7) -> None:
         cv2.setNumThreads(threads)
 
 
+def _render_and_record(
+    renderer: Renderer, pose: Pose2D, lighting: str, quality: str, log: list[dict[str, float]]
+) -> None:
+    start = time.process_time()
+    timings = renderer.render(pose, lighting=lighting, seed=len(log), quality=quality).timings_ms
+    log.append({**timings, "cpu": (time.process_time() - start) * 1e3})
+
+
 def _run(repeats: int) -> None:
     rows = []
     stage_rows = []
@@ -36,46 +48,43 @@ def _run(repeats: int) -> None:
         renderer = Renderer(world)
         pose = world.home
         renderer.render(pose, lighting=lighting)  # build model, grid, ray bundle; JIT load
-        results: list[dict[str, float]] = []
-
-        def once(renderer: Renderer = renderer, pose=pose, lighting: str = lighting) -> None:  # type: ignore[no-untyped-def]
-            results.append(renderer.render(pose, lighting=lighting, seed=len(results)).timings_ms)
-
-        stats = time_call(once, repeats=repeats, warmup=1)
-        rows.append(
-            BenchRow(
-                f"{name} {lighting}, default quality ({renderer.scene.n_faces} faces, "
-                f"{renderer.lighting(lighting).lights.count} lights)",
-                stats,
-                reference_ms=60.0,
-                reference_label="issue target",
+        qualities = ("default", "high") if name == "sim3" else ("default",)
+        for quality in qualities:
+            log: list[dict[str, float]] = []
+            n = repeats if quality == "default" else max(3, repeats // 2)
+            stats = time_call(
+                functools.partial(_render_and_record, renderer, pose, lighting, quality, log),
+                repeats=n,
+                warmup=1 if quality == "high" else 0,
             )
-        )
-        med = {k: float(np.median([r[k] for r in results])) for k in results[0]}
-        stage_rows.append(
-            f"| {name} {lighting} | "
-            + " | ".join(f"{med[k]:.1f}" for k in ("rays", "cast", "shade", "lens", "expose"))
-            + " |"
-        )
-        if name == "sim3":
-            renderer.render(pose, lighting=lighting, quality="high")
-            high = time_call(
-                lambda r=renderer, p=pose, lt=lighting: r.render(p, lighting=lt, quality="high"),
-                repeats=max(3, repeats // 2),
-                warmup=0,
+            label = (
+                "default quality"
+                if quality == "default"
+                else "high quality (exact shadows, 2x2 rays/pixel)"
             )
             rows.append(
                 BenchRow(
-                    f"{name} {lighting}, high quality (exact shadows, 2x2 rays/pixel)",
-                    high,
+                    f"{name} {lighting}, {label} ({renderer.scene.n_faces} faces, "
+                    f"{renderer.lighting(lighting).lights.count} lights)",
+                    stats,
                     reference_ms=60.0,
-                    reference_label="issue target (default only)",
+                    reference_label="issue target"
+                    if quality == "default"
+                    else "target (default only)",
                 )
+            )
+            med = {k: float(np.median([r[k] for r in log[-n:]])) for k in log[0]}
+            stage_rows.append(
+                f"| {name} {lighting} {quality} | "
+                + " | ".join(
+                    f"{med[k]:.1f}" for k in ("cast", "shadows", "shade", "expose", "total", "cpu")
+                )
+                + " |"
             )
     print(format_table("Rendering a 640x512 fisheye image (Section 5.3.1)", rows))
     print()
-    print("Median stage times (ms), default quality:")
+    print("Median stage times (wall ms) and CPU time of the process per render:")
     print()
-    print("| world | rays | cast | shade | lens | expose |")
-    print("|---|---:|---:|---:|---:|---:|")
+    print("| world | cast | shadows | shade | expose | total | CPU ms |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
     print("\n".join(stage_rows))
