@@ -267,3 +267,21 @@ def test_collection_determinism() -> None:
 @pytest.mark.slow
 def test_whole_collection() -> None:
     _check_collection(_import_all(PLANS))
+
+
+def test_exterior_door_of_a_bedroom_is_a_window(tmp_path: Path) -> None:
+    # a door segment in a gap of the bedroom's outer wall (x = 0, y_px 100..140) is glazing
+    text = SYNTHETIC.replace("0\t0\t0\t300\twall\t1\t1\n", "0\t0\t0\t100\twall\t1\t1\n")
+    text += "0\t140\t0\t300\twall\t1\t1\n0\t100\t0\t140\tdoor\t1\t1\n"
+    p = tmp_path / "glazed.txt"
+    p.write_text(text)
+    w = import_r2v(p)
+    assert len(w.openings) == 3  # the three doors of SYNTHETIC, not the glazed one
+    glazed = [win for win in w.windows if win.start[0] == 0.0 and win.end[0] == 0.0]
+    assert plan_scale_m_per_px(p) == pytest.approx(0.02)
+    assert any(abs(abs(win.end[1] - win.start[1]) - 0.8) < 1e-6 for win in glazed)
+    # the robot cannot leave the flat there: the gap is walled below the sill
+    gap = LineString([(0.0, 3.2), (0.0, 4.0)])
+    assert w.obstacle_union().buffer(1e-6).contains(gap)
+    bedroom = next(r for r in w.rooms if r.label == "bedroom")
+    assert bedroom.shape.area == pytest.approx(23.0, abs=1e-3)
