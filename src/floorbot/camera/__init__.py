@@ -33,6 +33,7 @@ from floorbot.camera.model import (
     rays_in_robot,
     vanishing_point_of_vertical,
 )
+from floorbot.camera.render import Renderer, RenderParams, RenderResult, render_image
 from floorbot.camera.tilt import (
     normal_in_tilted,
     robot_from_tilted,
@@ -50,6 +51,9 @@ __all__ = [
     "EquidistantFisheye",
     "ExposureParams",
     "ExposureResult",
+    "RenderParams",
+    "RenderResult",
+    "Renderer",
     "ScaramuzzaCamera",
     "UnfoldParams",
     "Unfolder",
@@ -64,6 +68,7 @@ __all__ = [
     "pixel_grid",
     "project_rays_in_robot",
     "rays_in_robot",
+    "render_image",
     "robot_from_tilted",
     "robot_lens",
     "simulate_and_calibrate",
