@@ -47,6 +47,7 @@ import os
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -105,6 +106,7 @@ class PoseEvalParams:
     tilt_deg: tuple[float, ...] = field(default_factory=_default_tilts)  # Section 3.3.3
     tilt_directions_deg: tuple[float, ...] = (0.0, 90.0, 180.0, 270.0)
     tilt_feature_method: str = "ORB-1500"
+    tilt_estimators: tuple[str, ...] = ESTIMATORS
     tilt_resolution: str = "full"
     tilt_pairs: int = 500
     vector_fields: bool = True
@@ -121,7 +123,7 @@ class PoseEvalParams:
         for r in (*self.resolutions, self.min_warping_resolution, self.tilt_resolution):
             if r not in ("full", "half"):
                 raise InputError(src, f"resolution must be 'full' or 'half', got {r!r}")
-        for e in (*self.estimators, *self.vector_field_estimators):
+        for e in (*self.estimators, *self.vector_field_estimators, *self.tilt_estimators):
             if e not in ESTIMATORS:
                 raise InputError(src, f"unknown estimator {e!r}; known: {', '.join(ESTIMATORS)}")
         for m in self.feature_methods:
@@ -132,16 +134,18 @@ class PoseEvalParams:
 
     @classmethod
     def quick(cls) -> PoseEvalParams:
-        """The ``--quick`` smoke run: half resolution, 50 pairs per set, five-point on 10 of
-        them, two tilts, two-point vector fields, no LM run, bins of >= 10 pairs."""
+        """The ``--quick`` smoke run: half resolution, 30 pairs per set, five-point on 3 of them,
+        two tilts with the two-point estimator, two-point vector fields, no LM run, bins of at
+        least 10 pairs."""
         return cls(
-            n_pairs=50,
+            n_pairs=30,
             resolutions=("half",),
-            five_point_pairs=10,
+            five_point_pairs=3,
             refine=False,
             tilt_deg=(1.0, 3.0),
             tilt_resolution="half",
             tilt_pairs=5,
+            tilt_estimators=("two-point",),
             vector_field_estimators=("two-point",),
             min_bin_count=10,
         )
@@ -296,6 +300,14 @@ def _cell(v: Any) -> str:
 
 
 # ------------------------------------------------------------------------------------ workers
+@lru_cache(maxsize=1)
+def _minwarping() -> Any:
+    """One min-warping estimator per process (building its search template takes ~1 s)."""
+    from floorbot.vision.minwarp import MinWarping
+
+    return MinWarping()
+
+
 _WARM: dict[str, bool] = {}  # per process: which compiled kernels have been warmed up
 
 
@@ -322,9 +334,7 @@ def _single_thread(warm: str = "") -> None:
                 with contextlib.suppress(EstimationFailure):
                     estimate_relative_pose_from_bearings(est, b, b + 0.01, rng)
         elif warm == "minwarp":
-            from floorbot.vision.minwarp import MinWarping
-
-            mw = MinWarping()
+            mw = _minwarping()
             img = rng.integers(0, 256, (48, 288), dtype=np.uint8)
             mw.estimate(mw.prepare(img), mw.prepare(img[:, ::-1].copy()))
 
@@ -362,12 +372,11 @@ def _unfold_chunk(
     db_path: str, indices: Sequence[int], camera: Any, bilinear: bool
 ) -> list[tuple[NDArray[np.uint8], float]]:
     from floorbot.camera.unfold import Unfolder, UnfoldParams
-    from floorbot.vision.minwarp import MinWarping
 
     _single_thread("minwarp")
     db = ImageDatabase(db_path)
     unf = Unfolder(camera, UnfoldParams(interpolation="bilinear" if bilinear else "nearest"))
-    mw = MinWarping()
+    mw = _minwarping()
     out = []
     for i in indices:
         img = db.image(int(i))
@@ -521,10 +530,9 @@ def _minwarp_chunk(
     resolution: str,
 ) -> list[dict[str, Any]]:
     from floorbot.camera.unfold import Unfolder, UnfoldParams
-    from floorbot.vision.minwarp import MinWarping
 
     _single_thread("minwarp")
-    mw = MinWarping()
+    mw = _minwarping()
     cache: dict[tuple[str, int], Any] = {}
     bilinear: Unfolder | None = None
     dbs: dict[str, ImageDatabase] = {}
@@ -661,7 +669,7 @@ def build_tasks(
             for p in range(min(params.tilt_pairs, len(s))):
                 snap = (s.snap_db[p], int(s.snap_idx[p]))
                 cur = (s.cur_db[p], int(s.cur_idx[p]))
-                ests = params.estimators
+                ests = tuple(e for e in params.tilt_estimators if e in params.estimators)
                 if params.five_point_pairs is not None and p >= params.five_point_pairs:
                     ests = tuple(e for e in ests if e != "five-point")
                 tasks.append(
@@ -834,8 +842,13 @@ def run_pose_eval(
                                 "prep_ms": f.extract_ms,
                             }
                         )
-                say(f"{res}: {method}: {len(tasks)} pairs")
-                chunks = _chunks(tasks, params.chunk_size)
+                mtasks = [
+                    t
+                    for t in tasks
+                    if t.experiment != "tilt" or method == params.tilt_feature_method
+                ]
+                say(f"{res}: {method}: {len(mtasks)} pairs")
+                chunks = _chunks(mtasks, params.chunk_size)
                 results = par(
                     delayed(_feature_chunk)(
                         c,

@@ -1,0 +1,74 @@
+"""Tests for ``floorbot eval pose`` and ``floorbot db build`` argument and input errors."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from floorbot.cli.main import main
+from floorbot.experiments.imagedb import write_database
+from floorbot.experiments.posedb import BASES, database_name
+
+
+def _one_line_error(capsys, argv) -> str:
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert code == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("floorbot: error:")
+    return lines[0]
+
+
+def test_missing_database_tells_to_build(tmp_path, capsys):
+    line = _one_line_error(
+        capsys,
+        [
+            "eval",
+            "pose",
+            "--quick",
+            "--no-build",
+            "--db-dir",
+            str(tmp_path),
+            "--out",
+            str(tmp_path / "out"),
+        ],
+    )
+    assert "floorbot db build" in line and "LabD-half-quick" in line
+
+
+def test_wrong_image_size_is_one_line(tmp_path, capsys):
+    for b in BASES:
+        write_database(
+            tmp_path / database_name(b, "half", quick=True),
+            {"kind": "pose-grid"},
+            ["x", "y", "theta"],
+            [({"x": 0.0, "y": 0.0, "theta": 0.0}, np.zeros((20, 30), np.uint8))],
+        )
+    line = _one_line_error(
+        capsys,
+        [
+            "eval",
+            "pose",
+            "--quick",
+            "--no-build",
+            "--db-dir",
+            str(tmp_path),
+            "--out",
+            str(tmp_path / "out"),
+        ],
+    )
+    assert "30x20" in line and "640x512" in line
+
+
+def test_bad_arguments(tmp_path, capsys):
+    out = str(tmp_path / "o")
+    assert "--workers" in _one_line_error(capsys, ["eval", "pose", "--workers", "0", "--out", out])
+    assert "--pairs" in _one_line_error(capsys, ["eval", "pose", "--pairs", "0", "--out", out])
+    assert "--resolutions" in _one_line_error(
+        capsys, ["eval", "pose", "--resolutions", "quarter", "--out", out]
+    )
+    assert "--databases" in _one_line_error(capsys, ["db", "build", "--databases", "Attic"])
+
+
+def test_help_without_subcommand(capsys):
+    assert main(["eval"]) == 1
+    assert main(["db"]) == 1

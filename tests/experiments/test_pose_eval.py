@@ -1,0 +1,319 @@
+"""Tests for the Chapter 3 evaluation on tiny synthetic databases.
+
+The synthetic scene is analytic: a cylindrical room (radius 3 m) with a blocky texture on the
+wall and a checkerboard ceiling, seen through the calibrated half-resolution camera model. It
+gives ORB features and min-warping structure without the renderer. Images are 320 x 256 (the
+calibrated half-resolution model binned once more) to keep the tests fast.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from functools import lru_cache
+
+import numpy as np
+import pytest
+
+from floorbot.camera.calibration import calibrated_robot_camera
+from floorbot.camera.model import pixel_grid, rays_in_robot
+from floorbot.experiments.imagedb import PoseGridParams
+from floorbot.experiments.pose_eval import (
+    MINWARP,
+    UNAVAILABLE_NOTE,
+    PairTable,
+    PoseEvalParams,
+    _Feat,
+    _feature_chunk,
+    _Task,
+    error_stats,
+    method_label,
+    report_tables,
+    run_pose_eval,
+    sample_pair_sets,
+    write_outputs,
+)
+from floorbot.experiments.posedb import BASES, build_database
+from floorbot.experiments.thesis import thesis_table
+
+ROOM_R_M = 3.0
+CEILING_M = 2.4
+CAM_H_M = 0.09
+
+
+@lru_cache(maxsize=1)
+def small_camera():
+    """The calibrated half-resolution model binned once more (320 x 256): fast tests."""
+    return calibrated_robot_camera("half").binned()
+
+
+@lru_cache(maxsize=1)
+def _rays() -> np.ndarray:
+    cam = small_camera()
+    return rays_in_robot(cam, pixel_grid(cam))  # (H, W, 3)
+
+
+def synthetic_image(x: float, y: float, theta: float, night: bool, noise_seed: int) -> np.ndarray:
+    """Camera image of the analytic room at pose (x, y, theta)."""
+    r = _rays()
+    c, s = math.cos(theta), math.sin(theta)
+    dx = c * r[..., 0] - s * r[..., 1]
+    dy = s * r[..., 0] + c * r[..., 1]
+    dz = r[..., 2]
+    # wall: |p + t d_xy| = R
+    a = dx * dx + dy * dy
+    b = 2 * (x * dx + y * dy)
+    cc = x * x + y * y - ROOM_R_M**2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t_wall = (-b + np.sqrt(b * b - 4 * a * cc)) / (2 * a)
+        z_wall = CAM_H_M + t_wall * dz
+        t_ceil = (CEILING_M - CAM_H_M) / dz
+    on_wall = z_wall < CEILING_M
+    hx, hy = x + t_wall * dx, y + t_wall * dy
+    phi = np.arctan2(hy, hx)
+    wall = (np.floor(phi * 9 / math.pi) + np.floor(z_wall / 0.3) * 3) % 5 / 4.0
+    wall += 0.3 * (np.floor(phi * 23 / math.pi) % 2)
+    cx, cy = x + t_ceil * dx, y + t_ceil * dy
+    ceil = ((np.floor(cx / 0.4) + np.floor(cy / 0.5)) % 3) / 2.0
+    v = np.where(on_wall, wall, ceil)
+    v = 0.15 + 0.6 * v**1.5 if night else 0.1 + 0.8 * v
+    rng = np.random.default_rng(noise_seed)
+    img = np.clip(v * 230 + rng.normal(0, 2.0, v.shape), 0, 255)
+    img = np.where(dz > -0.2, img, 0.0)
+    return np.nan_to_num(img).astype(np.uint8)
+
+
+def synthetic_chunk(
+    world: str, lighting: str, resolution: str, poses: list[tuple[float, float, float, int]]
+) -> list[np.ndarray]:
+    return [synthetic_image(x, y, th, lighting == "night", s) for x, y, th, s in poses]
+
+
+GRID = PoseGridParams(n_x=3, n_y=2, spacing_m=0.3, headings_deg=(0.0, 120.0, 240.0))
+
+
+def make_dbs(tmp) -> dict[str, dict]:
+    dbs = {
+        b: build_database(
+            tmp, b, "half", grid=GRID, render_chunk=synthetic_chunk, origin_xy=(-0.3, -0.15)
+        )
+        for b in BASES
+    }
+    return {"half": dbs}
+
+
+def _camera(_res: str):
+    return small_camera()
+
+
+PARAMS = PoseEvalParams(
+    n_pairs=6,
+    resolutions=("half",),
+    feature_methods=("ORB-500", "SURF"),
+    five_point_pairs=1,
+    refine=False,
+    tilt_deg=(1.0,),
+    tilt_estimators=("two-point",),
+    tilt_resolution="half",
+    tilt_feature_method="ORB-500",
+    tilt_pairs=1,
+    vector_field_estimators=("two-point",),
+    min_bin_count=1,
+)
+
+
+@pytest.fixture(scope="module")
+def evaluated(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("posedb")
+    dbs = make_dbs(tmp)
+    res = run_pose_eval(dbs, PARAMS, workers=1, camera_for=_camera)
+    out = tmp / "out"
+    poses = {
+        b: np.stack([d.column("x"), d.column("y"), d.column("theta")], axis=1)
+        for b, d in dbs["half"].items()
+    }
+    doc = write_outputs(res, out, poses)
+    return dbs, res, out, doc
+
+
+def test_summary_has_required_keys_per_condition_and_method(evaluated):
+    _, _, out, doc = evaluated
+    on_disk = json.loads((out / "summary.json").read_text())
+    assert on_disk["same_db"].keys() == doc["same_db"].keys()
+    for cond in ("same_db", "day_night"):
+        for m in ("ORB-500 two-point", "ORB-500 five-point", MINWARP):
+            s = on_disk[cond][m]
+            for k in ("orient_median", "orient_p95", "bearing_median", "bearing_p95"):
+                assert s[k] is not None and 0.0 <= s[k] <= 180.0
+            assert s["homing_ms_median"] > 0
+        assert on_disk[cond]["SURF two-point"] == {"unavailable": UNAVAILABLE_NOTE}
+
+
+def test_same_db_estimates_are_good_on_the_synthetic_room(evaluated):
+    _, res, _, _ = evaluated
+    s = error_stats(res, "same_db", "half")
+    # the analytic room is easy: two-point ORB and min-warping get the orientation right
+    assert s["ORB-500 two-point"]["orient_median"] < 2.0
+    assert s[MINWARP]["orient_median"] < 5.0
+
+
+def test_pairs_csv_round_trips_and_counts(evaluated):
+    _, res, out, _ = evaluated
+    back = PairTable.from_csv((out / "pairs.csv").read_text())
+    assert len(back) == len(res.pairs)
+    np.testing.assert_array_equal(back["orient_err_deg"], res.pairs["orient_err_deg"])
+    main = res.pairs.select(experiment="main", method="ORB-500 two-point")
+    assert len(main) == sum(res.n_pairs.values()) == 6 * 6
+    five = res.pairs.select(experiment="main", method="ORB-500 five-point")
+    assert len(five) == 6 * 1  # five_point_pairs per set
+    for m in (MINWARP, "ORB-500 two-point"):
+        tilt = res.pairs.select(experiment="tilt", method=m)
+        assert len(tilt) == 4 * 1 * 4  # databases x pairs x directions
+    assert len(res.pairs.select(experiment="tilt", method="ORB-500 five-point")) == 0
+    # bearing excluded below 5 cm
+    near = res.pairs["distance_m"] < 0.05
+    assert np.isnan(res.pairs["bearing_err_deg"][near]).all()
+
+
+def test_tables_print_thesis_values_beside_ours(evaluated):
+    _, _, out, _ = evaluated
+    text = (out / "table_3_2.md").read_text()
+    ref = thesis_table("table_3_2_same_db_half_res")
+    row = next(line for line in text.splitlines() if line.startswith("| ORB-500 two-point |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[2] == f"{ref.value('ORB-500 two-point', 'orient_mean'):.2f}"
+    assert "unavailable (non-free, not in pip OpenCV)" in text
+    assert "Not measured" in (out / "table_3_1.md").read_text()
+    for stem in ("table_3_3", "table_3_7_8", "table_3_9", "table_3_11", "table_3_15"):
+        assert (out / f"{stem}.md").read_text().count("|") > 10
+    assert "1.10" in (out / "table_3_9.md").read_text()  # thesis unfold median
+
+
+def test_figures_are_written(evaluated):
+    _, _, out, doc = evaluated
+    for name in (
+        "fig_3_7_same_db_half_min-warping.png",
+        "fig_3_13_same_db_half_orb-500.png",
+        "fig_3_19_day_night_half_min-warping.png",
+        "fig_3_15_distance_histogram.png",
+        "fig_3_16_tradeoff_same_db.png",
+        "fig_3_18_tilt.png",
+        "fig_3_26_vector_field_same_db_half.png",
+        "fig_3_29_vector_field_day_night_half.png",
+    ):
+        assert name in doc["figures"]
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _without_times(t: PairTable) -> dict[str, np.ndarray]:
+    return {
+        k: v
+        for k, v in t.columns.items()
+        if k not in ("prep_ms", "match_ms", "est_ms", "homing_ms")
+    }
+
+
+def test_same_seed_gives_identical_per_pair_results(evaluated):
+    dbs, _, _, _ = evaluated
+    p = PoseEvalParams(
+        n_pairs=2,
+        resolutions=("half",),
+        feature_methods=("ORB-500",),
+        estimators=("two-point",),
+        min_warping=False,
+        refine=False,
+        tilt_deg=(),
+        vector_fields=False,
+        chunk_size=2,
+    )
+    a = run_pose_eval(dbs, p, camera_for=_camera)
+    b = run_pose_eval(dbs, p, camera_for=_camera)
+    ta, tb = _without_times(a.pairs), _without_times(b.pairs)
+    for k in ta:
+        np.testing.assert_array_equal(ta[k], tb[k], err_msg=k)
+    c = run_pose_eval(dbs, PoseEvalParams(**{**p.__dict__, "seed": 1}), camera_for=_camera)
+    assert not np.array_equal(c.pairs["snap_idx"], a.pairs["snap_idx"])
+
+
+def test_failures_are_counted_not_crashed():
+    rng = np.random.default_rng(0)
+    b = rng.normal(size=(30, 3))
+    b /= np.linalg.norm(b, axis=1, keepdims=True)
+    desc = rng.integers(0, 256, (30, 32), dtype=np.uint8)
+    feats = {
+        ("LabD", 0): _Feat("ORB-500", desc, b, 1.0),
+        ("LabD", 1): _Feat("ORB-500", desc[:0], b[:0], 1.0),  # no features at all
+        ("LabD", 2): _Feat("ORB-500", desc[:2], b[:2], 1.0),  # too few to estimate
+    }
+    tasks = [
+        _Task(
+            "main",
+            "same_db",
+            "LabD",
+            k,
+            ("LabD", 0),
+            ("LabD", k),
+            (0.1, 0.2, 0.5),
+            ((0.0, 0.0),),
+            ("two-point", "five-point"),
+            False,
+            (0, 0, 0, k),
+        )
+        for k in (1, 2)
+    ]
+    rows = _feature_chunk(tasks, feats, "half", "ORB-500", 100, 3e-5)
+    assert len(rows) == 4
+    assert all(r["outcome"].startswith("no-estimate:") for r in rows)
+    assert all(math.isnan(r["orient_err_deg"]) for r in rows)
+
+
+def test_error_stats_report_failures(evaluated):
+    _, res, _, _ = evaluated
+    cols = dict(res.pairs.columns)
+    sel = cols["method"] == "ORB-500 two-point"
+    i = int(np.flatnonzero(sel)[0])
+    for k in ("orient_err_deg", "bearing_err_deg"):
+        cols[k] = cols[k].copy()
+        cols[k][i] = np.nan
+    cols["outcome"] = cols["outcome"].copy()
+    cols["outcome"][i] = "no-estimate:too-few-data"
+    from dataclasses import replace
+
+    broken = replace(res, pairs=PairTable(cols))
+    s = error_stats(broken, res.pairs["condition"][i], "half")
+    assert s["ORB-500 two-point"]["n_failed"] == 1
+    assert (
+        "| 1 |"
+        in report_tables(broken)["table_3_2" if cols["condition"][i] == "same_db" else "table_3_14"]
+    )
+
+
+def test_day_night_pairs_cross_databases_in_both_directions():
+    sets = sample_pair_sets({b: 20 for b in BASES}, 40, seed=3)
+    dn = [s for s in sets if s.condition == "day_night"]
+    assert [s.name for s in dn] == ["LabD-LabN", "OfficeD-OfficeN"]
+    for s in dn:
+        assert all(a != b for a, b in zip(s.snap_db, s.cur_db, strict=True))
+        assert 0 < sum(d.endswith("D") for d in s.snap_db) < len(s)
+    again = sample_pair_sets({b: 20 for b in BASES}, 40, seed=3)
+    for s, t in zip(sets, again, strict=True):
+        np.testing.assert_array_equal(s.snap_idx, t.snap_idx)
+
+
+def test_method_labels_match_table_3_1():
+    ref = thesis_table("table_3_1_same_db_full_res")
+    for f in ("ORB-500", "ORB-1500", "SIFT", "SURF", "BRISK"):
+        for e in ("two-point", "five-point"):
+            assert method_label(f, e) in ref.rows
+    assert MINWARP in ref.rows
+
+
+def test_params_reject_bad_values():
+    from floorbot.errors import InputError
+
+    with pytest.raises(InputError, match="resolution"):
+        PoseEvalParams(resolutions=("quarter",))
+    with pytest.raises(InputError, match="estimator"):
+        PoseEvalParams(estimators=("seven-point",))
+    with pytest.raises(InputError, match="n_pairs"):
+        PoseEvalParams(n_pairs=0)

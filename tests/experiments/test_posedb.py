@@ -1,0 +1,102 @@
+"""Tests for the pose-grid databases (``floorbot db build`` logic)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from floorbot.errors import InputError
+from floorbot.experiments.imagedb import ImageDatabase, PoseGridParams
+from floorbot.experiments.posedb import (
+    BASES,
+    QUICK_GRID,
+    build_database,
+    database_name,
+    database_seed,
+    open_database,
+)
+
+GRID = PoseGridParams(n_x=2, n_y=2, spacing_m=0.15, headings_deg=(0.0, 180.0))
+
+
+def fake_chunk(world, lighting, resolution, poses):
+    """Images encoding the pose and noise seed, so the tests can check what was rendered."""
+    out = []
+    for x, _y, _th, s in poses:
+        img = np.full((8, 10), 100 if lighting == "day" else 30, np.uint8)
+        img[0, 0] = s % 256
+        img[0, 1] = round((x + 1) * 50)
+        out.append(img)
+    return out
+
+
+def test_names():
+    assert database_name("LabD", "half") == "LabD-half"
+    assert database_name("OfficeN", "full", quick=True) == "OfficeN-full-quick"
+    with pytest.raises(InputError, match="unknown database"):
+        database_name("Kitchen", "half")
+    with pytest.raises(InputError, match="resolution"):
+        database_name("LabD", "quarter")
+
+
+def test_quick_grid_fits_the_dissertation_area():
+    full = PoseGridParams()
+    assert full.extent_m == pytest.approx((2.25, 1.65))
+    assert QUICK_GRID.extent_m[0] <= 2.25 + 1e-9 and QUICK_GRID.extent_m[1] <= 1.65 + 1e-9
+    assert QUICK_GRID.n_x * QUICK_GRID.n_y * len(QUICK_GRID.headings_deg) == 48
+
+
+def test_build_writes_a_self_describing_database(tmp_path):
+    db = build_database(
+        tmp_path, "LabN", "half", grid=GRID, render_chunk=fake_chunk, origin_xy=(1.0, 2.0)
+    )
+    assert db.path == tmp_path / "LabN-half"
+    meta = json.loads((db.path / "meta.json").read_text())
+    assert meta["world"] == "lab" and meta["lighting"] == "night"
+    assert meta["resolution"] == "half" and meta["database"] == "LabN"
+    assert meta["count"] == 8 and meta["grid"]["n_x"] == 2
+    assert meta["seed"] == database_seed("LabN", 0)
+    x = db.column("x")
+    assert np.all(np.abs(x - np.repeat([1.0, 1.15], 4)) < 0.06)  # placement error ~1 cm
+    # the image seeds are distinct per image and come from the database seed
+    seeds = [db.image(i)[0, 0] for i in range(len(db))]
+    assert len(set(seeds)) == len(seeds)
+    assert db.image(0)[1, 1] == 30
+
+
+def test_build_reuses_existing_and_is_deterministic(tmp_path):
+    a = build_database(
+        tmp_path / "a", "LabD", "half", grid=GRID, render_chunk=fake_chunk, origin_xy=(0, 0)
+    )
+    b = build_database(
+        tmp_path / "b",
+        "LabD",
+        "half",
+        grid=GRID,
+        render_chunk=fake_chunk,
+        origin_xy=(0, 0),
+        workers=1,
+    )
+    np.testing.assert_array_equal(a.column("theta"), b.column("theta"))
+    for i in range(len(a)):
+        np.testing.assert_array_equal(a.image(i), b.image(i))
+
+    def boom(*_args):
+        raise AssertionError("must not re-render")
+
+    again = build_database(
+        tmp_path / "a", "LabD", "half", grid=GRID, render_chunk=boom, origin_xy=(0, 0)
+    )
+    assert isinstance(again, ImageDatabase) and len(again) == len(a)
+
+
+def test_each_database_has_its_own_placement():
+    seeds = {database_seed(b, 0) for b in BASES}
+    assert len(seeds) == 4
+
+
+def test_open_missing_database_names_the_command(tmp_path):
+    with pytest.raises(InputError, match="floorbot db build"):
+        open_database(tmp_path, "LabD", "half")
