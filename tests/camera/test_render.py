@@ -247,3 +247,35 @@ def test_full_resolution_camera(renderer: Renderer) -> None:
     r = Renderer(renderer.world, EquidistantFisheye(), RenderParams())
     rad, _ = r.render_radiance(POSE, lighting="night")
     assert rad.shape == (1024, 1280)
+
+
+def test_cli_writes_png(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from floorbot.cli.main import main
+    from floorbot.world.io import save_world
+
+    world_file = tmp_path / "w.yaml"
+    save_world(two_rooms(name="cli"), world_file)
+    out = tmp_path / "img.png"
+    args = [
+        "render",
+        str(world_file),
+        "--pose",
+        "2.6,1.6,17",
+        "--deg",
+        "--tilt",
+        "1,90",
+        "--night",
+        "--half",
+        "--out",
+        str(out),
+    ]
+    assert main(args) == 0
+    image = cv2.imread(str(out), cv2.IMREAD_UNCHANGED)
+    assert image.shape == (512, 640) and image.dtype == np.uint8
+    out2 = tmp_path / "unf.png"
+    assert main([*args[:-1], str(out2), "--unfolded"]) == 0
+    assert cv2.imread(str(out2), cv2.IMREAD_UNCHANGED).shape == (48, 288)
+    # a pose inside the wall: one-line error, exit code 2, nothing written
+    bad = tmp_path / "bad.png"
+    assert main(["render", str(world_file), "--pose", "4.5,0.5,0", "--out", str(bad)]) == 2
+    assert not bad.exists()
