@@ -21,10 +21,9 @@ from pathlib import Path
 import numpy as np
 
 from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
-from floorbot.world.furnish import furnish
 from floorbot.world.ipa import import_ipa
 from floorbot.world.model import World
-from floorbot.world.r2v import import_r2v
+from floorbot.world.r2v import import_r2v, import_r2v_furnished
 
 DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "floorplans"
 
@@ -40,7 +39,7 @@ def _stats(per_item_ms: list[float], repeats: int) -> TimingStats:
 
 
 def _import_furnished(path: Path, seed: int) -> World:
-    return furnish(import_r2v(path, seed=seed), np.random.default_rng(seed))
+    return import_r2v_furnished(path, seed=seed)
 
 
 def _median_ms(fn: Callable[[], object], repeats: int) -> float:

@@ -79,7 +79,8 @@ def test_r2v_text_plan(tmp_path):
     p = tmp_path / "tiny.txt"
     p.write_text(TINY_R2V)
     w = resolve_world(str(p), seed=3)
-    assert world_to_dict(w) == world_to_dict(r2v.import_r2v(p, seed=3))
+    assert world_to_dict(w) == world_to_dict(r2v.import_r2v_furnished(p, seed=3))
+    assert len(w.furniture) > len(r2v.import_r2v(p, seed=3).furniture)
     assert len(w.rooms) == 2
 
 

@@ -59,9 +59,10 @@ def _import(args: argparse.Namespace) -> int:
             raise InputError("--furnished", "only ipa maps have furnished variants")
         if src.suffix.lower() != ".txt":
             raise InputError(str(src), "an R2V plan must be a .txt file")
-        from floorbot.world.r2v import import_r2v
+        from floorbot.world.r2v import import_r2v, import_r2v_furnished
 
-        world = import_r2v(src, seed=args.seed)
+        importer = import_r2v if args.bare else import_r2v_furnished
+        world = importer(src, seed=args.seed)
     else:
         if src.suffix.lower() != ".png":
             raise InputError(str(src), "an ipa map must be a .png file")
@@ -105,4 +106,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     im.add_argument("--out", required=True, help="output world .yaml")
     im.add_argument("--seed", type=int, default=0, help="seed for random choices (default 0)")
     im.add_argument("--furnished", action="store_true", help="ipa: use the furnished variant")
+    im.add_argument(
+        "--bare", action="store_true", help="r2v: only the plan's fixtures, no generated furniture"
+    )
     im.set_defaults(func=_import)

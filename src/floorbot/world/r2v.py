@@ -887,3 +887,17 @@ def _with_home(world: World, home: Pose2D) -> World:
         if key in world.__dict__:
             new.__dict__[key] = world.__dict__[key]
     return new
+
+
+def import_r2v_furnished(
+    path: str | os.PathLike[str], *, seed: int = 0, params: R2VParams = R2VParams()
+) -> World:
+    """Import an R2V plan and add seeded furniture per room label (:func:`furnish`).
+
+    This is what ``floorbot`` commands use for a WORLD given as an R2V ``.txt`` file. The
+    furniture generator draws from its own stream ``default_rng([seed, 1])``, independent of
+    the importer's.
+    """
+    from floorbot.world.furnish import furnish
+
+    return furnish(import_r2v(path, seed=seed, params=params), np.random.default_rng([seed, 1]))

@@ -5,7 +5,8 @@ Every command that takes a world resolves it here, so all of them accept the sam
 
 * a built-in name (case-insensitive): ``sim1`` ... ``sim5``, ``lab``, ``office``;
 * ``*.yaml`` / ``*.yml``: a world file (``docs/world-format.md``);
-* ``*.txt``: an R2V vector floor plan, imported with :func:`floorbot.world.r2v.import_r2v`;
+* ``*.txt``: an R2V vector floor plan, imported and furnished with
+  :func:`floorbot.world.r2v.import_r2v_furnished`;
 * ``*.png``: an ipa room-segmentation map, imported with :func:`floorbot.world.ipa.import_ipa`;
   ``<name>_furnitures.png`` selects the furnished variant of ``<name>.png`` (the ground truth
   ``<name>_gt_segmentation.png`` must lie beside it; passing it directly is an error).
@@ -61,10 +62,10 @@ def resolve_world(spec: str, seed: int = 0) -> World:
         return load_world(path)
     if suffix == ".txt":
         try:
-            from floorbot.world.r2v import import_r2v
+            from floorbot.world.r2v import import_r2v_furnished
         except ImportError as exc:
             raise InputError(text, f"the R2V importer is not available ({exc})") from exc
-        return import_r2v(path, seed=seed)
+        return import_r2v_furnished(path, seed=seed)
     try:
         from floorbot.world.ipa import import_ipa
     except ImportError as exc:
