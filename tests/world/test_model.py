@@ -244,3 +244,15 @@ def test_opening_properties():
     assert not Opening((0, 0), (1, 0), kind="passage").has_lintel
     wall = Wall((0.0, 0.0), (0.0, 2.0))
     assert wall.length_m == 2.0 and wall.direction_rad == pytest.approx(math.pi / 2)
+
+
+def test_footprint_touching_a_wall_is_not_a_collision():
+    from floorbot.geometry import Pose2D
+    from floorbot.world.model import Wall, World
+
+    wall = Wall((0.0, 0.0), (4.0, 0.0), thickness_m=0.1)  # face at y = 0.05
+    w = World("touch", (wall,), Pose2D(2.0, 1.0, 0.0))
+    r = 0.173
+    assert not w.footprint_collides(2.0, 0.05 + r, r)
+    assert w.footprint_collides(2.0, 0.05 + r - 0.001, r)
+    assert not w.footprint_collides(2.0, 0.05 + r + 0.001, r)

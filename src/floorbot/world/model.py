@@ -423,8 +423,14 @@ class World:
         return (float(b[0]), float(b[1]), float(b[2]), float(b[3]))
 
     def footprint_collides(self, x: float, y: float, radius_m: float = 0.173) -> bool:
-        """Whether a disc of ``radius_m`` at ``(x, y)`` overlaps an obstacle below robot height."""
-        return bool(self.obstacle_union().intersects(Point(x, y).buffer(radius_m, 32)))
+        """Whether a disc of ``radius_m`` at ``(x, y)`` overlaps an obstacle below robot height.
+
+        The disc is exact (not a polygon); merely touching an obstacle, as the simulated robot
+        does in a collision, does not count (1 um tolerance).
+        """
+        union = self.obstacle_union()
+        shapely.prepare(union)
+        return bool(shapely.dwithin(union, Point(x, y), radius_m - 1e-6))
 
     def floor_height_at(self, points_xy: np.ndarray) -> np.ndarray:
         """Floor-feature height under (N, 2) points, 0 where there is none; (N,) float64."""
