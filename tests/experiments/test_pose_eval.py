@@ -267,6 +267,66 @@ def test_failures_are_counted_not_crashed():
     assert all(math.isnan(r["orient_err_deg"]) for r in rows)
 
 
+def test_refine_rows_share_the_ransac_seed():
+    rng = np.random.default_rng(1)
+    pts = rng.uniform(-3, 3, (80, 3)) + np.array([0.0, 0.0, 1.5])
+    psi, move = 0.3, np.array([0.2, 0.1, 0.0])
+    c, s = math.cos(psi), math.sin(psi)
+    rz = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    b_snap = pts / np.linalg.norm(pts, axis=1, keepdims=True)
+    in_cur = (pts - move) @ rz  # rows: R^T (p - t)
+    b_cur = in_cur / np.linalg.norm(in_cur, axis=1, keepdims=True)
+    desc = np.unpackbits(np.arange(80, dtype=np.uint8)[:, None], axis=1)
+    desc = np.repeat(np.packbits(desc, axis=1), 32, axis=1)
+    feats = {
+        ("LabD", 0): _Feat("ORB-500", desc, b_snap, 1.0),
+        ("LabD", 1): _Feat("ORB-500", desc, b_cur, 1.0),
+    }
+    truth = (psi, math.atan2(0.1, 0.2), math.hypot(0.2, 0.1))
+    task = _Task(
+        "main",
+        "same_db",
+        "LabD",
+        0,
+        ("LabD", 0),
+        ("LabD", 1),
+        truth,
+        ((0.0, 0.0),),
+        ("two-point",),
+        True,
+        (0, 0, 0, 0),
+    )
+    rows = _feature_chunk([task], feats, "full", "ORB-500", 200, 3e-5)
+    assert [r["experiment"] for r in rows] == ["main", "refine"]
+    for r in rows:
+        assert r["outcome"] == "ok"
+        assert r["orient_err_deg"] < 0.1 and r["bearing_err_deg"] < 0.5
+
+
+def test_textureless_pair_is_no_estimate_for_min_warping():
+    from floorbot.experiments.pose_eval import _minwarp_chunk
+
+    blank = np.zeros((48, 288), np.uint8)
+    rng = np.random.default_rng(0)
+    textured = rng.integers(0, 256, (48, 288), dtype=np.uint8)
+    unf = {("LabD", 0): (blank, 1.0), ("LabD", 1): (textured, 1.0)}
+    task = _Task(
+        "main",
+        "same_db",
+        "LabD",
+        0,
+        ("LabD", 0),
+        ("LabD", 1),
+        (0.0, 1.0, 0.3),
+        ((0.0, 0.0),),
+        (),
+        False,
+        (0, 0, 0, 0),
+    )
+    (row,) = _minwarp_chunk([task], unf, {}, None, "half")
+    assert row["outcome"] == "no-estimate:textureless" and math.isnan(row["orient_err_deg"])
+
+
 def test_error_stats_report_failures(evaluated):
     _, res, _, _ = evaluated
     cols = dict(res.pairs.columns)

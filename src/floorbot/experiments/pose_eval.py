@@ -17,7 +17,8 @@ Protocol
   (:mod:`floorbot.experiments.pose_metrics`); the bearing is excluded below 5 cm. A pair for which
   a method gives no estimate (too few features or matches, only degenerate RANSAC samples) is
   recorded with its reason and counted as a failure; it is left out of the error statistics, which
-  therefore come with failure counts.
+  therefore come with failure counts. Min-warping always finds a best hypothesis; only an image
+  pair without any vertical edge (e.g. a black image) is recorded as ``no-estimate:textureless``.
 * **Times** (Section 3.2.4.2): single-core wall-clock times per phase — feature extraction (incl.
   the bearing vectors), matching, RANSAC; unfolding + preprocessing, column distances (scale-plane
   stack), search. "Homing" = preprocessing of the current image + estimation for the pair (the
@@ -564,6 +565,24 @@ def _minwarp_chunk(
             else:
                 cur = prepared(t.cur)
                 prep_ms = unfolded[t.cur][1]
+            if not (cur.abs_sums[0].any() and snap.abs_sums[0].any()):
+                # no vertical edges at all: any hypothesis matches equally well
+                rows.append(
+                    _row(
+                        t,
+                        resolution,
+                        MINWARP,
+                        tilt,
+                        None,
+                        "no-estimate:textureless",
+                        0,
+                        0,
+                        prep_ms,
+                        0.0,
+                        0.0,
+                    )
+                )
+                continue
             t1 = time.perf_counter()
             stack = mw.scale_plane_stack(cur, snap)
             t2 = time.perf_counter()
