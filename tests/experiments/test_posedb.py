@@ -100,3 +100,13 @@ def test_each_database_has_its_own_placement():
 def test_open_missing_database_names_the_command(tmp_path):
     with pytest.raises(InputError, match="floorbot db build"):
         open_database(tmp_path, "LabD", "half")
+
+
+@pytest.mark.slow
+def test_build_with_the_renderer(tmp_path):
+    grid = PoseGridParams(n_x=1, n_y=1, headings_deg=(0.0, 90.0))
+    db = build_database(tmp_path, "OfficeN", "half", grid=grid)
+    assert db.shape == (512, 640) and len(db) == 2
+    img = db.image(1)
+    assert img.dtype == np.uint8 and img.std() > 5
+    assert db.meta["grid_origin_xy_m"] == [0.8, 0.75]
