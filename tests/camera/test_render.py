@@ -220,8 +220,8 @@ def test_shadow_under_the_table(renderer: Renderer) -> None:
     j_under = round((2.6 - grid.y0) / grid.cell_m)
     i_open = round((3.3 - grid.x0) / grid.cell_m)
     lamp = 0  # (2.2, 1.8, 2.5)
-    assert grid.values[lamp, 0, j_under, i_under, 0] == 0.0
-    assert grid.values[lamp, 0, j_under, i_open, 0] == 1.0
+    assert grid.values[lamp, 0, j_under, i_under, 0] == 0
+    assert grid.values[lamp, 0, j_under, i_open, 0] == 255
 
 
 @pytest.mark.parametrize(

@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 _INV_PI = 1.0 / math.pi
+_INV_255 = 1.0 / 255.0
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -98,7 +99,7 @@ def shade(
     l_ipos: NDArray[np.float32],
     l_side: NDArray[np.float32],
     l_up: NDArray[np.float32],
-    grid: NDArray[np.float32],
+    grid: NDArray[np.uint8],
     gx0: float,
     gy0: float,
     gcell: float,
@@ -216,9 +217,10 @@ def shade(
         for li in range(n_l):
             # the blurred visibility is zero where no light of this lamp or window can arrive
             # (farther than the blur's reach from any cell it sees directly): skip it
-            visb = grid[li, kn, jn, i_n, 1] if inside else 0.0
-            if visb <= 0.0:
+            visb_q = grid[li, kn, jn, i_n, 1] if inside else 0
+            if visb_q == 0:
                 continue
+            visb = visb_q * _INV_255
             lx = l_pos[li, 0] - px
             ly = l_pos[li, 1] - py
             lz = l_pos[li, 2] - pz
@@ -257,9 +259,10 @@ def shade(
                         grid[li, k0 + 1, j0 + 1, i0, 0] * (1 - wx)
                         + grid[li, k0 + 1, j0 + 1, i0 + 1, 0] * wx
                     )
-                    vis = (v000 * (1 - wy) + v010 * wy) * (1 - wz) + (
-                        v100 * (1 - wy) + v110 * wy
-                    ) * wz
+                    vis = (
+                        (v000 * (1 - wy) + v010 * wy) * (1 - wz)
+                        + (v100 * (1 - wy) + v110 * wy) * wz
+                    ) * _INV_255
                 if vis > 0.0:
                     e += l_int[li] * lobe * cos_s * vis / (r2 + l_soft2[li])
             irr += e

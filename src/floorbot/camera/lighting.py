@@ -209,13 +209,14 @@ def light_arrays(scene: Scene, lighting_set: str, params: LightingParams) -> Lig
 
 @dataclass(frozen=True)
 class VisibilityGrid:
-    """Light visibility on a regular grid: ``values (L, nz, ny, nx, 2) float32`` in [0, 1].
+    """Light visibility on a regular grid: ``values (L, nz, ny, nx, 2) uint8``, 255 = visible.
 
-    Channel 0 is the direct visibility, channel 1 the blurred visibility of the indirect term.
+    Channel 0 is the direct visibility, channel 1 the blurred visibility of the indirect term
+    (8 bits keep the grid small: a 15 x 10 m world with 20 lights needs ~17 MB).
     Cell ``(k, j, i)`` has its centre at ``(x0 + i cell, y0 + j cell, heights[k])``.
     """
 
-    values: NDArray[np.float32]
+    values: NDArray[np.uint8]
     x0: float
     y0: float
     cell_m: float
@@ -259,14 +260,14 @@ class SceneLighting:
         )
         pts = np.column_stack([gx.ravel(), gy.ravel(), gz.ravel()])
         n_l = self.lights.count
-        values = np.zeros((n_l, len(heights), ny, nx, 2), np.float32)
+        values = np.zeros((n_l, len(heights), ny, nx, 2), np.uint8)
         sigma = p.indirect_blur_m / cell
         for i in range(n_l):
             vis = ~self.scene.occluded(pts, self.lights.position[i].astype(np.float64))
             v = vis.reshape(len(heights), ny, nx).astype(np.float32)
-            values[i, ..., 0] = v
+            values[i, ..., 0] = np.rint(255.0 * v).astype(np.uint8)
             blurred = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest")
-            values[i, ..., 1] = np.where(blurred < 1e-3, 0.0, blurred)
+            values[i, ..., 1] = np.rint(255.0 * blurred).astype(np.uint8)  # < 0.002 -> 0
         return VisibilityGrid(values, float(x0), float(y0), float(cell), heights)
 
 
