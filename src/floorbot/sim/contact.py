@@ -28,6 +28,7 @@ from floorbot.geometry import Pose2D, wrap_angle
 if TYPE_CHECKING:
     from floorbot.sim.params import SimParams
 
+
 class ContactEstimator:
     """Collision direction and magnitude from LDR readings.
 
