@@ -163,3 +163,23 @@ def test_scene_cache_is_per_world_and_params() -> None:
     w = two_rooms(name="cached")
     assert scene_for(w) is scene_for(w)
     assert scene_for(w, SceneParams(shelf_books=False)) is not scene_for(w)
+
+
+def test_pendant_lamp_is_a_sphere_with_a_cord() -> None:
+    base = two_rooms(name="pendant")
+    lights = (Light("lamp", (2.0, 1.5, 1.8), 1.0, ("night",)), *base.lights[1:])
+    world = World(
+        name=base.name,
+        walls=base.walls,
+        home=base.home,
+        openings=base.openings,
+        windows=base.windows,
+        furniture=base.furniture,
+        lights=lights,
+        rooms=base.rooms,
+    )
+    s = build_scene(world)
+    tri, dist = s.cast(np.array([2.0, 1.5, 0.09]), np.array([[0.0, 0.0, 1.0]]))
+    assert s.face_role[tri[0]] == ROLE_ID["lamp"]
+    assert dist[0] == pytest.approx(1.8 - 0.09 - 0.09, abs=0.01)  # sphere radius 9 cm
+    assert s.material_emission["night"][s.face_material[tri[0]]] > 1.0

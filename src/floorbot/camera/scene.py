@@ -624,8 +624,8 @@ def build_scene(world: World, params: SceneParams | None = None) -> Scene:
             bld.box(
                 cord,
                 mats.surface(Surface(appearance="metal", color=0.1), 0),
-                "furniture",
-                source=-1,
+                "lamp",
+                source=li,
             )
         else:
             zl = min(z, world.ceiling_height_m - 0.004)
