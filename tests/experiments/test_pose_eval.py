@@ -377,3 +377,34 @@ def test_params_reject_bad_values():
         PoseEvalParams(estimators=("seven-point",))
     with pytest.raises(InputError, match="n_pairs"):
         PoseEvalParams(n_pairs=0)
+
+
+def test_corrupt_image_is_a_typed_error_naming_the_file(evaluated, tmp_path):
+    import shutil
+
+    import cv2
+
+    from floorbot.errors import ImageFormatError
+    from floorbot.experiments.imagedb import ImageDatabase
+
+    dbs, _, _, _ = evaluated
+    half = dict(dbs["half"])
+    src = half["LabD"].path
+    dst = tmp_path / src.name
+    shutil.copytree(src, dst)
+    for png in (dst / "images").glob("*.png"):
+        grey = cv2.imread(str(png), cv2.IMREAD_UNCHANGED)
+        cv2.imwrite(str(png), np.dstack([grey] * 3))  # RGB instead of grey
+    half["LabD"] = ImageDatabase(dst)
+    p = PoseEvalParams(
+        n_pairs=1,
+        resolutions=("half",),
+        feature_methods=("ORB-500",),
+        estimators=("two-point",),
+        min_warping=False,
+        refine=False,
+        tilt_deg=(),
+        vector_fields=False,
+    )
+    with pytest.raises(ImageFormatError, match=r"\.png.*expected"):
+        run_pose_eval({"half": half}, p, camera_for=_camera)
