@@ -266,8 +266,10 @@ class SceneLighting:
             vis = ~self.scene.occluded(pts, self.lights.position[i].astype(np.float64))
             v = vis.reshape(len(heights), ny, nx).astype(np.float32)
             values[i, ..., 0] = np.rint(255.0 * v).astype(np.uint8)
-            blurred = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest")
-            values[i, ..., 1] = np.rint(255.0 * blurred).astype(np.uint8)  # < 0.002 -> 0
+            blurred = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest", truncate=3.0)
+            # below 1 % the light is negligible: zero lets the kernel skip the light there
+            blurred = np.where(blurred < 0.01, 0.0, blurred)
+            values[i, ..., 1] = np.rint(255.0 * blurred).astype(np.uint8)
         return VisibilityGrid(values, float(x0), float(y0), float(cell), heights)
 
 
