@@ -279,3 +279,20 @@ def test_cli_writes_png(tmp_path) -> None:  # type: ignore[no-untyped-def]
     bad = tmp_path / "bad.png"
     assert main(["render", str(world_file), "--pose", "4.5,0.5,0", "--out", str(bad)]) == 2
     assert not bad.exists()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["sim1", "sim2", "sim3", "sim4", "sim5", "lab", "office"])
+def test_builtin_worlds_render_plausible_images(name: str) -> None:
+    from floorbot.world.resolve import resolve_world
+
+    world = resolve_world(name)
+    r = Renderer(world)
+    disc = _disc(r)
+    for lighting in ("day", "night"):
+        img = r.render(world.home, lighting=lighting, seed=0).image
+        inside = img[disc]
+        assert 100 < inside.mean() < 155  # the exposure control's 50 % target, metered 0-75 deg
+        assert (inside == 255).mean() < 0.3  # lamps and windows saturate, not the whole image
+        assert (inside < 5).mean() < 0.05
+        assert inside.std() > 25  # structure, not a flat grey
