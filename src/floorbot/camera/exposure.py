@@ -221,13 +221,15 @@ def expose(
             f"(metered mean {mean:.1f}, target {p.target_dn:.1f})"
         )
 
-    signal_dn = gain * linear.astype(np.float64)
+    signal_dn = np.float32(gain) * linear.astype(np.float32, copy=False)
     if rng is not None:
-        electrons = signal_dn * p.electrons_per_dn
-        electrons += np.sqrt(electrons) * rng.standard_normal(electrons.shape)
-        signal_dn = electrons / p.electrons_per_dn
-        if p.read_noise_dn > 0:
-            signal_dn += p.read_noise_dn * rng.standard_normal(signal_dn.shape)
+        # shot noise (Poisson, Gaussian approximation) and read noise are independent, so one
+        # normal draw with the summed variance s / e_per_dn + read^2 (in DN^2) gives both
+        variance = signal_dn * np.float32(1.0 / p.electrons_per_dn)
+        variance += np.float32(p.read_noise_dn**2)
+        noise = rng.standard_normal(signal_dn.shape, dtype=np.float32)
+        noise *= np.sqrt(variance)
+        signal_dn = signal_dn + noise
     image = np.clip(np.rint(signal_dn), 0.0, p.max_value_dn).astype(np.uint8)
     return ExposureResult(
         image=image, gain=float(gain), iterations=iterations, metered_mean_dn=mean
