@@ -377,6 +377,11 @@ def test_params_reject_bad_values():
         PoseEvalParams(estimators=("seven-point",))
     with pytest.raises(InputError, match="n_pairs"):
         PoseEvalParams(n_pairs=0)
+    with pytest.raises(InputError, match="tilt_resolution"):
+        PoseEvalParams(resolutions=("half",))
+    assert PoseEvalParams(resolutions=("half",), tilt_resolution="half").all_resolutions == (
+        "half",
+    )
 
 
 def test_corrupt_image_is_a_typed_error_naming_the_file(evaluated, tmp_path):

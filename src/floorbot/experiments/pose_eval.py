@@ -132,6 +132,13 @@ class PoseEvalParams:
                 raise InputError(src, f"unknown feature method {m!r}")
         if self.chunk_size < 1:
             raise InputError(src, "must be >= 1", "chunk_size")
+        if self.tilt_deg and self.tilt_resolution not in self.resolutions:
+            raise InputError(
+                src,
+                f"{self.tilt_resolution!r} is not among the evaluated resolutions "
+                f"{self.resolutions}",
+                "tilt_resolution",
+            )
 
     @classmethod
     def quick(cls) -> PoseEvalParams:
@@ -677,8 +684,9 @@ def build_tasks(
                     (params.seed, 0, s_i, p),
                 )
             )
-    # tilt experiment: same-database pairs, current view tilted
-    if resolution == params.tilt_resolution and params.tilt_deg:
+    # tilt experiment: same-database pairs, current view tilted (feature methods at
+    # tilt_resolution, min-warping at its own resolution)
+    if params.tilt_deg and (not feature or resolution == params.tilt_resolution):
         tilts = tuple(
             (float(a), float(d)) for a in params.tilt_deg for d in params.tilt_directions_deg
         )
