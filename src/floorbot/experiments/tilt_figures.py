@@ -181,6 +181,7 @@ def figure_4_23(result: TiltEvalResult, path: str | os.PathLike[str]) -> None:
     ax.set_ylabel("mean ε (°)")
     ax.set_title("Figure 4.23: error against execution time")
     ax.set_ylim(0, 3)
+    ax.set_xlim(0, 50)  # like the thesis (t <= 10 ms) some slow combinations fall outside
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     atomic_savefig(fig, path, dpi=120)
