@@ -413,3 +413,22 @@ def test_corrupt_image_is_a_typed_error_naming_the_file(evaluated, tmp_path):
     )
     with pytest.raises(ImageFormatError, match=r"\.png.*expected"):
         run_pose_eval({"half": half}, p, camera_for=_camera)
+
+
+@pytest.mark.slow
+def test_results_do_not_depend_on_workers(evaluated):
+    dbs, _, _, _ = evaluated
+    p = PoseEvalParams(
+        n_pairs=3,
+        resolutions=("half",),
+        feature_methods=("ORB-500",),
+        estimators=("two-point",),
+        refine=False,
+        tilt_deg=(),
+        vector_fields=False,
+        chunk_size=2,
+    )
+    a = _without_times(run_pose_eval(dbs, p, workers=1, camera_for=_camera).pairs)
+    b = _without_times(run_pose_eval(dbs, p, workers=2, camera_for=_camera).pairs)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
