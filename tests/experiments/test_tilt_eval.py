@@ -160,3 +160,26 @@ def test_cli_quick_run_writes_summary_and_figures(tiny_db, tmp_path) -> None:
         assert (out / name).stat().st_size > 1000
     assert main(["eval", "tilt", "--no-build", "--db-dir", str(tmp_path / "none"),
                  "--out", str(out)]) == 2  # fmt: skip
+
+
+@pytest.mark.slow
+def test_pose_vs_tilt_experiment_smoke() -> None:
+    from floorbot.experiments.tilt_eval import (
+        POSE_METHODS,
+        PoseTiltParams,
+        evaluate_pose_vs_tilt,
+        pose_tilt_summary,
+    )
+    from floorbot.vision.tilt import TiltParams
+
+    params = PoseTiltParams(
+        worlds=("lab",), pairs_per_world=1, tilt_deg=(0.0, 3.0), directions_deg=(90.0,)
+    )
+    rows = evaluate_pose_vs_tilt(params, TiltParams(correction_px_per_rad=106.0))
+    assert len(rows) == 2 * len(POSE_METHODS)
+    summ = pose_tilt_summary(rows)
+    assert set(summ) == set(POSE_METHODS)
+    # without tilt, "true tilt" correction is plain min-warping
+    assert summ["min-warping"]["0"] == summ["min-warping, true tilt"]["0"]
+    corrected = [r for r in rows if r["method"] == POSE_METHODS[1] and r["tilt_deg"] == 3.0]
+    assert 0.0 < corrected[0]["applied_alpha_deg"] < 7.0
