@@ -92,6 +92,34 @@ def test_horizontal_ray_hits_the_wall_at_known_distance(scene) -> None:  # type:
     assert dist[2] == pytest.approx(6.95 - 2.0, abs=1e-5)
 
 
+def test_fast_cast_agrees_with_embreex_robust_scene(scene) -> None:  # type: ignore[no-untyped-def]
+    if scene._tracer is None:
+        pytest.skip("Embree's C library is not loadable; cast falls back to embreex")
+    rng = np.random.default_rng(3)
+    dirs = rng.normal(size=(4000, 3))
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    origin = np.array([1.3, 1.1, 0.09])
+    tri, dist = scene.cast(origin, dirs)
+    tri_ref, dist_ref = scene._embree.first(origin, dirs)
+    np.testing.assert_array_equal(tri < 0, tri_ref < 0)
+    hit = tri >= 0
+    np.testing.assert_allclose(dist[hit], dist_ref[hit], rtol=1e-5, atol=1e-5)
+    # at an edge shared by two triangles either may be reported: same surface, same shading
+    other = np.nonzero(tri != tri_ref)[0]
+    assert other.size < 0.01 * len(dirs)
+    np.testing.assert_allclose(scene.face_normal[tri[other]], scene.face_normal[tri_ref[other]])
+    np.testing.assert_array_equal(
+        scene.face_material[tri[other]], scene.face_material[tri_ref[other]]
+    )
+    # cast_rotated: the same rays given in a rotated frame, only a subset cast
+    rot = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    index = np.arange(0, len(dirs), 2)
+    d_world, tri2, dist2 = scene.cast_rotated(origin, dirs @ rot, rot, index)
+    np.testing.assert_allclose(d_world, dirs, atol=1e-6)
+    np.testing.assert_array_equal(tri2[index], tri[index])
+    assert np.all(tri2[1::2] == -1) and np.all(np.isinf(dist2[1::2]))
+
+
 def test_window_pane_fills_the_hole(scene) -> None:  # type: ignore[no-untyped-def]
     origin = np.array([1.6, 1.0, 1.5])
     tri, dist = scene.cast(origin, np.array([[0.0, -1.0, 0.0]]))

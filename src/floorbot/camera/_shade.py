@@ -71,8 +71,8 @@ def _texel(
 def shade(
     origin: NDArray[np.float64],
     dirs: NDArray[np.float32],
-    prim: NDArray[np.int64],
-    dist: NDArray[np.float64],
+    prim: NDArray[np.int32],
+    dist: NDArray[np.float32],
     pix_angle: NDArray[np.float32],
     face_mat: NDArray[np.int32],
     face_n: NDArray[np.float32],
@@ -123,7 +123,7 @@ def shade(
         if f < 0:
             out[j] = 0.0
             continue
-        t = dist[j]
+        t = np.float64(dist[j])  # hit point in float64: grid cell choices are exact
         dx = dirs[j, 0]
         dy = dirs[j, 1]
         dz = dirs[j, 2]

@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 from shapely.geometry import Point
 
 from floorbot.body import RobotGeometry
-from floorbot.camera._shade import rotate_rays, shade
+from floorbot.camera._shade import shade
 from floorbot.camera.exposure import ExposureParams, expose
 from floorbot.camera.lighting import LightingParams, SceneLighting, scene_lighting
 from floorbot.camera.model import CameraModel, EquidistantFisheye
@@ -293,16 +293,11 @@ class Renderer:
         scene = self.scene
         grid = light.grid
         rotation, origin = self.camera_in_world(pose, (alpha, beta))
-        dirs = rotate_rays(bundle.rays_in_camera, rotation)
         t1 = time.perf_counter()
-        if bundle.lid_count:  # rays that meet the robot's own lid need no casting
-            prim = np.full(len(dirs), -1, np.int64)
-            dist = np.full(len(dirs), np.inf)
-            prim[bundle.cast_index], dist[bundle.cast_index] = scene.cast(
-                origin, dirs[bundle.cast_index]
-            )
-        else:
-            prim, dist = scene.cast(origin, dirs)
+        # rays that meet the robot's own lid need no casting
+        dirs, prim, dist = scene.cast_rotated(
+            origin, bundle.rays_in_camera, rotation, bundle.cast_index
+        )
         t2 = time.perf_counter()
         lights = light.lights
         if quality == "high" and lights.count:
@@ -314,7 +309,7 @@ class Renderer:
         lp = self.params.lighting
         shade(
             origin,
-            dirs.astype(np.float32),
+            dirs,
             prim,
             dist,
             bundle.pixel_angle_rad,
@@ -467,9 +462,9 @@ class Renderer:
         scene: Scene,
         light: SceneLighting,
         origin: NDArray[np.float64],
-        dirs: NDArray[np.float64],
-        prim: NDArray[np.int64],
-        dist: NDArray[np.float64],
+        dirs: NDArray[np.float32],
+        prim: NDArray[np.int32],
+        dist: NDArray[np.float32],
     ) -> NDArray[np.float32]:
         """(N, L) visibility of every light from every hit point, by shadow rays."""
         lights = light.lights
@@ -478,10 +473,10 @@ class Renderer:
         if hit.size == 0:
             return vis
         n = scene.face_normal[prim[hit]].astype(np.float64)
-        d = dirs[hit]
+        d = dirs[hit].astype(np.float64)
         flip = np.einsum("ij,ij->i", n, d) > 0
         n[flip] *= -1.0
-        pts = origin + d * dist[hit, None] + n * 2e-3
+        pts = origin + d * dist[hit, None].astype(np.float64) + n * 2e-3
         for i in range(lights.count):
             to_l = lights.position[i].astype(np.float64) - pts
             facing = np.einsum("ij,ij->i", to_l, n) > 0
