@@ -68,7 +68,7 @@ def error_distance_figure(
 ) -> Figure:
     """Orientation (left) and bearing (right) error vs. capture distance for ``methods``."""
     fig = Figure(figsize=(10, 4))
-    axes = fig.subplots(1, 2, sharey=True)
+    axes = fig.subplots(1, 2, sharex=True, sharey=True)
     styles = ["tab:blue", "tab:red", "black"]
     for k, m in enumerate(methods):
         t = table.select(method=m)
@@ -81,6 +81,7 @@ def error_distance_figure(
         ax.set_xlabel("capture distance (m)")
         ax.set_title(f"{what} error")
         ax.set_ylim(0, ymax)
+        ax.set_xlim(left=0.0)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("error (deg)")
     axes[1].legend(fontsize=7, loc="upper right")
