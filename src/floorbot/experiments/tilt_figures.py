@@ -101,7 +101,7 @@ def _grouped_bars(
     plt = _plt()
     ref = _thesis_errors()
     rows = [r for r in ROWS if r in result.best]
-    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    fig, ax = plt.subplots(figsize=(9.5, 4.2))
     width = 0.8 / len(rows)
     for k, row in enumerate(rows):
         e = np.degrees(result.best[row].error_rad)
@@ -118,8 +118,9 @@ def _grouped_bars(
     ax.set_xlabel(xlabel)
     ax.set_ylabel("mean ε (°)")
     ax.set_title(title)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
     atomic_savefig(fig, path, dpi=120)
     plt.close(fig)
 
