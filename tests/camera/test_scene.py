@@ -101,16 +101,10 @@ def test_fast_cast_agrees_with_embreex_robust_scene(scene) -> None:  # type: ign
     origin = np.array([1.3, 1.1, 0.09])
     tri, dist = scene.cast(origin, dirs)
     tri_ref, dist_ref = scene._embree.first(origin, dirs)
-    np.testing.assert_array_equal(tri < 0, tri_ref < 0)
+    # robust traversal, like embreex: identical faces and distances
+    np.testing.assert_array_equal(tri, tri_ref)
     hit = tri >= 0
-    np.testing.assert_allclose(dist[hit], dist_ref[hit], rtol=1e-5, atol=1e-5)
-    # at an edge shared by two triangles either may be reported: same surface, same shading
-    other = np.nonzero(tri != tri_ref)[0]
-    assert other.size < 0.01 * len(dirs)
-    np.testing.assert_allclose(scene.face_normal[tri[other]], scene.face_normal[tri_ref[other]])
-    np.testing.assert_array_equal(
-        scene.face_material[tri[other]], scene.face_material[tri_ref[other]]
-    )
+    np.testing.assert_allclose(dist[hit], dist_ref[hit], rtol=1e-6, atol=1e-6)
     # cast_rotated: the same rays given in a rotated frame, only a subset cast
     rot = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     index = np.arange(0, len(dirs), 2)

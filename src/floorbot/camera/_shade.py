@@ -18,7 +18,7 @@ _INV_PI = 1.0 / math.pi
 _INV_255 = 1.0 / 255.0
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=True, error_model="numpy")
 def _texel(
     texels: NDArray[np.float32],
     level_start: NDArray[np.int32],
@@ -67,7 +67,7 @@ def _texel(
     return (a * (1.0 - ws) + b * ws) * (1.0 - wt) + (c * (1.0 - ws) + d * ws) * wt
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=True, error_model="numpy")
 def shade(
     origin: NDArray[np.float64],
     dirs: NDArray[np.float32],
@@ -100,6 +100,7 @@ def shade(
     l_side: NDArray[np.float32],
     l_up: NDArray[np.float32],
     grid: NDArray[np.uint8],
+    grid_shape: tuple[int, int, int],
     gx0: float,
     gy0: float,
     gcell: float,
@@ -112,12 +113,18 @@ def shade(
     ambient: float,
     out: NDArray[np.float32],
 ) -> None:
-    """Radiance of every ray into ``out`` (N,); misses get 0."""
+    """Radiance of every ray into ``out`` (N,); misses get 0.
+
+    Two passes: the surface (hit point, normal, albedo texture, emission) of every ray, then
+    the irradiance of the hit points (:func:`_irradiance`).
+    """
     n_rays = dirs.shape[0]
-    n_l = l_pos.shape[0]
-    nz = grid.shape[1]
-    ny = grid.shape[2]
-    nx = grid.shape[3]
+    pts = np.empty((n_rays, 3))
+    nrm = np.empty((n_rays, 3), np.float32)
+    alb = np.zeros(n_rays, np.float32)
+    irr = np.zeros(n_rays, np.float32)
+    todo = np.empty(n_rays, np.int64)
+    n_todo = 0
     for j in range(n_rays):
         f = prim[j]
         if f < 0:
@@ -196,80 +203,226 @@ def shade(
                 tt,
                 fp,
             )
-        irr = ambient
-        # grid coordinates of the point moved off the surface
-        qx = (px + normal_offset * nxf - gx0) / gcell
-        qy = (py + normal_offset * nyf - gy0) / gcell
-        qz = pz + normal_offset * nzf
-        i0 = math.floor(qx)
-        j0 = math.floor(qy)
-        inside = i0 >= 0 and j0 >= 0 and i0 < nx - 1 and j0 < ny - 1
-        wx = qx - i0
-        wy = qy - j0
-        k0 = 0
-        while k0 < nz - 2 and qz > gheights[k0 + 1]:
-            k0 += 1
-        wz = (qz - gheights[k0]) / (gheights[k0 + 1] - gheights[k0])
-        wz = min(max(wz, 0.0), 1.0)
-        kn = k0 if wz < 0.5 else k0 + 1
-        jn = j0 if wy < 0.5 else j0 + 1
-        i_n = i0 if wx < 0.5 else i0 + 1
+        out[j] = emit
+        alb[j] = albedo
+        pts[j, 0] = px
+        pts[j, 1] = py
+        pts[j, 2] = pz
+        nrm[j, 0] = nxf
+        nrm[j, 1] = nyf
+        nrm[j, 2] = nzf
+        todo[n_todo] = j
+        n_todo += 1
+    _irradiance(
+        todo[:n_todo],
+        pts,
+        nrm,
+        l_pos,
+        l_int,
+        l_axis,
+        l_lobe,
+        l_soft2,
+        l_ipos,
+        l_side,
+        l_up,
+        grid,
+        grid_shape,
+        gx0,
+        gy0,
+        gcell,
+        gheights,
+        vis_exact,
+        use_exact,
+        normal_offset,
+        k_indirect,
+        r_ind2,
+        ambient,
+        irr,
+    )
+    for j in range(n_rays):
+        if prim[j] >= 0:
+            out[j] += alb[j] * irr[j] * _INV_PI
+
+
+@numba.njit(cache=True, fastmath=True, error_model="numpy")
+def _irradiance(
+    index: NDArray[np.int64],
+    pts: NDArray[np.float64],
+    nrm: NDArray[np.float32],
+    l_pos: NDArray[np.float32],
+    l_int: NDArray[np.float32],
+    l_axis: NDArray[np.float32],
+    l_lobe: NDArray[np.int32],
+    l_soft2: NDArray[np.float32],
+    l_ipos: NDArray[np.float32],
+    l_side: NDArray[np.float32],
+    l_up: NDArray[np.float32],
+    grid: NDArray[np.uint8],
+    grid_shape: tuple[int, int, int],
+    gx0: float,
+    gy0: float,
+    gcell: float,
+    gheights: NDArray[np.float32],
+    vis_exact: NDArray[np.float32],
+    use_exact: bool,
+    normal_offset: float,
+    k_indirect: float,
+    r_ind2: float,
+    ambient: float,
+    irr: NDArray[np.float32],
+) -> None:
+    """Irradiance ``irr[j]`` at the hit points ``pts[j]`` with normals ``nrm[j]``, j in index.
+
+    Blocks of points: the grid lookups per light are gathered in a scalar loop, the light's
+    arithmetic runs in a branch-free float32 loop over the block that LLVM vectorizes. A light
+    whose blurred visibility is zero in a whole block is skipped there.
+    """
+    n_l = l_pos.shape[0]
+    nz = grid_shape[0]
+    ny = grid_shape[1]
+    nx = grid_shape[2]
+    cstride = 2 * n_l  # flat grid (nz, ny, nx, L, 2): strides of i, j, k
+    si = cstride
+    sj = nx * cstride
+    sk = ny * nx * cstride
+    blk = 128
+    bpx = np.empty(blk, np.float32)
+    bpy = np.empty(blk, np.float32)
+    bpz = np.empty(blk, np.float32)
+    bnx = np.empty(blk, np.float32)
+    bny = np.empty(blk, np.float32)
+    bnz = np.empty(blk, np.float32)
+    bwx = np.empty(blk, np.float32)
+    bwy = np.empty(blk, np.float32)
+    bwz = np.empty(blk, np.float32)
+    c000 = np.empty(blk, np.int64)
+    cnear = np.empty(blk, np.int64)
+    inside = np.empty(blk, np.bool_)
+    vis = np.empty(blk, np.float32)
+    visb = np.empty(blk, np.float32)
+    acc = np.empty(blk, np.float32)
+    f0 = np.float32(0.0)
+    f1 = np.float32(1.0)
+    tiny = np.float32(1e-12)
+    inv255 = np.float32(_INV_255)
+    # coordinates relative to a reference point keep float32 exact enough (0.1 mm at 100 m)
+    ref_x = gx0
+    ref_y = gy0
+    n_idx = index.shape[0]
+    for start in range(0, n_idx, blk):
+        m = min(blk, n_idx - start)
+        for b in range(m):
+            j = index[start + b]
+            px = pts[j, 0]
+            py = pts[j, 1]
+            pz = pts[j, 2]
+            nxf = nrm[j, 0]
+            nyf = nrm[j, 1]
+            nzf = nrm[j, 2]
+            bpx[b] = px - ref_x
+            bpy[b] = py - ref_y
+            bpz[b] = pz
+            bnx[b] = nxf
+            bny[b] = nyf
+            bnz[b] = nzf
+            # grid coordinates of the point moved off the surface (float64: exact cells)
+            qx = (px + normal_offset * nxf - gx0) / gcell
+            qy = (py + normal_offset * nyf - gy0) / gcell
+            qz = pz + normal_offset * nzf
+            i0 = math.floor(qx)
+            j0 = math.floor(qy)
+            ins = i0 >= 0 and j0 >= 0 and i0 < nx - 1 and j0 < ny - 1
+            wx = qx - i0
+            wy = qy - j0
+            k0 = 0
+            while k0 < nz - 2 and qz > gheights[k0 + 1]:
+                k0 += 1
+            wz = (qz - gheights[k0]) / (gheights[k0 + 1] - gheights[k0])
+            wz = min(max(wz, 0.0), 1.0)
+            kn = k0 if wz < 0.5 else k0 + 1
+            jn = j0 if wy < 0.5 else j0 + 1
+            i_n = i0 if wx < 0.5 else i0 + 1
+            inside[b] = ins
+            bwx[b] = wx
+            bwy[b] = wy
+            bwz[b] = wz
+            # cell-major grid: the lights of a cell are adjacent in memory
+            c000[b] = ((k0 * ny + j0) * nx + i0) * cstride if ins else 0
+            cnear[b] = ((kn * ny + jn) * nx + i_n) * cstride + 1 if ins else 0
+            acc[b] = ambient
         for li in range(n_l):
-            # the blurred visibility is zero where no light of this lamp or window can arrive
-            # (farther than the blur's reach from any cell it sees directly): skip it
-            visb_q = grid[li, kn, jn, i_n, 1] if inside else 0
-            if visb_q == 0:
-                continue
-            visb = visb_q * _INV_255
-            lx = l_pos[li, 0] - px
-            ly = l_pos[li, 1] - py
-            lz = l_pos[li, 2] - pz
-            r2 = lx * lx + ly * ly + lz * lz
-            inv_r = 1.0 / math.sqrt(max(r2, 1e-12))
-            lx *= inv_r
-            ly *= inv_r
-            lz *= inv_r
-            lobe = 1.0
-            if l_lobe[li] == 1:
-                c_ax = -(l_axis[li, 0] * lx + l_axis[li, 1] * ly + l_axis[li, 2] * lz)
-                lobe = l_side[li] + (1.0 - l_side[li]) * max(c_ax, 0.0) if c_ax > 0.0 else 0.0
-                if lz < 0.0:  # the point lies above the light (daylight travels downward)
-                    lobe *= l_up[li]
-            cos_s = nxf * lx + nyf * ly + nzf * lz
-            # indirect: blurred visibility (nearest cell), from the light's bounce centroid
-            bx = l_ipos[li, 0] - px
-            by = l_ipos[li, 1] - py
-            bz = l_ipos[li, 2] - pz
-            e = k_indirect * l_int[li] * visb / (bx * bx + by * by + bz * bz + r_ind2)
-            if cos_s > 0.0 and lobe > 0.0:
-                vis = 0.0
+            # gather: blurred visibility (nearest cell) and direct visibility (trilinear)
+            reach = False
+            for b in range(m):
+                visb_q = grid[cnear[b] + 2 * li] if inside[b] else 0
+                if visb_q == 0:
+                    # no light of this lamp or window arrives (farther than the blur's reach
+                    # from any cell it sees directly): the light is skipped here
+                    visb[b] = f0
+                    vis[b] = f0
+                    continue
+                reach = True
+                visb[b] = visb_q * inv255
                 if use_exact:
-                    vis = vis_exact[j, li]
-                elif inside:
-                    v000 = grid[li, k0, j0, i0, 0] * (1 - wx) + grid[li, k0, j0, i0 + 1, 0] * wx
-                    v010 = (
-                        grid[li, k0, j0 + 1, i0, 0] * (1 - wx)
-                        + grid[li, k0, j0 + 1, i0 + 1, 0] * wx
-                    )
-                    v100 = (
-                        grid[li, k0 + 1, j0, i0, 0] * (1 - wx)
-                        + grid[li, k0 + 1, j0, i0 + 1, 0] * wx
-                    )
-                    v110 = (
-                        grid[li, k0 + 1, j0 + 1, i0, 0] * (1 - wx)
-                        + grid[li, k0 + 1, j0 + 1, i0 + 1, 0] * wx
-                    )
-                    vis = (
-                        (v000 * (1 - wy) + v010 * wy) * (1 - wz)
-                        + (v100 * (1 - wy) + v110 * wy) * wz
-                    ) * _INV_255
-                if vis > 0.0:
-                    e += l_int[li] * lobe * cos_s * vis / (r2 + l_soft2[li])
-            irr += e
-        out[j] = emit + albedo * irr * _INV_PI
+                    vis[b] = vis_exact[index[start + b], li]
+                else:
+                    wx = bwx[b]
+                    wy = bwy[b]
+                    wz = bwz[b]
+                    o = c000[b] + 2 * li
+                    v000 = grid[o] * (f1 - wx) + grid[o + si] * wx
+                    v010 = grid[o + sj] * (f1 - wx) + grid[o + sj + si] * wx
+                    v100 = grid[o + sk] * (f1 - wx) + grid[o + sk + si] * wx
+                    v110 = grid[o + sk + sj] * (f1 - wx) + grid[o + sk + sj + si] * wx
+                    vis[b] = (
+                        (v000 * (f1 - wy) + v010 * wy) * (f1 - wz)
+                        + (v100 * (f1 - wy) + v110 * wy) * wz
+                    ) * inv255
+            if not reach:
+                continue
+            lpx = np.float32(l_pos[li, 0] - ref_x)
+            lpy = np.float32(l_pos[li, 1] - ref_y)
+            lpz = l_pos[li, 2]
+            lbx = np.float32(l_ipos[li, 0] - ref_x)
+            lby = np.float32(l_ipos[li, 1] - ref_y)
+            lbz = l_ipos[li, 2]
+            ax = l_axis[li, 0]
+            ay = l_axis[li, 1]
+            az = l_axis[li, 2]
+            lam = l_lobe[li] == 1
+            side = l_side[li] if lam else f1
+            ncos = f1 - side if lam else f0  # the isotropic lobe is 1 everywhere
+            up = l_up[li] if lam else f1
+            i_dir = l_int[li]
+            i_ind = np.float32(k_indirect * l_int[li])
+            soft2 = l_soft2[li]
+            rind2 = np.float32(r_ind2)
+            for b in range(m):
+                lx = lpx - bpx[b]
+                ly = lpy - bpy[b]
+                lz = lpz - bpz[b]
+                r2 = lx * lx + ly * ly + lz * lz
+                inv_r = f1 / np.sqrt(max(r2, tiny))
+                lx *= inv_r
+                ly *= inv_r
+                lz *= inv_r
+                c_ax = -(ax * lx + ay * ly + az * lz)
+                lobe = side + ncos * max(c_ax, f0)
+                lobe = lobe if (c_ax > f0 or not lam) else f0
+                # daylight travels downward: a point above the window gets a fraction
+                lobe = lobe * up if lz < f0 else lobe
+                cos_s = max(bnx[b] * lx + bny[b] * ly + bnz[b] * lz, f0)
+                ex = lbx - bpx[b]
+                ey = lby - bpy[b]
+                ez = lbz - bpz[b]
+                e = i_ind * visb[b] / (ex * ex + ey * ey + ez * ez + rind2)
+                e += i_dir * lobe * cos_s * vis[b] / (r2 + soft2)
+                acc[b] += e
+        for b in range(m):
+            irr[index[start + b]] = acc[b]
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=True, error_model="numpy")
 def rotate_rays(rays: NDArray[np.float64], rotation: NDArray[np.float64]) -> NDArray[np.float64]:
     """``rays @ rotation.T`` for (N, 3) rays, single-threaded (no BLAS thread pool)."""
     n = rays.shape[0]

@@ -222,6 +222,12 @@ class VisibilityGrid:
     cell_m: float
     heights_m: NDArray[np.float32]
 
+    @cached_property
+    def cells(self) -> NDArray[np.uint8]:
+        """The values in cell-major order, flat: ``(nz, ny, nx, L, 2)`` raveled (for shading,
+        which reads all lights of a few neighbouring cells per pixel)."""
+        return np.ascontiguousarray(np.moveaxis(self.values, 0, 3)).ravel()
+
 
 class SceneLighting:
     """Lights and visibility grid of one scene in one lighting set (cached per scene and set)."""

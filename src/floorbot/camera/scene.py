@@ -515,6 +515,8 @@ class _Embree:
 
 
 _RTC_INVALID_ID = 0xFFFFFFFF
+_TRACER_BUILD_QUALITY = 2  # RTC_BUILD_QUALITY_HIGH
+_TRACER_SCENE_FLAGS = 4  # RTC_SCENE_FLAG_ROBUST: the same hits as embreex (coplanar ties too)
 
 
 def _embree_library() -> Any:
@@ -626,13 +628,13 @@ def _embree_api() -> tuple[Any, Any] | None:
 
 class _Tracer:
     """Primary-ray caster on Embree's C API (the library embreex ships), without embreex's
-    per-call overhead and robust mode.
+    per-call overhead (its ``run`` builds a dict of six output arrays per query).
 
-    The BVH is built with Embree's high build quality and the default (non-robust) traversal:
-    together ~40 % faster than embreex's robust scene. Non-robust traversal may report either
-    triangle at an edge shared by two coplanar triangles of one surface (same material,
-    normal and texture mapping, so the same radiance); shadow queries keep embreex's robust
-    scene. Vertices are stored relative to their minimum corner in float32.
+    The scene uses Embree's robust traversal like embreex, so that the hits are identical to
+    embreex's, including the choice between coplanar overlapping faces (the undersides of
+    furniture boxes that share a plane): the default traversal would be ~9 ms (30 %) faster
+    per image but picks other faces there and lets the odd ray slip through an edge.
+    Vertices are stored relative to their minimum corner in float32.
     """
 
     def __init__(
@@ -647,7 +649,8 @@ class _Tracer:
         self._faces = np.ascontiguousarray(faces, dtype=np.uint32)
         self._device = lib.rtcNewDevice(b"threads=1")
         scene = lib.rtcNewScene(self._device)
-        lib.rtcSetSceneBuildQuality(scene, 2)  # RTC_BUILD_QUALITY_HIGH
+        lib.rtcSetSceneBuildQuality(scene, _TRACER_BUILD_QUALITY)
+        lib.rtcSetSceneFlags(scene, _TRACER_SCENE_FLAGS)
         geom = lib.rtcNewGeometry(self._device, 0)  # RTC_GEOMETRY_TYPE_TRIANGLE
         lib.rtcSetSharedGeometryBuffer(  # RTC_BUFFER_TYPE_VERTEX, RTC_FORMAT_FLOAT3
             geom, 1, 0, 0x9003, self._vertices.ctypes.data, 0, 12, len(vertices)
