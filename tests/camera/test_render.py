@@ -224,6 +224,21 @@ def test_shadow_under_the_table(renderer: Renderer) -> None:
     assert grid.values[lamp, 0, j_under, i_open, 0] == 255
 
 
+def test_grid_layouts_for_the_kernel_agree_with_values(renderer: Renderer) -> None:
+    grid = renderer.lighting("night").grid
+    n_l, nz, ny, nx, _ = grid.values.shape
+    cells = grid.cells.reshape(nz, ny, nx, n_l, 2)
+    np.testing.assert_array_equal(cells, np.moveaxis(grid.values, 0, 3))
+    corners = grid.corners.reshape(nz, ny, nx, n_l)
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        k, j, i, li = (int(rng.integers(n - 1)) for n in (nz, ny, nx, n_l + 1))
+        block = grid.values[li, k : k + 2, j : j + 2, i : i + 2, 0]
+        expected = 1 if np.all(block == 255) else 2 if np.all(block == 0) else 0
+        assert corners[k, j, i, li] == expected
+    assert set(np.unique(corners)) == {0, 1, 2}
+
+
 @pytest.mark.parametrize(
     "pose",
     [Pose2D(-1.0, 1.0, 0.0), Pose2D(20.0, 1.0, 0.0), Pose2D(1.5, 2.6, 0.0), Pose2D(0.1, 1.0, 0.0)],

@@ -100,6 +100,7 @@ def shade(
     l_side: NDArray[np.float32],
     l_up: NDArray[np.float32],
     grid: NDArray[np.uint8],
+    corners: NDArray[np.uint8],
     grid_shape: tuple[int, int, int],
     gx0: float,
     gy0: float,
@@ -226,6 +227,7 @@ def shade(
         l_side,
         l_up,
         grid,
+        corners,
         grid_shape,
         gx0,
         gy0,
@@ -258,6 +260,7 @@ def _irradiance(
     l_side: NDArray[np.float32],
     l_up: NDArray[np.float32],
     grid: NDArray[np.uint8],
+    corners: NDArray[np.uint8],
     grid_shape: tuple[int, int, int],
     gx0: float,
     gy0: float,
@@ -365,6 +368,12 @@ def _irradiance(
                 visb[b] = visb_q * inv255
                 if use_exact:
                     vis[b] = vis_exact[index[start + b], li]
+                    continue
+                code = corners[c000[b] // 2 + li]
+                if code == 1:  # all eight corners visible
+                    vis[b] = f1
+                elif code == 2:  # all hidden
+                    vis[b] = f0
                 else:
                     wx = bwx[b]
                     wy = bwy[b]

@@ -228,6 +228,28 @@ class VisibilityGrid:
         which reads all lights of a few neighbouring cells per pixel)."""
         return np.ascontiguousarray(np.moveaxis(self.values, 0, 3)).ravel()
 
+    @cached_property
+    def corners(self) -> NDArray[np.uint8]:
+        """Per cell and light whether the 8 corners of the trilinear cell ``(k, j, i)`` to
+        ``(k + 1, j + 1, i + 1)`` are all visible (1), all hidden (2) or mixed (0): flat
+        ``(nz, ny, nx, L)`` (the last row, column and height are never a lower corner)."""
+        v = np.moveaxis(self.values[..., 0], 0, 3)  # (nz, ny, nx, L)
+        nz, ny, nx, n_l = v.shape
+        full = np.zeros((nz, ny, nx, n_l), bool)
+        empty = np.zeros((nz, ny, nx, n_l), bool)
+        full[:-1, :-1, :-1] = True
+        empty[:-1, :-1, :-1] = True
+        for dk in (0, 1):
+            for dj in (0, 1):
+                for di in (0, 1):
+                    c = v[dk : nz - 1 + dk, dj : ny - 1 + dj, di : nx - 1 + di]
+                    full[:-1, :-1, :-1] &= c == 255
+                    empty[:-1, :-1, :-1] &= c == 0
+        code = np.zeros((nz, ny, nx, n_l), np.uint8)
+        code[full] = 1
+        code[empty] = 2
+        return code.ravel()
+
 
 class SceneLighting:
     """Lights and visibility grid of one scene in one lighting set (cached per scene and set)."""

@@ -339,6 +339,7 @@ class Renderer:
             lights.side,
             lights.up,
             grid.cells,
+            grid.corners,
             grid.values.shape[1:4],
             grid.x0,
             grid.y0,
