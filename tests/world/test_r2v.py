@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -203,8 +204,10 @@ def subset() -> dict[str, World | FloorPlanImportError]:
     return _import_all([PLANS[i] for i in sorted(idx)])
 
 
-def _check_collection(results: dict[str, World | FloorPlanImportError]) -> None:
-    print(_summary(results))
+def _check_collection(
+    results: dict[str, World | FloorPlanImportError], report: Callable[[str], None]
+) -> None:
+    report(_summary(results))
     ok = {name: w for name, w in results.items() if isinstance(w, World)}
     assert len(ok) >= 0.95 * len(results), _summary(results)
     cover, problems, doorless = [], [], []
@@ -228,18 +231,20 @@ def _check_collection(results: dict[str, World | FloorPlanImportError]) -> None:
         if w.footprint_collides(w.home.x, w.home.y):
             problems.append(f"{name}: home inside an obstacle")
     c = np.asarray(cover)
-    print(
+    report(
         f"  rooms / enclosed floor area: median {np.median(c):.4f}, min {c.min():.4f}, "
         f"share within 1 %: {(np.abs(c - 1) <= 0.01).mean():.1%}, within 5 %: "
         f"{(np.abs(c - 1) <= 0.05).mean():.1%}"
     )
-    print(f"  plans without any door annotation (imported without openings): {doorless}")
+    report(f"  plans without any door annotation (imported without openings): {doorless}")
     assert not problems, "\n".join(problems)
 
 
 @needs_data
-def test_collection_subset(subset: dict[str, World | FloorPlanImportError]) -> None:
-    _check_collection(subset)
+def test_collection_subset(
+    subset: dict[str, World | FloorPlanImportError], suite_report: Callable[[str], None]
+) -> None:
+    _check_collection(subset, lambda text: suite_report("[100-plan sample] " + text))
 
 
 @needs_data
@@ -265,8 +270,8 @@ def test_collection_determinism() -> None:
 
 @needs_data
 @pytest.mark.slow
-def test_whole_collection() -> None:
-    _check_collection(_import_all(PLANS))
+def test_whole_collection(suite_report: Callable[[str], None]) -> None:
+    _check_collection(_import_all(PLANS), lambda text: suite_report("[whole collection] " + text))
 
 
 def test_exterior_door_of_a_bedroom_is_a_window(tmp_path: Path) -> None:
