@@ -91,7 +91,7 @@ def test_skip_rules_unfold_untilted(tilted_pair) -> None:
     mw = MinWarping()
     plain = unfolder.unfold(cur_imgs[0])
     low = TiltCorrectedMinWarping(
-        mw, FixedTilt(*tilts[0], confidence=0.05), camera, unfolder,
+        mw, FixedTilt(tilts[0][0], tilts[0][1], confidence=0.05), camera, unfolder,
         TiltCorrectionParams(min_confidence=0.1),
     )  # fmt: skip
     p = low.prepare(cur_imgs[0])
@@ -124,4 +124,4 @@ def test_rejects_mismatched_unfolder_and_params() -> None:
     with pytest.raises(InputError, match="min_confidence"):
         TiltCorrectionParams(min_confidence=1.5)
     with pytest.raises(InputError, match="method"):
-        TiltMethod("hough")  # type: ignore[arg-type]
+        TiltMethod("hough")
