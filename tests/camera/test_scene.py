@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from floorbot.camera.scene import ROLE_ID, SceneParams, build_scene, scene_for
+from floorbot.camera.scene import (
+    ROLE_ID,
+    SceneParams,
+    _ambiguous_faces,
+    build_scene,
+    scene_for,
+)
 from floorbot.geometry import Pose2D
 from floorbot.world import furniture as F
 from floorbot.world.model import Light, Opening, Room, Surface, Wall, Window, World
@@ -92,7 +98,7 @@ def test_horizontal_ray_hits_the_wall_at_known_distance(scene) -> None:  # type:
     assert dist[2] == pytest.approx(6.95 - 2.0, abs=1e-5)
 
 
-def test_fast_cast_agrees_with_embreex_robust_scene(scene) -> None:  # type: ignore[no-untyped-def]
+def test_fast_cast_agrees_with_embreex(scene) -> None:  # type: ignore[no-untyped-def]
     if scene._tracer is None:
         pytest.skip("Embree's C library is not loadable; cast falls back to embreex")
     rng = np.random.default_rng(3)
@@ -101,10 +107,15 @@ def test_fast_cast_agrees_with_embreex_robust_scene(scene) -> None:  # type: ign
     origin = np.array([1.3, 1.1, 0.09])
     tri, dist = scene.cast(origin, dirs)
     tri_ref, dist_ref = scene._embree.first(origin, dirs)
-    # robust traversal, like embreex: identical faces and distances
-    np.testing.assert_array_equal(tri, tri_ref)
+    np.testing.assert_array_equal(tri < 0, tri_ref < 0)
     hit = tri >= 0
-    np.testing.assert_allclose(dist[hit], dist_ref[hit], rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(dist[hit], dist_ref[hit], rtol=1e-5, atol=1e-5)
+    # at an edge shared by two triangles either may be reported: one surface, same shading
+    other = np.nonzero(tri != tri_ref)[0]
+    assert other.size < 0.02 * len(dirs)
+    for attr in ("face_material", "face_normal", "face_s_axis", "face_s_off", "face_t_off"):
+        values = getattr(scene, attr)
+        np.testing.assert_array_equal(values[tri[other]], values[tri_ref[other]])
     # cast_rotated: the same rays given in a rotated frame, only a subset cast
     rot = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     index = np.arange(0, len(dirs), 2)
@@ -112,6 +123,28 @@ def test_fast_cast_agrees_with_embreex_robust_scene(scene) -> None:  # type: ign
     np.testing.assert_allclose(d_world, dirs, atol=1e-6)
     np.testing.assert_array_equal(tri2[index], tri[index])
     assert np.all(tri2[1::2] == -1) and np.all(np.isinf(dist2[1::2]))
+
+
+def test_ambiguous_regions_cover_coplanar_overlaps_of_the_same_orientation() -> None:
+    # two unit squares in z = 0 facing down, overlapping in x in [0.5, 1]; a third square
+    # back to back with the first (facing up); the faces are two triangles each
+    sq = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    verts = np.vstack(
+        [
+            np.column_stack([sq, np.zeros(4)]),
+            np.column_stack([sq + np.array([0.5, 0.0]), np.zeros(4)]),
+        ]
+    )
+    verts = np.vstack([verts, verts[:4]])
+    faces = np.array([[0, 2, 1], [0, 3, 2], [4, 6, 5], [4, 7, 6], [8, 9, 10], [8, 10, 11]])
+    normals = np.array([[0, 0, -1]] * 4 + [[0, 0, 1]] * 2, np.float32)
+    material = np.array([[0.0], [0.0], [1.0], [1.0], [2.0], [2.0]])
+    boxes = _ambiguous_faces(verts, faces, normals, material)
+    assert np.all(boxes[:4, :3] <= boxes[:4, 3:])  # the overlapping pair, all four triangles
+    np.testing.assert_allclose(boxes[0, [0, 3]], [0.5 - 1e-3, 1.0 + 1e-3])
+    assert np.all(boxes[4:, :3] > boxes[4:, 3:])  # back to back: no ray sees both fronts
+    same = _ambiguous_faces(verts, faces, normals, np.zeros((6, 1)))
+    assert np.all(same[:, :3] > same[:, 3:])  # alike shaded: either may be hit
 
 
 def test_window_pane_fills_the_hole(scene) -> None:  # type: ignore[no-untyped-def]
