@@ -3,7 +3,9 @@
 The dissertation renders its simulated images offline with Blender Cycles (Section 5.3.1) and
 gives no time; the 60 ms reference is this project's target for the simulator's main loop. Run
 with ``floorbot bench render``. Everything runs on one core: BLAS and OpenCV thread pools are
-limited to one thread, numba kernels are single-threaded and Embree is queried ray by ray.
+limited to one thread, numba kernels are single-threaded and Embree is called ray by ray
+(``rtcIntersect1``) from a numba loop. On a shared machine compare the CPU time of the process
+per render (last column), which other processes inflate less than the wall-clock time.
 """
 
 from __future__ import annotations
@@ -43,12 +45,21 @@ def _render_and_record(
 def _run(repeats: int) -> None:
     rows = []
     stage_rows = []
-    for name, lighting in (("sim2", "day"), ("sim3", "night"), ("lab", "day")):
+    cases = (
+        ("sim2", "day"),
+        ("sim3", "night"),
+        ("lab", "day"),
+        ("lab", "night"),
+        ("sim1", "day"),
+        ("office", "day"),
+    )
+    for name, lighting in cases:
         world = resolve_world(name)
         renderer = Renderer(world)
         pose = world.home
-        renderer.render(pose, lighting=lighting)  # build model, grid, ray bundle; JIT load
-        qualities = ("default", "high") if name == "sim3" else ("default",)
+        # build model, grid, ray bundle, Embree scenes; JIT load (the one-off "prepare" time)
+        prepare = renderer.render(pose, lighting=lighting).timings_ms["prepare"]
+        qualities = ("default", "high") if (name, lighting) == ("sim3", "night") else ("default",)
         for quality in qualities:
             log: list[dict[str, float]] = []
             n = repeats if quality == "default" else max(3, repeats // 2)
@@ -77,14 +88,18 @@ def _run(repeats: int) -> None:
             stage_rows.append(
                 f"| {name} {lighting} {quality} | "
                 + " | ".join(
-                    f"{med[k]:.1f}" for k in ("cast", "shadows", "shade", "expose", "total", "cpu")
+                    f"{med[k]:.1f}"
+                    for k in ("rays", "cast", "shadows", "shade", "lens", "expose", "total", "cpu")
                 )
-                + " |"
+                + f" | {prepare:.0f} |"
             )
     print(format_table("Rendering a 640x512 fisheye image (Section 5.3.1)", rows))
     print()
-    print("Median stage times (wall ms) and CPU time of the process per render:")
+    print(
+        "Median stage times (wall ms), CPU time of the process per render, and the one-off"
+        " preparation of the world (wall ms; model, visibility grid, Embree scenes, JIT):"
+    )
     print()
-    print("| world | cast | shadows | shade | expose | total | CPU ms |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("| world | rays | cast | shadows | shade | lens | expose | total | CPU ms | prepare |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     print("\n".join(stage_rows))

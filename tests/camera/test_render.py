@@ -237,6 +237,10 @@ def test_grid_layouts_for_the_kernel_agree_with_values(renderer: Renderer) -> No
         expected = 1 if np.all(block == 255) else 2 if np.all(block == 0) else 0
         assert corners[k, j, i, li] == expected
     assert set(np.unique(corners)) == {0, 1, 2}
+    reach = grid.reach.reshape(nz, ny, nx)
+    for li in range(n_l):
+        bit = (reach >> np.uint64(li)) & np.uint64(1)
+        np.testing.assert_array_equal(bit == 1, grid.values[li, ..., 1] > 0)
 
 
 @pytest.mark.parametrize(

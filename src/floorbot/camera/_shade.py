@@ -101,6 +101,7 @@ def shade(
     l_up: NDArray[np.float32],
     grid: NDArray[np.uint8],
     corners: NDArray[np.uint8],
+    reach: NDArray[np.uint64],
     grid_shape: tuple[int, int, int],
     gx0: float,
     gy0: float,
@@ -228,6 +229,7 @@ def shade(
         l_up,
         grid,
         corners,
+        reach,
         grid_shape,
         gx0,
         gy0,
@@ -261,6 +263,7 @@ def _irradiance(
     l_up: NDArray[np.float32],
     grid: NDArray[np.uint8],
     corners: NDArray[np.uint8],
+    reach: NDArray[np.uint64],
     grid_shape: tuple[int, int, int],
     gx0: float,
     gy0: float,
@@ -314,6 +317,7 @@ def _irradiance(
     n_idx = index.shape[0]
     for start in range(0, n_idx, blk):
         m = min(blk, n_idx - start)
+        block_reach = np.uint64(0)  # lights with non-zero blurred visibility in the block
         for b in range(m):
             j = index[start + b]
             px = pts[j, 0]
@@ -353,9 +357,13 @@ def _irradiance(
             c000[b] = ((k0 * ny + j0) * nx + i0) * cstride if ins else 0
             cnear[b] = ((kn * ny + jn) * nx + i_n) * cstride + 1 if ins else 0
             acc[b] = ambient
+            if ins:
+                block_reach |= reach[(kn * ny + jn) * nx + i_n]
         for li in range(n_l):
+            if n_l <= 64 and not (block_reach >> np.uint64(li)) & np.uint64(1):
+                continue
             # gather: blurred visibility (nearest cell) and direct visibility (trilinear)
-            reach = False
+            lit = False
             for b in range(m):
                 visb_q = grid[cnear[b] + 2 * li] if inside[b] else 0
                 if visb_q == 0:
@@ -364,7 +372,7 @@ def _irradiance(
                     visb[b] = f0
                     vis[b] = f0
                     continue
-                reach = True
+                lit = True
                 visb[b] = visb_q * inv255
                 if use_exact:
                     vis[b] = vis_exact[index[start + b], li]
@@ -387,7 +395,7 @@ def _irradiance(
                         (v000 * (f1 - wy) + v010 * wy) * (f1 - wz)
                         + (v100 * (f1 - wy) + v110 * wy) * wz
                     ) * inv255
-            if not reach:
+            if not lit:
                 continue
             lpx = np.float32(l_pos[li, 0] - ref_x)
             lpy = np.float32(l_pos[li, 1] - ref_y)

@@ -229,6 +229,19 @@ class VisibilityGrid:
         return np.ascontiguousarray(np.moveaxis(self.values, 0, 3)).ravel()
 
     @cached_property
+    def reach(self) -> NDArray[np.uint64]:
+        """Per cell a bit mask of the lights whose blurred visibility is non-zero there (bit ``l``
+        for light ``l``; all bits set with more than 64 lights): flat ``(nz, ny, nx)``."""
+        blurred = np.moveaxis(self.values[..., 1], 0, 3)  # (nz, ny, nx, L)
+        n_l = blurred.shape[-1]
+        if n_l > 64:
+            return np.full(blurred.shape[:3], np.iinfo(np.uint64).max, np.uint64).ravel()
+        bits = np.zeros(blurred.shape[:3], np.uint64)
+        for li in range(n_l):
+            bits |= (blurred[..., li] > 0).astype(np.uint64) << np.uint64(li)
+        return bits.ravel()
+
+    @cached_property
     def corners(self) -> NDArray[np.uint8]:
         """Per cell and light whether the 8 corners of the trilinear cell ``(k, j, i)`` to
         ``(k + 1, j + 1, i + 1)`` are all visible (1), all hidden (2) or mixed (0): flat

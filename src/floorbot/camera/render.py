@@ -340,6 +340,7 @@ class Renderer:
             lights.up,
             grid.cells,
             grid.corners,
+            grid.reach,
             grid.values.shape[1:4],
             grid.x0,
             grid.y0,
