@@ -19,10 +19,9 @@ build such a model from a :class:`~floorbot.world.model.World`:
 Each face carries a material index and a world-anchored planar texture mapping
 ``s = p . s_axis + s_offset``, ``t = p . t_axis + t_offset`` (metres): for vertical faces ``s`` runs
 horizontally along the face and ``t`` is ``z``; for horizontal faces ``(s, t) = (x, y)``. The
-scene is cached per world (:func:`scene_for`), together with its Embree scenes (embreex, the
-engine of trimesh's ``RayMeshIntersector``, queried directly so that one call returns face ids and
-hit distances) of all faces and of the occluders that cast shadows (panes, lamps, posters, floor
-and ceiling do not).
+scene is cached per world (:func:`scene_for`), together with its Embree scenes: the primary-ray
+scenes of all faces (Embree's C API from a numba loop, :class:`_Tracer`) and embreex's robust
+scene of the occluders that cast shadows (panes, lamps, posters, floor and ceiling do not).
 """
 
 from __future__ import annotations
@@ -34,9 +33,13 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
+import numba
 import numpy as np
 import shapely
 import trimesh
+from llvmlite import ir as llvm_ir
+from numba import types
+from numba.extending import intrinsic
 from numpy.typing import NDArray
 from shapely.geometry import Point
 
@@ -614,11 +617,9 @@ def _embree_library() -> Any:
 
 
 @functools.cache
-def _embree_api() -> tuple[Any, Any] | None:
-    """ctypes bindings ``(lib, trace_kernel)`` of Embree's C API, or None if unavailable."""
+def _embree_api() -> tuple[Any, int] | None:
+    """ctypes bindings of Embree's C API and the address of ``rtcIntersect1``, or None."""
     import ctypes
-
-    import numba
 
     lib = _embree_library()
     if lib is None:
@@ -647,78 +648,98 @@ def _embree_api() -> tuple[Any, Any] | None:
         f = getattr(lib, name)
         f.argtypes = args
         f.restype = res
-    intersect1 = lib.rtcIntersect1
+    address = ctypes.cast(lib.rtcIntersect1, ctypes.c_void_p).value
+    return None if address is None else (lib, int(address))
 
-    # not cached on disk: the kernel calls the library through a ctypes pointer
-    @numba.njit(fastmath=False)
-    def trace(
-        scene: int,
-        scene_robust: int,
-        ambiguous: NDArray[np.float32],
-        origin: NDArray[np.float32],
-        rays: NDArray[np.float64],
-        rot: NDArray[np.float64],
-        index: NDArray[np.int64],
-        dirs: NDArray[np.float32],
-        prim: NDArray[np.int32],
-        dist: NDArray[np.float32],
-    ) -> None:
-        for j in range(rays.shape[0]):
-            x, y, z = rays[j, 0], rays[j, 1], rays[j, 2]
-            for k in range(3):
-                dirs[j, k] = rot[k, 0] * x + rot[k, 1] * y + rot[k, 2] * z
-        # RTCRayHit (Embree 4): org xyz, tnear, dir xyz, time, tfar, mask, id, flags;
-        # Ng xyz, u, v, primID, geomID, instID (and instPrimID); 16-byte aligned
-        raw = np.zeros(48, np.float32)
-        skip = ((16 - raw.ctypes.data % 16) % 16) // 4
-        buf = raw[skip : skip + 32]
-        ubuf = buf.view(np.uint32)
-        addr = buf.ctypes.data
-        for j in index:
-            for attempt in range(2):
-                buf[0] = origin[0]
-                buf[1] = origin[1]
-                buf[2] = origin[2]
-                buf[3] = 0.0
-                buf[4] = dirs[j, 0]
-                buf[5] = dirs[j, 1]
-                buf[6] = dirs[j, 2]
-                buf[7] = 0.0
-                buf[8] = np.inf
-                ubuf[9] = 0xFFFFFFFF
-                ubuf[10] = 0
-                ubuf[11] = 0
-                ubuf[17] = 0xFFFFFFFF
-                ubuf[18] = 0xFFFFFFFF
-                if attempt == 0:
-                    intersect1(scene, addr, 0)
-                    # a face that shares its plane with a differently shaded face: which of
-                    # the two is hit depends on the traversal, ask the robust scene
-                    if ubuf[18] == 0xFFFFFFFF:
-                        break
-                    f = ubuf[17]
-                    if ambiguous[f, 0] > ambiguous[f, 3]:
-                        break
-                    t = buf[8]
-                    hx = origin[0] + t * dirs[j, 0]
-                    hy = origin[1] + t * dirs[j, 1]
-                    hz = origin[2] + t * dirs[j, 2]
-                    if not (
-                        ambiguous[f, 0] <= hx <= ambiguous[f, 3]
-                        and ambiguous[f, 1] <= hy <= ambiguous[f, 4]
-                        and ambiguous[f, 2] <= hz <= ambiguous[f, 5]
-                    ):
-                        break
-                else:
-                    intersect1(scene_robust, addr, 0)
-            if ubuf[18] == 0xFFFFFFFF:
-                prim[j] = -1
-                dist[j] = np.inf
+
+@intrinsic
+def _call3(typingctx: Any, fn: Any, a: Any, b: Any, c: Any) -> Any:
+    """Call the C function at address ``fn`` with three pointer-sized arguments.
+
+    The address is a run-time argument (not a ctypes global), so the calling kernel can be
+    cached on disk by numba.
+    """
+    sig = types.void(fn, a, b, c)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        i64 = llvm_ir.IntType(64)
+        fnty = llvm_ir.FunctionType(llvm_ir.VoidType(), [i64, i64, i64])
+        target = builder.inttoptr(args[0], fnty.as_pointer())
+        builder.call(target, list(args[1:]))
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@numba.njit(cache=True, fastmath=False)
+def _trace_kernel(
+    intersect1: int,
+    scene: int,
+    scene_robust: int,
+    ambiguous: NDArray[np.float32],
+    origin: NDArray[np.float32],
+    rays: NDArray[np.float64],
+    rot: NDArray[np.float64],
+    index: NDArray[np.int64],
+    dirs: NDArray[np.float32],
+    prim: NDArray[np.int32],
+    dist: NDArray[np.float32],
+) -> None:
+    for j in range(rays.shape[0]):
+        x, y, z = rays[j, 0], rays[j, 1], rays[j, 2]
+        for k in range(3):
+            dirs[j, k] = rot[k, 0] * x + rot[k, 1] * y + rot[k, 2] * z
+    # RTCRayHit (Embree 4): org xyz, tnear, dir xyz, time, tfar, mask, id, flags;
+    # Ng xyz, u, v, primID, geomID, instID (and instPrimID); 16-byte aligned
+    raw = np.zeros(48, np.float32)
+    skip = ((16 - raw.ctypes.data % 16) % 16) // 4
+    buf = raw[skip : skip + 32]
+    ubuf = buf.view(np.uint32)
+    addr = buf.ctypes.data
+    no_args = np.uint64(0)
+    for j in index:
+        for attempt in range(2):
+            buf[0] = origin[0]
+            buf[1] = origin[1]
+            buf[2] = origin[2]
+            buf[3] = 0.0
+            buf[4] = dirs[j, 0]
+            buf[5] = dirs[j, 1]
+            buf[6] = dirs[j, 2]
+            buf[7] = 0.0
+            buf[8] = np.inf
+            ubuf[9] = 0xFFFFFFFF
+            ubuf[10] = 0
+            ubuf[11] = 0
+            ubuf[17] = 0xFFFFFFFF
+            ubuf[18] = 0xFFFFFFFF
+            if attempt == 0:
+                _call3(intersect1, scene, addr, no_args)  # type: ignore[call-arg]
+                # a face that shares its plane with a differently shaded face: which of
+                # the two is hit depends on the traversal, ask the robust scene
+                if ubuf[18] == 0xFFFFFFFF:
+                    break
+                f = ubuf[17]
+                if ambiguous[f, 0] > ambiguous[f, 3]:
+                    break
+                t = buf[8]
+                hx = origin[0] + t * dirs[j, 0]
+                hy = origin[1] + t * dirs[j, 1]
+                hz = origin[2] + t * dirs[j, 2]
+                if not (
+                    ambiguous[f, 0] <= hx <= ambiguous[f, 3]
+                    and ambiguous[f, 1] <= hy <= ambiguous[f, 4]
+                    and ambiguous[f, 2] <= hz <= ambiguous[f, 5]
+                ):
+                    break
             else:
-                prim[j] = ubuf[17]
-                dist[j] = buf[8]
-
-    return lib, trace
+                _call3(intersect1, scene_robust, addr, no_args)  # type: ignore[call-arg]
+        if ubuf[18] == 0xFFFFFFFF:
+            prim[j] = -1
+            dist[j] = np.inf
+        else:
+            prim[j] = ubuf[17]
+            dist[j] = buf[8]
 
 
 class _Tracer:
@@ -738,13 +759,13 @@ class _Tracer:
     def __init__(
         self,
         lib: Any,
-        kernel: Any,
+        intersect1: int,
         vertices: NDArray[np.float64],
         faces: NDArray[np.int64],
         ambiguous: NDArray[np.float64],
     ) -> None:
         self._lib = lib
-        self._kernel = kernel
+        self._intersect1 = int(intersect1)
         self.origin = vertices.min(axis=0)
         box = np.asarray(ambiguous, np.float64).copy()
         box[:, :3] -= self.origin
@@ -812,18 +833,8 @@ class _Tracer:
     ) -> None:
         """``dirs = rays @ rotation.T`` for all rays; first hits of the rays in ``index``."""
         o = (np.asarray(origin, np.float64) - self.origin).astype(np.float32)
-        self._kernel(
-            self.scene,
-            self.scene_robust,
-            self.ambiguous,
-            o,
-            rays,
-            rotation,
-            index,
-            dirs,
-            prim,
-            dist,
-        )
+        scenes = (self.scene, self.scene_robust, self.ambiguous)
+        _trace_kernel(self._intersect1, *scenes, o, rays, rotation, index, dirs, prim, dist)
 
 
 # ----------------------------------------------------------------------------- building
