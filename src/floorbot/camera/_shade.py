@@ -1,9 +1,12 @@
 """Numba shading kernel of the renderer (private; see :mod:`floorbot.camera.render`).
 
-One loop over the rays' first hits: world-anchored texture lookup with mip selection by the
-pixel footprint (bilinear within the level), emission, and irradiance from every light of the
-set (Lambertian or isotropic lobe, cosine term, inverse-square falloff with softening, visibility
-from the precomputed grid or from exact shadow rays, blurred-visibility indirect term).
+A pass over the rays' first hits: world-anchored texture lookup with mip selection by the
+pixel footprint (bilinear within the level) and emission; then the irradiance from every light
+of the set (Lambertian or isotropic lobe, cosine term, inverse-square falloff with softening,
+visibility from the precomputed grid or from exact shadow rays, blurred-visibility indirect
+term) over blocks of hit points, with the light's arithmetic in a vectorized float32 loop.
+All kernels use ``error_model="numpy"``: with numba's default ``"python"`` every division
+checks for zero, which keeps loops scalar.
 """
 
 from __future__ import annotations
@@ -437,15 +440,3 @@ def _irradiance(
                 acc[b] += e
         for b in range(m):
             irr[index[start + b]] = acc[b]
-
-
-@numba.njit(cache=True, fastmath=True, error_model="numpy")
-def rotate_rays(rays: NDArray[np.float64], rotation: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``rays @ rotation.T`` for (N, 3) rays, single-threaded (no BLAS thread pool)."""
-    n = rays.shape[0]
-    out = np.empty((n, 3))
-    for i in range(n):
-        x, y, z = rays[i, 0], rays[i, 1], rays[i, 2]
-        for k in range(3):
-            out[i, k] = rotation[k, 0] * x + rotation[k, 1] * y + rotation[k, 2] * z
-    return out
