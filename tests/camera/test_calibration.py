@@ -21,7 +21,7 @@ from floorbot.errors import InputError
 
 def _max_ray_angle_deg(a: EquidistantFisheye, b: object, pixels: np.ndarray) -> float:
     ra = rays_in_robot(a, pixels)
-    rb = rays_in_robot(b, pixels)  # type: ignore[arg-type]
+    rb = rays_in_robot(b, pixels)
     return float(np.degrees(np.arccos(np.clip(np.sum(ra * rb, axis=-1), -1, 1))).max())
 
 
@@ -75,14 +75,14 @@ def test_simulated_targets_are_inside_the_image() -> None:
     bearings, pixels = simulate_cylinder_dots(lens, CalibrationParams().cylinder, 0.0, rng)
     assert bearings.shape == (pixels.shape[0], 3)
     # Noise-free dots give the exact extrinsic rotation with the true lens model.
-    rotation, rms = estimate_camera_from_robot(lens, bearings, pixels)  # type: ignore[arg-type]
+    rotation, rms = estimate_camera_from_robot(lens, bearings, pixels)
     np.testing.assert_allclose(rotation, lens.camera_from_robot, atol=1e-10)
     assert rms < 1e-6
 
 
 def test_bad_inputs() -> None:
     with pytest.raises(InputError, match="resolution"):
-        robot_lens("quarter")  # type: ignore[arg-type]
+        robot_lens("quarter")
     with pytest.raises(InputError, match="bearings_in_robot"):
         estimate_camera_from_robot(
             calibrated_robot_camera("full"), np.zeros((2, 3)), np.zeros((2, 2))

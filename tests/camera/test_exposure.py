@@ -88,7 +88,7 @@ def test_saturation_and_vignetting(camera: CameraModel) -> None:
     assert result.image.max() == 255  # the lamp saturates
     vignette = vignetting_map(camera, 0.4)
     assert vignette.max() <= 1.0 and vignette[~fov_mask(camera)].min() >= 0.0
-    centre = tuple(round(float(c)) for c in camera.centre[::-1])  # type: ignore[attr-defined]
+    centre = tuple(round(float(c)) for c in camera.centre[::-1])
     assert vignette[centre] == pytest.approx(1.0, abs=1e-3)
     vignetted = expose(radiance, camera, vignetting=vignette)
     assert vignetted.gain > result.gain  # darker periphery needs more gain
@@ -102,7 +102,7 @@ def test_errors(camera: CameraModel) -> None:
     with pytest.raises(EstimationFailure, match="no light"):
         expose(black, Unfolder(camera, UnfoldParams()))
     with pytest.raises(ImageFormatError, match="float32"):
-        expose(np.zeros((camera.height, camera.width), np.uint8), camera)  # type: ignore[arg-type]
+        expose(np.zeros((camera.height, camera.width), np.uint8), camera)
     with pytest.raises(ImageFormatError, match="shape"):
         expose(np.ones((10, 10), np.float32), camera)
     with pytest.raises(ImageFormatError, match="unfolder"):

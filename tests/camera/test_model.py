@@ -34,7 +34,7 @@ def _equidistant_like_scaramuzza(focal: float = 280.0, **kwargs: object) -> Scar
         0.0,
         *(b[i] / focal ** (k - 1) for i, k in zip(range(1, 5), (2, 3, 4, 5), strict=True)),
     )
-    return ScaramuzzaCamera(poly=tuple(float(a) for a in poly), **kwargs)  # type: ignore[arg-type]
+    return ScaramuzzaCamera(poly=tuple(float(a) for a in poly), **kwargs)
 
 
 CAMERAS = {
@@ -97,14 +97,14 @@ def test_equidistant_projection_is_r_equals_f_theta() -> None:
     "camera", [EquidistantFisheye(centre_px=(641.0, 509.0)), CAMERAS["scaramuzza"]]
 )
 def test_binning_keeps_rays_and_moves_centre_to_bin_centre(camera: CameraModel) -> None:
-    half = camera.binned()  # type: ignore[attr-defined]
+    half = camera.binned()
     assert (half.width, half.height) == (camera.width // 2, camera.height // 2)
     pixels_full = np.random.default_rng(3).uniform([300, 200], [980, 820], size=(100, 2))
     np.testing.assert_allclose(
         half.unproject((pixels_full - 0.5) / 2.0), camera.unproject(pixels_full), atol=1e-12
     )
     # A 2 x 2 bin of full-resolution pixels 0, 1 has its centre at full-resolution 0.5 -> 0.
-    np.testing.assert_allclose(half.centre, (camera.centre - 0.5) / 2.0)  # type: ignore[attr-defined]
+    np.testing.assert_allclose(half.centre, (camera.centre - 0.5) / 2.0)
 
 
 def test_default_lens_disc_sizes() -> None:

@@ -268,7 +268,7 @@ def test_full_resolution_camera(renderer: Renderer) -> None:
     assert rad.shape == (1024, 1280)
 
 
-def test_cli_writes_png(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_cli_writes_png(tmp_path) -> None:
     from floorbot.cli.main import main
     from floorbot.world.io import save_world
 

@@ -48,11 +48,11 @@ def two_rooms(contrast: str = "high", name: str = "scene-test") -> World:
 
 
 @pytest.fixture(scope="module")
-def scene():  # type: ignore[no-untyped-def]
+def scene():
     return build_scene(two_rooms())
 
 
-def test_every_solid_becomes_twelve_triangles(scene) -> None:  # type: ignore[no-untyped-def]
+def test_every_solid_becomes_twelve_triangles(scene) -> None:
     world = scene.world
     solids = world.solids()
     solid_roles = [ROLE_ID[r] for r in ("wall", "lintel", "sill", "head")]
@@ -68,7 +68,7 @@ def test_every_solid_becomes_twelve_triangles(scene) -> None:  # type: ignore[no
     np.testing.assert_allclose(np.linalg.norm(scene.face_normal, axis=1), 1.0, atol=1e-5)
 
 
-def test_box_normals_point_outward(scene) -> None:  # type: ignore[no-untyped-def]
+def test_box_normals_point_outward(scene) -> None:
     tri = scene.mesh.vertices[scene.mesh.faces]
     centroid = tri.mean(axis=1)
     furn = np.nonzero(scene.face_role == ROLE_ID["furniture"])[0]
@@ -77,14 +77,14 @@ def test_box_normals_point_outward(scene) -> None:  # type: ignore[no-untyped-de
     assert top and np.allclose(scene.face_normal[top][:, 2], 1.0)
 
 
-def test_ray_straight_up_hits_the_ceiling(scene) -> None:  # type: ignore[no-untyped-def]
+def test_ray_straight_up_hits_the_ceiling(scene) -> None:
     origin = np.array([1.0, 0.8, 0.09])
     tri, dist = scene.cast(origin, np.array([[0.0, 0.0, 1.0]]))
     assert scene.face_role[tri[0]] == ROLE_ID["ceiling"]
     assert dist[0] == pytest.approx(2.5 - 0.09, abs=1e-5)
 
 
-def test_horizontal_ray_hits_the_wall_at_known_distance(scene) -> None:  # type: ignore[no-untyped-def]
+def test_horizontal_ray_hits_the_wall_at_known_distance(scene) -> None:
     origin = np.array([2.0, 1.2, 1.0])
     dirs = np.array([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
     tri, dist = scene.cast(origin, dirs)
@@ -98,7 +98,7 @@ def test_horizontal_ray_hits_the_wall_at_known_distance(scene) -> None:  # type:
     assert dist[2] == pytest.approx(6.95 - 2.0, abs=1e-5)
 
 
-def test_fast_cast_agrees_with_embreex(scene) -> None:  # type: ignore[no-untyped-def]
+def test_fast_cast_agrees_with_embreex(scene) -> None:
     if scene._tracer is None:
         pytest.skip("Embree's C library is not loadable; cast falls back to embreex")
     rng = np.random.default_rng(3)
@@ -147,7 +147,7 @@ def test_ambiguous_regions_cover_coplanar_overlaps_of_the_same_orientation() -> 
     assert np.all(same[:, :3] > same[:, 3:])  # alike shaded: either may be hit
 
 
-def test_window_pane_fills_the_hole(scene) -> None:  # type: ignore[no-untyped-def]
+def test_window_pane_fills_the_hole(scene) -> None:
     origin = np.array([1.6, 1.0, 1.5])
     tri, dist = scene.cast(origin, np.array([[0.0, -1.0, 0.0]]))
     assert scene.face_role[tri[0]] == ROLE_ID["pane"]
@@ -159,7 +159,7 @@ def test_window_pane_fills_the_hole(scene) -> None:  # type: ignore[no-untyped-d
     assert scene.face_role[tri2[0]] == ROLE_ID["sill"]
 
 
-def test_lamps_emit_in_their_set_only(scene) -> None:  # type: ignore[no-untyped-def]
+def test_lamps_emit_in_their_set_only(scene) -> None:
     tri, _ = scene.cast(np.array([2.0, 1.5, 0.09]), np.array([[0.0, 0.0, 1.0]]))
     assert scene.face_role[tri[0]] == ROLE_ID["lamp"]
     m = scene.face_material[tri[0]]
@@ -167,7 +167,7 @@ def test_lamps_emit_in_their_set_only(scene) -> None:  # type: ignore[no-untyped
     assert scene.material_emission["day"][m] == 0.0
 
 
-def test_vertical_faces_map_t_to_height(scene) -> None:  # type: ignore[no-untyped-def]
+def test_vertical_faces_map_t_to_height(scene) -> None:
     walls = np.nonzero(scene.face_role == ROLE_ID["wall"])[0]
     vertical = walls[np.abs(scene.face_normal[walls, 2]) < 1e-6]
     np.testing.assert_allclose(scene.face_t_axis[vertical], [[0.0, 0.0, 1.0]] * len(vertical))
@@ -204,7 +204,7 @@ def test_passage_contrast_sets_frame_albedo() -> None:
     assert n_high == 36 and n_low == 0  # two jambs and a head casing of 12 triangles each
 
 
-def test_occlusion_by_walls_not_by_panes(scene) -> None:  # type: ignore[no-untyped-def]
+def test_occlusion_by_walls_not_by_panes(scene) -> None:
     lamp = np.array([2.0, 1.5, 2.45])
     pts = np.array([[1.0, 1.0, 0.5], [5.5, 0.5, 1.0], [5.5, 1.4, 0.3], [1.6, -0.5, 1.5]])
     occ = scene.occluded(pts, lamp)

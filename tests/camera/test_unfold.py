@@ -62,7 +62,7 @@ def test_convention_columns_rows(camera: CameraModel) -> None:
 @pytest.mark.parametrize("interpolation", ["nearest", "bilinear"])
 @pytest.mark.parametrize("k", [1, 7, -30, 144])
 def test_heading_change_shifts_columns(camera: CameraModel, k: int, interpolation: str) -> None:
-    unfolder = Unfolder(camera, UnfoldParams(equalize=False, interpolation=interpolation))  # type: ignore[arg-type]
+    unfolder = Unfolder(camera, UnfoldParams(equalize=False, interpolation=interpolation))
     base = unfolder.unfold(_render(camera, 0.0)).astype(float)
     turned = unfolder.unfold(_render(camera, k * np.deg2rad(1.25))).astype(float)
     errors = {s: np.abs(turned - np.roll(base, -s, axis=1)).mean() for s in range(k - 2, k + 3)}
@@ -136,7 +136,7 @@ def test_bad_images(camera: CameraModel) -> None:
         unfolder.unfold(np.zeros((512, 640), np.float32))  # float only for unfold_unequalized
     assert unfolder.unfold_unequalized(np.ones((512, 640), np.float32)).dtype == np.float32
     with pytest.raises(ImageFormatError, match="list"):
-        unfolder.unfold([[0]])  # type: ignore[arg-type]
+        unfolder.unfold([[0]])
     with pytest.raises(InputError, match="tilt"):
         unfolder.unfold(np.zeros((512, 640), np.uint8), (np.nan, 0.0))
     with pytest.raises(InputError, match="odd"):

@@ -9,7 +9,7 @@ from floorbot.world.model import FloorFeature
 
 def test_robot_io_is_abstract():
     with pytest.raises(TypeError):
-        RobotIO()  # type: ignore[abstract]
+        RobotIO()
 
 
 def test_frame_contents_and_shapes(furnished):

@@ -195,7 +195,7 @@ def test_prepared_with_other_params_is_rejected(mw, world):
     with pytest.raises(ImageFormatError, match="other parameters"):
         mw.estimate(bad, good)
     with pytest.raises(InputError, match="PreparedImage"):
-        mw.estimate(img, good)  # type: ignore[arg-type]
+        mw.estimate(img, good)
 
 
 # ---------------------------------------------------------------------------- template

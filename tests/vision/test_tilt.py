@@ -431,7 +431,7 @@ def test_missing_rng_and_unknown_variant_raise(camera):
     with pytest.raises(InputError):
         estimate_tilt_image_space(img, camera, variant="ransac")
     with pytest.raises(InputError):
-        estimate_tilt_image_space(img, camera, variant="hough")  # type: ignore[arg-type]
+        estimate_tilt_image_space(img, camera, variant="hough")
     with pytest.raises(InputError):
         estimate_tilt_vector_consensus(img, camera)
 

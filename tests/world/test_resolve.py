@@ -116,7 +116,7 @@ def test_ipa_dispatch_furnished_variant(tmp_path, monkeypatch):
         return sentinel
 
     fake = types.ModuleType("floorbot.world.ipa")
-    fake.import_ipa = fake_import_ipa  # type: ignore[attr-defined]
+    fake.import_ipa = fake_import_ipa
     monkeypatch.setitem(sys.modules, "floorbot.world.ipa", fake)
     for name in ("lab_a_scan.png", "lab_a_scan_furnitures.png"):
         (tmp_path / name).write_bytes(b"\x89PNG")
