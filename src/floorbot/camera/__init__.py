@@ -34,6 +34,7 @@ from floorbot.camera.model import (
     vanishing_point_of_vertical,
 )
 from floorbot.camera.render import Renderer, RenderParams, RenderResult, render_image
+from floorbot.camera.robot_camera import RenderedCamera, RobotCameraParams
 from floorbot.camera.tilt import (
     normal_in_tilted,
     robot_from_tilted,
@@ -53,7 +54,9 @@ __all__ = [
     "ExposureResult",
     "RenderParams",
     "RenderResult",
+    "RenderedCamera",
     "Renderer",
+    "RobotCameraParams",
     "ScaramuzzaCamera",
     "UnfoldParams",
     "Unfolder",
