@@ -25,14 +25,18 @@ import shutil
 import tempfile
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass
+from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
 
 from floorbot.errors import ImageFormatError, InputError
 from floorbot.geometry import Pose2D, wrap_angle
+
+if TYPE_CHECKING:
+    from floorbot.camera.render import Renderer
 
 FORMAT = "floorbot-image-db"
 VERSION = 1
@@ -303,3 +307,21 @@ def build_pose_database(
 
     full_meta = {"kind": "pose-grid", "seed": seed, "grid": asdict(params), **(meta or {})}
     return write_database(path, full_meta, columns, items(), overwrite=overwrite)
+
+
+@lru_cache(maxsize=4)
+def world_renderer(world_name: str, resolution: str) -> Renderer:
+    """A renderer of a world (any ``resolve_world`` spec) through the robot's true lens.
+
+    Cached per process, so joblib workers that render many images of one database build the
+    world's model and light grids once. ``resolution`` is ``"half"`` or ``"full"``.
+    """
+    from floorbot.camera.calibration import robot_lens
+    from floorbot.camera.render import Renderer
+    from floorbot.world.resolve import resolve_world
+
+    if resolution not in ("half", "full"):
+        raise InputError("resolution", f"expected 'half' or 'full', got {resolution!r}")
+    return Renderer(
+        resolve_world(world_name), robot_lens("half" if resolution == "half" else "full")
+    )

@@ -22,7 +22,6 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import asdict
-from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
@@ -35,6 +34,7 @@ from floorbot.experiments.imagedb import (
     PoseGridParams,
     Value,
     pose_grid,
+    world_renderer,
     write_database,
 )
 from floorbot.geometry import Pose2D
@@ -80,15 +80,6 @@ def database_seed(base: str, seed: int) -> int:
     return seed * 10 + list(BASES).index(base)
 
 
-@lru_cache(maxsize=4)
-def _renderer(world_name: str, resolution: str) -> Any:
-    from floorbot.camera.calibration import robot_lens
-    from floorbot.camera.render import Renderer
-    from floorbot.world.resolve import resolve_world
-
-    return Renderer(resolve_world(world_name), robot_lens(resolution))  # type: ignore[arg-type]
-
-
 def _render_chunk(
     world_name: str, lighting: str, resolution: str, poses: list[tuple[float, float, float, int]]
 ) -> list[np.ndarray]:
@@ -96,7 +87,7 @@ def _render_chunk(
     import cv2
 
     cv2.setNumThreads(1)
-    r = _renderer(world_name, resolution)
+    r = world_renderer(world_name, resolution)
     return [r.render(Pose2D(x, y, th), lighting=lighting, seed=s).image for x, y, th, s in poses]
 
 

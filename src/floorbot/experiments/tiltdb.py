@@ -45,7 +45,6 @@ import math
 import os
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -55,7 +54,7 @@ import shapely
 from floorbot.body import RobotGeometry
 from floorbot.camera.tilt import tilt_from_wheel_heights
 from floorbot.errors import InputError
-from floorbot.experiments.imagedb import ImageDatabase, Value, write_database
+from floorbot.experiments.imagedb import ImageDatabase, Value, world_renderer, write_database
 from floorbot.geometry import Pose2D, wrap_angle
 
 WHEELS: tuple[str, ...] = ("left", "right", "caster")
@@ -350,20 +349,13 @@ RenderFn = Callable[[str, Pose2D, tuple[float, float], int], np.ndarray]
 """``render(world, pose, (alpha, beta), image_seed) -> (H, W) uint8``."""
 
 
-@lru_cache(maxsize=2)
-def _renderer(world_name: str, resolution: str) -> Any:
-    from floorbot.camera.calibration import robot_lens
-    from floorbot.camera.render import Renderer
-    from floorbot.world.resolve import resolve_world
-
-    return Renderer(resolve_world(world_name), robot_lens(resolution))  # type: ignore[arg-type]
-
-
 def renderer_fn(lighting: str = "day", resolution: str = "half") -> RenderFn:
     """The default render callable: the built-in renderer with the true lens (one per world)."""
 
     def render(world: str, pose: Pose2D, tilt: tuple[float, float], seed: int) -> np.ndarray:
-        result = _renderer(world, resolution).render(pose, tilt=tilt, lighting=lighting, seed=seed)
+        result = world_renderer(world, resolution).render(
+            pose, tilt=tilt, lighting=lighting, seed=seed
+        )
         return np.asarray(result.image)
 
     return render
