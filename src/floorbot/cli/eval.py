@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import time
+from typing import Any
 
 import numpy as np
 
@@ -31,7 +32,7 @@ def _pose(args: argparse.Namespace) -> int:
 
     workers = parse_workers(args.workers)
     params = PoseEvalParams.quick() if args.quick else PoseEvalParams()
-    changes: dict[str, object] = {"seed": args.seed}
+    changes: dict[str, Any] = {"seed": args.seed}
     if args.pairs is not None:
         if args.pairs < 1:
             raise InputError("--pairs", f"must be >= 1, got {args.pairs}")
@@ -44,7 +45,7 @@ def _pose(args: argparse.Namespace) -> int:
         changes["resolutions"] = wanted
         if "full" not in wanted:
             changes["tilt_resolution"] = "half"
-    params = dataclasses.replace(params, **changes)  # type: ignore[arg-type]
+    params = dataclasses.replace(params, **changes)
     t0 = time.perf_counter()
     dbs = {
         r: load_databases(
@@ -82,8 +83,8 @@ def _pose(args: argparse.Namespace) -> int:
     return 0
 
 
-def _f(v: object) -> str:
-    return "-" if v is None else f"{float(v):.2f}"  # type: ignore[arg-type]
+def _f(v: float | None) -> str:
+    return "-" if v is None else f"{float(v):.2f}"
 
 
 def register(sub: argparse._SubParsersAction) -> None:

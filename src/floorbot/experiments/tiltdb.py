@@ -157,7 +157,8 @@ def wheel_heights(wheel: str, spacer_m: float) -> tuple[float, float, float]:
         return (0.0, 0.0, 0.0)
     if wheel not in WHEELS:
         raise InputError("wheel", f"expected one of {WHEELS} or 'none', got {wheel!r}")
-    return tuple(spacer_m if w == wheel else 0.0 for w in WHEELS)  # type: ignore[return-value]
+    left, right, caster = (spacer_m if w == wheel else 0.0 for w in WHEELS)
+    return (left, right, caster)
 
 
 def tilt_configurations(params: TiltDbParams = TiltDbParams()) -> list[dict[str, Value]]:
