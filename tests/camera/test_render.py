@@ -243,6 +243,44 @@ def test_grid_layouts_for_the_kernel_agree_with_values(renderer: Renderer) -> No
         np.testing.assert_array_equal(bit == 1, grid.values[li, ..., 1] > 0)
 
 
+def test_lightmap_texels_lie_on_their_faces(renderer: Renderer) -> None:
+    from floorbot.camera.lighting import _lightmap_layout
+
+    scene = renderer.scene
+    layout, points, normals = _lightmap_layout(scene, 0.04)
+    assert np.all(layout.offset >= 0) and layout.n_texels == len(points)
+    faces = np.asarray(scene.mesh.faces)
+    vertices = np.asarray(scene.mesh.vertices)
+    rng = np.random.default_rng(1)
+    for f in rng.choice(len(faces), 200, replace=False):
+        a, b, c = vertices[faces[f]]
+        span = slice(layout.offset[f], layout.offset[f] + layout.width[f] * layout.height[f])
+        pts = points[span]
+        # on the plane, inside the triangle (barycentric coordinates >= 0)
+        np.testing.assert_allclose((pts - a) @ scene.face_normal[f], 0.0, atol=1e-4)
+        m = np.column_stack([b - a, c - a])
+        bary, *_ = np.linalg.lstsq(m, (pts - a).T, rcond=None)
+        assert bary.min() > -1e-4 and bary.sum(axis=0).max() < 1 + 1e-4
+        np.testing.assert_allclose(normals[span], np.broadcast_to(scene.face_normal[f], pts.shape))
+
+
+def test_lightmap_shading_matches_per_pixel_shading() -> None:
+    # the lightmap interpolates the per-pixel model: radiance within 1 % at the median pixel
+    # and 10 % at the 99th percentile (differences sit on face edges, 4 cm texels)
+    from floorbot.camera.lighting import LightingParams
+
+    world = two_rooms(name="lightmap-test")
+    fast = Renderer(world)
+    slow = Renderer(world, params=RenderParams(lighting=LightingParams(lightmaps=False)))
+    for lighting in ("day", "night"):
+        a, _ = fast.render_radiance(POSE, lighting=lighting)
+        b, _ = slow.render_radiance(POSE, lighting=lighting)
+        lit = b > 1e-6
+        rel = np.abs(a[lit] - b[lit]) / b[lit]
+        assert np.median(rel) < 0.01, lighting
+        assert np.percentile(rel, 99) < 0.10, lighting
+
+
 @pytest.mark.parametrize(
     "pose",
     [Pose2D(-1.0, 1.0, 0.0), Pose2D(20.0, 1.0, 0.0), Pose2D(1.5, 2.6, 0.0), Pose2D(0.1, 1.0, 0.0)],

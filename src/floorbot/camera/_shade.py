@@ -116,12 +116,21 @@ def shade(
     k_indirect: float,
     r_ind2: float,
     ambient: float,
+    lm_offset: NDArray[np.int64],
+    lm_width: NDArray[np.int32],
+    lm_height: NDArray[np.int32],
+    lm_s0: NDArray[np.float32],
+    lm_t0: NDArray[np.float32],
+    lm_inv_cell: float,
+    lm_irradiance: NDArray[np.float32],
+    use_lightmap: bool,
     out: NDArray[np.float32],
 ) -> None:
     """Radiance of every ray into ``out`` (N,); misses get 0.
 
-    Two passes: the surface (hit point, normal, albedo texture, emission) of every ray, then
-    the irradiance of the hit points (:func:`_irradiance`).
+    Two passes: the surface (hit point, normal, albedo texture, emission) of every ray, with
+    the irradiance interpolated in the lightmap where ``use_lightmap`` and the face's front
+    side was hit; then the irradiance of the remaining hit points (:func:`_irradiance`).
     """
     n_rays = dirs.shape[0]
     pts = np.empty((n_rays, 3))
@@ -146,7 +155,8 @@ def shade(
         nyf = face_n[f, 1]
         nzf = face_n[f, 2]
         cosv = nxf * dx + nyf * dy + nzf * dz
-        if cosv > 0.0:
+        back = cosv > 0.0
+        if back:
             nxf = -nxf
             nyf = -nyf
             nzf = -nzf
@@ -210,6 +220,20 @@ def shade(
             )
         out[j] = emit
         alb[j] = albedo
+        if use_lightmap and not back and lm_offset[f] >= 0:
+            lw = lm_width[f]
+            lh = lm_height[f]
+            fc = (s - lm_s0[f]) * lm_inv_cell
+            fr = (tt - lm_t0[f]) * lm_inv_cell
+            c0 = min(max(math.floor(fc), 0), lw - 2)
+            r0 = min(max(math.floor(fr), 0), lh - 2)
+            wc = min(max(fc - c0, 0.0), 1.0)
+            wr = min(max(fr - r0, 0.0), 1.0)
+            o = lm_offset[f] + r0 * lw + c0
+            irr[j] = (lm_irradiance[o] * (1.0 - wc) + lm_irradiance[o + 1] * wc) * (1.0 - wr) + (
+                lm_irradiance[o + lw] * (1.0 - wc) + lm_irradiance[o + lw + 1] * wc
+            ) * wr
+            continue
         pts[j, 0] = px
         pts[j, 1] = py
         pts[j, 2] = pz
@@ -440,3 +464,62 @@ def _irradiance(
                 acc[b] += e
         for b in range(m):
             irr[index[start + b]] = acc[b]
+
+
+@numba.njit(cache=True, fastmath=True, error_model="numpy")
+def irradiance_at(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float32],
+    l_pos: NDArray[np.float32],
+    l_int: NDArray[np.float32],
+    l_axis: NDArray[np.float32],
+    l_lobe: NDArray[np.int32],
+    l_soft2: NDArray[np.float32],
+    l_ipos: NDArray[np.float32],
+    l_side: NDArray[np.float32],
+    l_up: NDArray[np.float32],
+    grid: NDArray[np.uint8],
+    corners: NDArray[np.uint8],
+    reach: NDArray[np.uint64],
+    grid_shape: tuple[int, int, int],
+    gx0: float,
+    gy0: float,
+    gcell: float,
+    gheights: NDArray[np.float32],
+    normal_offset: float,
+    k_indirect: float,
+    r_ind2: float,
+    ambient: float,
+    irr: NDArray[np.float32],
+) -> None:
+    """Irradiance ``irr (N,)`` at ``points (N, 3)`` with unit ``normals (N, 3)`` from the
+    visibility grid (the default quality's model; used to fill the lightmaps)."""
+    index = np.arange(points.shape[0])
+    _irradiance(
+        index,
+        points,
+        normals,
+        l_pos,
+        l_int,
+        l_axis,
+        l_lobe,
+        l_soft2,
+        l_ipos,
+        l_side,
+        l_up,
+        grid,
+        corners,
+        reach,
+        grid_shape,
+        gx0,
+        gy0,
+        gcell,
+        gheights,
+        np.zeros((1, 1), np.float32),
+        False,
+        normal_offset,
+        k_indirect,
+        r_ind2,
+        ambient,
+        irr,
+    )

@@ -43,7 +43,7 @@ from shapely.geometry import Point
 from floorbot.body import RobotGeometry
 from floorbot.camera._shade import shade
 from floorbot.camera.exposure import ExposureParams, expose
-from floorbot.camera.lighting import LightingParams, SceneLighting, scene_lighting
+from floorbot.camera.lighting import LightingParams, Lightmap, SceneLighting, scene_lighting
 from floorbot.camera.model import CameraModel, EquidistantFisheye
 from floorbot.camera.scene import Scene, SceneParams, scene_for
 from floorbot.camera.tilt import world_from_camera
@@ -192,6 +192,16 @@ def _bundle_cached(camera: CameraModel, params: RenderParams, samples: int) -> R
 
 _BUNDLES: dict[Any, RayBundle] = {}
 
+_NO_LIGHTMAP = Lightmap(
+    offset=np.full(1, -1, np.int64),
+    width=np.zeros(1, np.int32),
+    height=np.zeros(1, np.int32),
+    s0=np.zeros(1, np.float32),
+    t0=np.zeros(1, np.float32),
+    cell_m=1.0,
+    irradiance=np.zeros(1, np.float32),
+)
+
 
 class Renderer:
     """Renders fisheye camera images of one world.
@@ -283,6 +293,9 @@ class Renderer:
         light = self.lighting(lighting)
         self.check_pose(pose)
         _ = self.scene, light.grid  # built on first use, then cached
+        use_lightmap = quality == "default" and self.params.lighting.lightmaps
+        if use_lightmap:
+            _ = light.lightmap
         alpha, beta = (float(tilt[0]), float(tilt[1]))
         if not (math.isfinite(alpha) and math.isfinite(beta)):
             raise InputError("tilt", f"tilt must be finite, got {tilt!r}")
@@ -292,6 +305,7 @@ class Renderer:
         bundle = _bundle_cached(self.camera, self.params, samples)
         scene = self.scene
         grid = light.grid
+        lightmap = light.lightmap if use_lightmap else _NO_LIGHTMAP
         rotation, origin = self.camera_in_world(pose, (alpha, beta))
         t1 = time.perf_counter()
         # rays that meet the robot's own lid need no casting
@@ -352,6 +366,14 @@ class Renderer:
             lp.indirect_fraction,
             lp.indirect_radius_m**2,
             light.ambient_floor,
+            lightmap.offset,
+            lightmap.width,
+            lightmap.height,
+            lightmap.s0,
+            lightmap.t0,
+            1.0 / lightmap.cell_m,
+            lightmap.irradiance,
+            use_lightmap,
             out,
         )
         if bundle.lid.any():
