@@ -200,3 +200,85 @@ def test_matching_edge_cases(textured):
     assert match_features(empty, orb).pairs.shape == (0, 2)
     blank = extract_features(np.zeros((H, W), np.uint8), "SIFT", mask)
     assert len(blank) == 0 and blank.descriptors.shape == (0, 128)
+
+
+def _opencv_cross_check(first, second):
+    norm = FEATURE_METHODS[first.method].norm
+    found = cv2.BFMatcher(norm, crossCheck=True).match(first.descriptors, second.descriptors)
+    pairs = np.array([(m.queryIdx, m.trainIdx) for m in found], dtype=np.intp).reshape(-1, 2)
+    return pairs, np.array([m.distance for m in found], dtype=np.float64)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_matches_equal_opencv_cross_checked_brute_force(textured, method):
+    """Same pairs, order and distances as cv2.BFMatcher(norm, crossCheck=True)."""
+    img, mask = textured
+    m = cv2.getRotationMatrix2D(CENTRE, 17.0, 0.95)
+    moved = cv2.warpAffine(img, m, (W, H), flags=cv2.INTER_LINEAR)
+    fa = extract_features(img, method, mask)
+    fb = extract_features(moved, method, mask)
+    for first, second in ((fa, fb), (fb, fa)):
+        pairs, dist = _opencv_cross_check(first, second)
+        ours = match_features(first, second)
+        assert len(ours) > 30
+        assert np.array_equal(ours.pairs, pairs)
+        assert np.array_equal(ours.distances, dist)
+
+
+@pytest.mark.parametrize("width", [5, 32, 64])
+def test_binary_ties_resolve_like_opencv(width):
+    """Duplicated descriptors (exact Hamming ties) and widths that are not whole 64-bit words."""
+    rng = np.random.default_rng(width)
+    base = rng.integers(0, 256, (60, width), dtype=np.uint8)
+    a = np.concatenate([base[:40], base[:10], base[5:15]])  # duplicates on the query side
+    b = np.concatenate([base[20:60], base[30:35], base[:25]])  # and on the train side
+    flip = rng.random(b.shape) < 0.02
+    b = np.where(flip, b ^ np.uint8(1), b)
+    fa = Features("BRISK", np.zeros((len(a), 2)), a, (H, W))
+    fb = Features("BRISK", np.zeros((len(b), 2)), b, (H, W))
+    for first, second in ((fa, fb), (fb, fa)):
+        pairs, dist = _opencv_cross_check(first, second)
+        ours = match_features(first, second)
+        assert len(pairs) > 10
+        assert np.array_equal(ours.pairs, pairs) and np.array_equal(ours.distances, dist)
+
+
+def test_float_descriptors_off_the_exact_path():
+    """Non-integer (SURF-like) descriptors go through float64; without near-ties the pairs are
+    OpenCV's and the distances agree to float32 rounding."""
+    rng = np.random.default_rng(5)
+    a = rng.normal(size=(300, 64)).astype(np.float32)
+    b = np.concatenate([a[100:] + rng.normal(0, 0.3, (200, 64)), rng.normal(size=(50, 64))])
+    fa = Features("SIFT", np.zeros((300, 2)), a, (H, W))
+    fb = Features("SIFT", np.zeros((250, 2)), b.astype(np.float32), (H, W))
+    pairs, dist = _opencv_cross_check(fa, fb)
+    ours = match_features(fa, fb)
+    assert len(pairs) > 150
+    assert np.array_equal(ours.pairs, pairs)
+    np.testing.assert_allclose(ours.distances, dist, rtol=1e-5)
+
+
+def test_matching_rejects_mismatched_descriptors(textured):
+    img, mask = textured
+    orb = extract_features(img, "ORB-500", mask)
+    narrow = Features("ORB-500", np.zeros((3, 2)), np.zeros((3, 16), np.uint8), (H, W))
+    with pytest.raises(InputError, match="equal widths"):
+        match_features(orb, narrow)
+    wrong = Features("ORB-500", np.zeros((3, 2)), np.zeros((3, 32), np.float32), (H, W))
+    with pytest.raises(InputError, match="uint8"):
+        match_features(orb, wrong)
+    sift = Features("SIFT", np.zeros((3, 2)), np.zeros((3, 128), np.uint8), (H, W))
+    with pytest.raises(InputError, match="float32"):
+        match_features(sift, sift)
+
+
+def test_detectors_are_reused_and_give_the_same_features(textured):
+    img, mask = textured
+    fm = FeatureMask.from_array(mask)
+    first = [extract_features(img, method, fm) for method in METHODS]
+    again = [extract_features(img, method, fm) for method in METHODS]
+    for a, b in zip(first, again, strict=True):
+        assert np.array_equal(a.keypoints_px, b.keypoints_px)
+        assert np.array_equal(a.descriptors, b.descriptors)
+    assert fm.crop_u8 is fm.crop_u8  # converted once
+    assert fm.crop_u8.shape == (fm.row1 - fm.row0, fm.col1 - fm.col0)

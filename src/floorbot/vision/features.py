@@ -15,21 +15,35 @@ them would plant a circular edge at the horizon on which detectors fire). Keypoi
 are returned in the full image's pixel frame ``(u, v) = (column, row)``, integer values at pixel
 centres (the OpenCV convention).
 
-Matching is OpenCV's brute-force matcher with mutual consistency checking (feature A in one image
-is matched with its nearest neighbour B in the other only if A is also B's nearest neighbour),
-with the Hamming distance for the binary ORB and BRISK descriptors and the L2 norm for SIFT and
-SURF.
+Matching is brute force with mutual consistency checking (feature A in one image is matched with
+its nearest neighbour B in the other only if A is also B's nearest neighbour), with the Hamming
+distance for the binary ORB and BRISK descriptors and the L2 norm for SIFT and SURF: the matches
+of ``cv2.BFMatcher(norm, crossCheck=True)``, computed faster (see :func:`match_features`).
+
+Speed
+-----
+The OpenCV detector objects are created once per thread and feature method and then reused
+(creating a BRISK detector builds its sampling pattern, ~15 ms, more than detecting half-resolution
+features takes), and the crop of the mask is converted once per :class:`FeatureMask`. Matching
+computes every descriptor distance once and takes both nearest-neighbour directions from it,
+where OpenCV's cross-check computes the distance matrix twice (``batchDistance`` in both
+directions): binary descriptors through a compiled XOR/popcount kernel (numba, AVX2 where the
+CPU has it), SIFT through one float32 matrix product ``|a|² + |b|² - 2 a·b`` (BLAS).
 """
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from types import MappingProxyType
 from typing import Any, Protocol
 
 import cv2
 import numpy as np
+from numba import njit, types
+from numba.extending import intrinsic
 from numpy.typing import ArrayLike, NDArray
 
 from floorbot.errors import ImageFormatError, InputError
@@ -207,6 +221,22 @@ FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
 """The feature methods of Chapter 3 by name (read-only)."""
 
 
+_DETECTORS = threading.local()
+
+
+def _detector(fm: FeatureMethod) -> Any:
+    """The OpenCV detector of ``fm``, created once per thread (creation is not free: BRISK
+    builds its sampling pattern and scale lookup tables, ~15 ms). One instance per thread
+    because OpenCV does not promise that one ``Feature2D`` may run in two threads at once."""
+    cache: dict[FeatureMethod, Any] | None = getattr(_DETECTORS, "by_method", None)
+    if cache is None:
+        cache = _DETECTORS.by_method = {}
+    detector = cache.get(fm)
+    if detector is None:
+        detector = cache[fm] = fm.create()  # raises FeatureMethodUnavailableError (SURF)
+    return detector
+
+
 def get_feature_method(name: str | FeatureMethod) -> FeatureMethod:
     """Look up a feature method by its Table 3.1 name.
 
@@ -283,6 +313,12 @@ class FeatureMask:
             raise InputError("mask", "mask has no True pixels")
         m8 = np.ascontiguousarray(m)
         return cls(m8, int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1)
+
+    @cached_property
+    def crop_u8(self) -> NDArray[np.uint8]:
+        """The mask inside its bounding box as the uint8 array OpenCV takes (computed once)."""
+        crop = self.mask[self.row0 : self.row1, self.col0 : self.col1]
+        return np.ascontiguousarray(crop, dtype=np.uint8)
 
     @classmethod
     def from_camera(cls, camera: MaskCamera, min_elevation_rad: float = 0.0) -> FeatureMask:
@@ -367,7 +403,7 @@ def extract_features(
         Keypoints in full-image coordinates (the crop offset is added back) and descriptors.
     """
     fm = _lookup(method)
-    detector = fm.create()  # raises FeatureMethodUnavailableError (SURF)
+    detector = _detector(fm)  # raises FeatureMethodUnavailableError (SURF)
     gray = _as_gray_u8(image)
     h, w = gray.shape
     if mask is None:
@@ -392,16 +428,15 @@ def extract_features(
     else:
         r0, c0 = fmask.row0, fmask.col0
         crop = np.ascontiguousarray(gray[fmask.row0 : fmask.row1, fmask.col0 : fmask.col1])
-        crop_mask = np.ascontiguousarray(
-            fmask.mask[fmask.row0 : fmask.row1, fmask.col0 : fmask.col1], dtype=np.uint8
-        )
+        crop_mask = fmask.crop_u8
     kps, desc = detector.detectAndCompute(crop, crop_mask)
     if desc is None or len(kps) == 0:
         dtype = np.float32 if fm.norm == cv2.NORM_L2 else np.uint8
         desc = np.empty((0, int(detector.descriptorSize())), dtype=dtype)
         pts = np.empty((0, 2), dtype=np.float64)
     else:
-        pts = np.array([kp.pt for kp in kps], dtype=np.float64).reshape(-1, 2)
+        # KeyPoint.pt is float32 in OpenCV: the conversion is exact
+        pts = np.asarray(_cv.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
         pts += (c0, r0)
     return Features(fm.name, pts, np.asarray(desc), (h, w))
 
@@ -429,8 +464,27 @@ class Matches:
 def match_features(first: Features, second: Features) -> Matches:
     """Brute-force match ``first`` against ``second`` with mutual cross-checking.
 
-    Uses ``cv2.BFMatcher(norm, crossCheck=True)`` with the method's norm (Section 3.2.3.1).
-    Both sets must come from the same feature method.
+    The result is the one of ``cv2.BFMatcher(norm, crossCheck=True).match(first, second)``
+    with the method's norm (Section 3.2.3.1): feature ``i`` of ``first`` and ``j`` of ``second``
+    are matched when ``j`` is the nearest neighbour of ``i`` and ``i`` the nearest neighbour of
+    ``j``; pairs are ordered by ``i``. Both sets must come from the same feature method.
+
+    Ties are handled as OpenCV does (strict ``<`` while scanning in index order): a feature's
+    nearest neighbour is the *first* one at the minimum distance, in both directions, so a
+    feature with two equally near neighbours is matched only if the lower-indexed one points
+    back at it. Hamming distances are exact integers, so the matches are identical. L2 distances
+    are computed as ``|a|² + |b|² - 2 a·b`` from one float32 matrix product; OpenCV's SIFT
+    descriptors are integers with ``|a|² ≈ 512²``, for which every partial sum is an integer
+    below 2^24 and therefore exact in float32 whatever the summation order, so distances (and
+    their float32 square roots) equal OpenCV's bit for bit. Other float descriptors (SURF, or
+    any set with non-integer values or ``|a|² + |b|² > 2^24``) use float64 instead, where a pair
+    whose distances differ only by rounding may resolve differently from OpenCV's float32 sums.
+
+    Raises
+    ------
+    InputError
+        Feature sets of different methods, an unknown method, or descriptors of different
+        widths or of the wrong dtype for the method's norm.
     """
     if first.method != second.method:
         raise InputError(
@@ -441,8 +495,153 @@ def match_features(first: Features, second: Features) -> Matches:
         raise InputError("features", f"unknown feature method {first.method!r}")
     if len(first) == 0 or len(second) == 0:
         return Matches(np.empty((0, 2), dtype=np.intp), np.empty(0, dtype=np.float64))
-    matcher = cv2.BFMatcher(fm.norm, crossCheck=True)
-    found = matcher.match(first.descriptors, second.descriptors)
-    pairs = np.array([(m.queryIdx, m.trainIdx) for m in found], dtype=np.intp).reshape(-1, 2)
-    dist = np.array([m.distance for m in found], dtype=np.float64)
-    return Matches(pairs, dist)
+    a, b = np.asarray(first.descriptors), np.asarray(second.descriptors)
+    if a.ndim != 2 or b.ndim != 2 or a.shape[1] != b.shape[1]:
+        raise InputError(
+            "features", f"descriptor shapes {a.shape} and {b.shape} do not have equal widths"
+        )
+    if fm.norm == cv2.NORM_HAMMING:
+        if a.dtype != np.uint8 or b.dtype != np.uint8:
+            raise InputError(
+                "features", f"binary descriptors must be uint8, got {a.dtype} and {b.dtype}"
+            )
+        row_arg, row_min, col_arg = _mutual_hamming(
+            _as_words(a), np.ascontiguousarray(_as_words(b).T)
+        )
+        dist_of_row = row_min.astype(np.float64)
+    elif fm.norm == cv2.NORM_L2:
+        if a.dtype != np.float32 or b.dtype != np.float32:
+            raise InputError(
+                "features", f"float descriptors must be float32, got {a.dtype} and {b.dtype}"
+            )
+        row_arg, dist_sq, col_arg = _mutual_l2(a, b)
+        dist_of_row = np.sqrt(np.maximum(dist_sq, 0)).astype(np.float64)
+    else:  # pragma: no cover - every method of Table 3.1 has one of the two norms
+        raise InputError("features", f"unsupported norm {fm.norm} of {fm.name}")
+    rows = np.arange(len(a))
+    valid = row_arg >= 0
+    mutual = np.flatnonzero(valid & (col_arg[np.where(valid, row_arg, 0)] == rows))
+    pairs = np.stack([mutual, row_arg[mutual]], axis=1).astype(np.intp, copy=False)
+    return Matches(pairs, dist_of_row[mutual])
+
+
+def _as_words(desc: NDArray[np.uint8]) -> NDArray[np.uint64]:
+    """(N, D) bytes as (N, ceil(D / 8)) uint64 words; zero padding adds no Hamming distance."""
+    n, width = desc.shape
+    pad = -width % 8
+    if pad:
+        desc = np.concatenate([desc, np.zeros((n, pad), np.uint8)], axis=1)
+    return np.ascontiguousarray(desc).view(np.uint64)
+
+
+def _popcount64_typer(typingctx: Any, x: Any) -> Any:  # pragma: no cover - compiled
+    """LLVM's ``ctpop`` on a 64-bit word (vectorized to AVX2 byte shuffles where available)."""
+    if not (isinstance(x, types.Integer) and getattr(x, "bitwidth", 0) == 64):
+        return None
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        return builder.ctpop(args[0])
+
+    return types.uint64(x), codegen
+
+
+_popcount64: Any = intrinsic(_popcount64_typer)
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _mutual_hamming(
+    query: NDArray[np.uint64], train_t: NDArray[np.uint64]
+) -> tuple[NDArray[np.int64], NDArray[np.int32], NDArray[np.int64]]:  # pragma: no cover - compiled
+    """Nearest neighbours both ways from one pass over the Hamming distances.
+
+    ``query`` (NQ, W) and ``train_t`` (W, NT) (the train words transposed, so the inner loop
+    runs over contiguous train features). Returns the first nearest train index and its distance
+    per query and the first nearest query index per train feature.
+    """
+    nq, n_words = query.shape
+    nt = train_t.shape[1]
+    row_arg = np.empty(nq, np.int64)
+    row_min = np.empty(nq, np.int32)
+    col_arg = np.full(nt, -1, np.int64)
+    col_min = np.full(nt, np.int32(2**30), np.int32)
+    dist = np.empty(nt, np.int32)
+    for i in range(nq):
+        dist[:] = 0
+        for k in range(n_words):
+            word = query[i, k]
+            for j in range(nt):
+                dist[j] += np.int32(_popcount64(word ^ train_t[k, j]))
+        best = np.int32(2**30)
+        for j in range(nt):
+            best = min(best, dist[j])
+        first = 0
+        while dist[first] != best:
+            first += 1
+        row_arg[i] = first
+        row_min[i] = best
+        for j in range(nt):  # strict <: the first query at the minimum keeps the column
+            dj = dist[j]
+            closer = dj < col_min[j]
+            col_min[j] = dj if closer else col_min[j]
+            col_arg[j] = i if closer else col_arg[j]
+    return row_arg, row_min, col_arg
+
+
+_F32_EXACT_LIMIT = float(2**24)
+
+
+def _exact_in_float32(a: NDArray[np.float32], sq_norm_max: float) -> bool:
+    return sq_norm_max <= _F32_EXACT_LIMIT and bool(np.all(a == np.rint(a)))
+
+
+def _mutual_l2(
+    a: NDArray[np.float32], b: NDArray[np.float32]
+) -> tuple[NDArray[np.int64], NDArray[np.floating[Any]], NDArray[np.int64]]:
+    """Nearest neighbours both ways under L2 from one matrix product (see match_features)."""
+    aa = np.einsum("ij,ij->i", a, a)
+    bb = np.einsum("ij,ij->i", b, b)
+    limit = float(aa.max()) + float(bb.max())
+    if limit <= _F32_EXACT_LIMIT and _exact_in_float32(a, limit) and _exact_in_float32(b, limit):
+        af, bf = np.ascontiguousarray(a), np.ascontiguousarray(b)
+    else:
+        af, bf = a.astype(np.float64), b.astype(np.float64)
+        aa = np.einsum("ij,ij->i", af, af)
+        bb = np.einsum("ij,ij->i", bf, bf)
+    dots = af @ bf.T
+    row_arg, row_min, col_arg = _mutual_sq(dots, aa.astype(dots.dtype), bb.astype(dots.dtype))
+    return row_arg, row_min, col_arg
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _mutual_sq(
+    dots: NDArray[np.floating[Any]], aa: NDArray[np.floating[Any]], bb: NDArray[np.floating[Any]]
+) -> tuple[
+    NDArray[np.int64], NDArray[np.floating[Any]], NDArray[np.int64]
+]:  # pragma: no cover - compiled
+    """Squared distances ``aa[i] + bb[j] - 2 dots[i, j]`` row by row, nearest neighbours both
+    ways (first index at the minimum, as OpenCV). NaN never counts as nearest (-1 if none)."""
+    nq, nt = dots.shape
+    row_arg = np.full(nq, -1, np.int64)
+    row_min = np.full(nq, np.inf, dots.dtype)
+    col_arg = np.full(nt, -1, np.int64)
+    col_min = np.full(nt, np.inf, dots.dtype)
+    d = np.empty(nt, dots.dtype)
+    two = dots.dtype.type(2)
+    for i in range(nq):
+        ai = aa[i]
+        for j in range(nt):
+            d[j] = ai + bb[j] - two * dots[i, j]
+        best = row_min[i]
+        first = -1
+        for j in range(nt):
+            if d[j] < best:
+                best = d[j]
+                first = j
+        row_arg[i] = first
+        row_min[i] = best
+        for j in range(nt):
+            dj = d[j]
+            closer = dj < col_min[j]
+            col_min[j] = dj if closer else col_min[j]
+            col_arg[j] = i if closer else col_arg[j]
+    return row_arg, row_min, col_arg

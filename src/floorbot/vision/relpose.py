@@ -89,6 +89,7 @@ __all__ = [
     "central_reprojection_error",
     "estimate_relative_pose",
     "estimate_relative_pose_from_bearings",
+    "ransac_two_point",
     "refine_five_point",
     "refine_two_point",
 ]
@@ -192,6 +193,79 @@ def _errors_kernel(
     return out
 
 
+@njit(cache=True, nogil=True, boundscheck=False)
+def _errors_one(
+    r: NDArray[np.float64],
+    t: NDArray[np.float64],
+    f1t: NDArray[np.float64],
+    f2t: NDArray[np.float64],
+    out: NDArray[np.float64],
+) -> None:  # pragma: no cover - compiled
+    """:func:`_errors_kernel` for one hypothesis on bearings stored by coordinate (3, N).
+
+    The same operations in the same order (identical results), written without branches and
+    on contiguous coordinate rows so that LLVM vectorizes it: ~3x faster than the (N, 3) loop.
+    """
+    n = f1t.shape[1]
+    r00, r01, r02 = r[0, 0], r[0, 1], r[0, 2]
+    r10, r11, r12 = r[1, 0], r[1, 1], r[1, 2]
+    r20, r21, r22 = r[2, 0], r[2, 1], r[2, 2]
+    tx, ty, tz = t[0], t[1], t[2]
+    f1x, f1y, f1z = f1t[0], f1t[1], f1t[2]
+    f2x, f2y, f2z = f2t[0], f2t[1], f2t[2]
+    for i in range(n):
+        ax, ay, az = f1x[i], f1y[i], f1z[i]
+        bx = r00 * f2x[i] + r01 * f2y[i] + r02 * f2z[i]
+        by = r10 * f2x[i] + r11 * f2y[i] + r12 * f2z[i]
+        bz = r20 * f2x[i] + r21 * f2y[i] + r22 * f2z[i]
+        c = ax * bx + ay * by + az * bz
+        det = c * c - 1.0
+        parallel = det > -1e-12
+        e_parallel = 0.5 * ((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2)
+        d = -1.0 if parallel else det
+        b0 = tx * ax + ty * ay + tz * az
+        b1 = tx * bx + ty * by + tz * bz
+        lam0 = (c * b1 - b0) / d
+        lam1 = (b1 - c * b0) / d
+        px = 0.5 * (lam0 * ax + tx + lam1 * bx)
+        py = 0.5 * (lam0 * ay + ty + lam1 * by)
+        pz = 0.5 * (lam0 * az + tz + lam1 * bz)
+        n1 = math.sqrt(px * px + py * py + pz * pz)
+        qx, qy, qz = px - tx, py - ty, pz - tz
+        n2 = math.sqrt(qx * qx + qy * qy + qz * qz)
+        tiny = (n1 < 1e-300) | (n2 < 1e-300)
+        n1 = 1.0 if tiny else n1
+        n2 = 1.0 if tiny else n2
+        e_mid = 0.5 * (
+            (ax - px / n1) ** 2
+            + (ay - py / n1) ** 2
+            + (az - pz / n1) ** 2
+            + (bx - qx / n2) ** 2
+            + (by - qy / n2) ** 2
+            + (bz - qz / n2) ** 2
+        )
+        e = e_parallel if parallel else (4.0 if tiny else e_mid)
+        out[i] = e if math.isfinite(e) else 4.0
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _errors_soa(
+    rotations: NDArray[np.float64],
+    translations: NDArray[np.float64],
+    f1t: NDArray[np.float64],
+    f2t: NDArray[np.float64],
+) -> NDArray[np.float64]:  # pragma: no cover - compiled
+    out = np.empty((rotations.shape[0], f1t.shape[1]))
+    for k in range(rotations.shape[0]):
+        _errors_one(rotations[k], translations[k], f1t, f2t, out[k])
+    return out
+
+
+def _by_coordinate(f: ArrayLike) -> NDArray[np.float64]:
+    """(N, 3) bearings as a contiguous (3, N) array."""
+    return np.ascontiguousarray(np.asarray(f, dtype=np.float64).reshape(-1, 3).T)
+
+
 def _errors(
     rotations: NDArray[np.float64],
     translations: NDArray[np.float64],
@@ -199,11 +273,11 @@ def _errors(
     f2: NDArray[np.float64],
 ) -> NDArray[np.float64]:
     """OpenGV reprojection errors (K, N) of K hypotheses (K, 3, 3), (K, 3) on N bearings."""
-    result: NDArray[np.float64] = _errors_kernel(
-        np.ascontiguousarray(rotations, dtype=np.float64),
-        np.ascontiguousarray(translations, dtype=np.float64),
-        np.ascontiguousarray(f1, dtype=np.float64),
-        np.ascontiguousarray(f2, dtype=np.float64),
+    result: NDArray[np.float64] = _errors_soa(
+        np.ascontiguousarray(rotations, dtype=np.float64).reshape(-1, 3, 3),
+        np.ascontiguousarray(translations, dtype=np.float64).reshape(-1, 3),
+        _by_coordinate(f1),
+        _by_coordinate(f2),
     )
     return result
 
@@ -309,11 +383,10 @@ class PlanarTwoPointModel(_CentralRelativePose):
     solver_samples: ClassVar[int] = 2
 
     def __init__(self, orientation_rad: float, bearing_rad: float) -> None:
-        self.psi = float(wrap_angle(orientation_rad))
-        self.alpha = float(wrap_angle(bearing_rad))
-        super().__init__(
-            _rot_z(self.psi), np.array([math.cos(self.alpha), math.sin(self.alpha), 0.0])
-        )
+        # the compiled RANSAC (ransac_two_point) builds its hypotheses with the same kernels
+        self.psi = _wrap(float(orientation_rad))
+        self.alpha = _wrap(float(bearing_rad))
+        self.rotation, self.translation = _planar_rt(self.psi, self.alpha)
 
     @classmethod
     def from_estimate(cls, data: tuple[NDArray[Any], ...]) -> PlanarTwoPointModel | None:
@@ -342,6 +415,43 @@ class PlanarTwoPointModel(_CentralRelativePose):
         return cls(psi, alpha) if ok else None
 
 
+@njit(cache=True, nogil=True)
+def _wrap(angle: float) -> float:  # pragma: no cover - compiled
+    """``floorbot.geometry.wrap_angle`` for one float (Python's float modulo, as NumPy's)."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@njit(cache=True, nogil=True)
+def _planar_rt(
+    psi: float, alpha: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:  # pragma: no cover - compiled
+    """``R = R_z(ψ)`` (3, 3) and the unit ``t = (cos α, sin α, 0)`` (3,)."""
+    c, s = math.cos(psi), math.sin(psi)
+    rot = np.zeros((3, 3))
+    rot[0, 0], rot[0, 1], rot[1, 0], rot[1, 1], rot[2, 2] = c, -s, s, c, 1.0
+    tx, ty = math.cos(alpha), math.sin(alpha)
+    norm = math.sqrt(tx * tx + ty * ty)
+    t = np.zeros(3)
+    t[0], t[1] = tx / norm, ty / norm
+    return rot, t
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _dot4(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:  # pragma: no cover - compiled
+    """Dot product of two 4-vectors, inline (``np.dot`` in numba calls BLAS: ~0.2 µs each)."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _subtract_projection(
+    v: NDArray[np.float64], unit: NDArray[np.float64]
+) -> None:  # pragma: no cover - compiled
+    """``v -= (v · unit) unit`` in place (one Gram-Schmidt step)."""
+    d = _dot4(v, unit)
+    for c in range(4):
+        v[c] -= d * unit[c]
+
+
 @njit(cache=True, nogil=True, boundscheck=False)
 def _two_point_minimal(
     p: NDArray[np.float64], q: NDArray[np.float64]
@@ -355,36 +465,40 @@ def _two_point_minimal(
         r[i, 3] = p[i, 2] * q[i, 1]
     if not np.isfinite(r).all():
         return False, 0.0, 0.0
-    size = max(math.sqrt(np.sum(r[0] ** 2)), math.sqrt(np.sum(r[1] ** 2)))
+    size = max(math.sqrt(_dot4(r[0], r[0])), math.sqrt(_dot4(r[1], r[1])))
     if size < 1e-12:
         return False, 0.0, 0.0
     basis = np.zeros((4, 4))  # orthonormal rows: the two constraint rows, then the null space
+    v = np.empty(4)
+    best_v = np.empty(4)
     count = 0
     for i in range(2):
-        v = r[i].copy()
+        v[:] = r[i]
         for j in range(count):
-            v -= np.dot(v, basis[j]) * basis[j]
-        nv = math.sqrt(np.sum(v * v))
+            _subtract_projection(v, basis[j])
+        nv = math.sqrt(_dot4(v, v))
         if nv < 1e-9 * size:
             return False, 0.0, 0.0  # rank < 2: the null space is larger than two-dimensional
-        basis[count] = v / nv
+        for c in range(4):
+            basis[count, c] = v[c] / nv
         count += 1
     for _ in range(2):  # complete with the axis that keeps most of its length
         best_k, best_n = -1, -1.0
-        best_v = np.zeros(4)
         for k in range(4):
-            v = np.zeros(4)
+            v[:] = 0.0
             v[k] = 1.0
             for j in range(count):
-                v -= np.dot(v, basis[j]) * basis[j]
-            nv = math.sqrt(np.sum(v * v))
+                _subtract_projection(v, basis[j])
+            nv = math.sqrt(_dot4(v, v))
             if nv > best_n:
-                best_k, best_n, best_v = k, nv, v
+                best_k, best_n = k, nv
+                best_v[:] = v
         if best_k < 0 or best_n < 1e-6:
             return False, 0.0, 0.0
-        basis[count] = best_v / best_n
+        for c in range(4):
+            basis[count, c] = best_v[c] / best_n
         count += 1
-    return _two_point_finish(basis[2].copy(), basis[3].copy(), p, q)
+    return _two_point_finish(basis[2], basis[3], p, q)
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
@@ -570,6 +684,179 @@ def _five_point_finish(
     if best < 0:
         return False, np.eye(3), np.zeros(3)
     return True, rots[best].copy(), trans[best].copy()
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _two_point_ransac_kernel(
+    rng: np.random.Generator,
+    f1: NDArray[np.float64],
+    f2: NDArray[np.float64],
+    f1t: NDArray[np.float64],
+    f2t: NDArray[np.float64],
+    threshold: float,
+    max_trials: int,
+    stop_probability: float,
+    adaptive: bool,
+) -> tuple[int, int, bool, float, float, NDArray[np.bool_]]:  # pragma: no cover - compiled
+    """:func:`floorbot.vision.ransac.ransac` with :class:`PlanarTwoPointModel`, compiled.
+
+    The same steps on the same random numbers: ``uniform_sample`` (i.i.d. ``floor(n U)``
+    triples, redrawn until distinct; needs ``n >= 12``), ``PlanarTwoPointModel.from_estimate``
+    of the sample, OpenGV residuals of all data, ranking by consensus size then by the lower
+    residual sum, and the adaptive stop of ``adaptive_stopping``. Returns trials, degenerate
+    trials, whether a model was found, the best sample's raw (ψ, α) and its consensus set.
+    """
+    n = f1.shape[0]
+    k = 3  # PlanarTwoPointModel.min_samples
+    eps = np.finfo(np.float64).eps
+    log_nom = math.log(max(eps, 1.0 - stop_probability))
+    best_inliers = np.zeros(n, dtype=np.bool_)
+    inliers = np.zeros(n, dtype=np.bool_)
+    best_count = 0
+    best_sum = np.inf
+    have_model = False
+    best_psi = 0.0
+    best_alpha = 0.0
+    n_trials = 0
+    n_degenerate = 0
+    p = np.empty((k, 3))
+    q = np.empty((k, 3))
+    res = np.empty(n)
+    while n_trials < max_trials:
+        n_trials += 1
+        while True:
+            u = rng.random(k)
+            i0, i1, i2 = int(u[0] * n), int(u[1] * n), int(u[2] * n)
+            if i0 != i1 and i0 != i2 and i1 != i2:
+                break
+        for c in range(3):
+            p[0, c], p[1, c], p[2, c] = f1[i0, c], f1[i1, c], f1[i2, c]
+            q[0, c], q[1, c], q[2, c] = f2[i0, c], f2[i1, c], f2[i2, c]
+        ok, psi, alpha = _two_point_minimal(p, q)
+        if not ok:
+            n_degenerate += 1
+        else:
+            rot, t = _planar_rt(_wrap(psi), _wrap(alpha))
+            _errors_one(rot, t, f1t, f2t, res)
+            count = 0
+            total = 0.0
+            for i in range(n):
+                inside = abs(res[i]) < threshold
+                inliers[i] = inside
+                if inside:
+                    count += 1
+                    total += abs(res[i])
+            if count > best_count or (count == best_count and not have_model):
+                better = True
+            elif count == best_count:
+                better = total < best_sum
+            else:
+                better = False
+            if better:
+                have_model = True
+                best_count, best_sum = count, total
+                best_psi, best_alpha = psi, alpha
+                best_inliers[:] = inliers
+        if have_model and adaptive:
+            # required_trials(best_count, n, k, stop_probability)
+            if stop_probability <= 0.0:
+                break
+            if best_count > 0:
+                w = min(1.0, best_count / n)
+                denom = min(1.0 - eps, max(eps, 1.0 - math.pow(w, float(k))))
+                if n_trials >= math.ceil(log_nom / math.log(denom)):
+                    break
+    return n_trials, n_degenerate, have_model, best_psi, best_alpha, best_inliers
+
+
+def ransac_two_point(
+    bearings_snapshot: NDArray[np.float64],
+    bearings_current: NDArray[np.float64],
+    rng: np.random.Generator,
+    params: RelativePoseParams | None = None,
+    *,
+    adaptive: bool = True,
+) -> RansacResult:
+    """Two-point RANSAC (Section 3.2.3.2) as one compiled loop.
+
+    The result of ``ransac((bearings_snapshot, bearings_current), PlanarTwoPointModel, 3,
+    params.residual_threshold, max_trials=..., stop_probability=..., rng=rng,
+    refine=refine_two_point if params.refine else None)`` — same samples drawn from ``rng``
+    (which advances as there), same hypotheses, consensus sets, trial counts and model — at a
+    few microseconds per trial instead of ~50 µs of Python per trial. One difference is
+    possible in principle: hypotheses with equal consensus sizes are ranked by their residual
+    sums, which are added sequentially here and pairwise by NumPy there, so two different
+    hypotheses whose sums differ only by rounding could be ranked differently.
+
+    Parameters
+    ----------
+    bearings_snapshot, bearings_current : (N, 3) float64 ndarray
+        Unit bearings, finite (as :func:`estimate_relative_pose_from_bearings` prepares them).
+    rng : numpy.random.Generator
+    params : RelativePoseParams, optional
+        Threshold ε, trial limit, stop probability and refinement.
+    adaptive : bool
+        ``False`` runs all ``params.max_trials`` trials (no adaptive stop; for benchmarks).
+
+    Returns
+    -------
+    RansacResult
+        As :func:`floorbot.vision.ransac.ransac`; ``model`` is a :class:`PlanarTwoPointModel`.
+    """
+    params = RelativePoseParams() if params is None else params
+    f1 = np.ascontiguousarray(bearings_snapshot, dtype=np.float64)
+    f2 = np.ascontiguousarray(bearings_current, dtype=np.float64)
+    if f1.ndim != 2 or f1.shape[1] != 3 or f1.shape != f2.shape:
+        raise InputError("bearings", f"expected two (N, 3) arrays, got {f1.shape}, {f2.shape}")
+    refine = refine_two_point if params.refine else None
+    n = f1.shape[0]
+    k = PlanarTwoPointModel.min_samples
+    if 4 * k > n:  # uniform_sample draws with Generator.choice here: the generic loop
+        return ransac(
+            (f1, f2),
+            PlanarTwoPointModel,
+            k,
+            params.residual_threshold,
+            max_trials=params.max_trials,
+            stop_probability=params.stop_probability,
+            rng=rng,
+            refine=refine,
+            stopping_rule=None if adaptive else (lambda progress: False),
+        )
+    n_trials, n_degenerate, found, psi, alpha, inliers = _two_point_ransac_kernel(
+        rng,
+        f1,
+        f2,
+        _by_coordinate(f1),
+        _by_coordinate(f2),
+        float(params.residual_threshold),
+        int(params.max_trials),
+        float(params.stop_probability),
+        bool(adaptive),
+    )
+    if not found:
+        return RansacResult(
+            None,
+            np.zeros(n, dtype=bool),
+            int(n_trials),
+            int(n_degenerate),
+            failure=RansacFailure.NO_VALID_MODEL,
+        )
+    best = PlanarTwoPointModel(psi, alpha)
+    final, refined = best, False
+    if refine is not None and inliers.any():
+        candidate = refine(best, (f1[inliers], f2[inliers]))
+        if candidate is not None:
+            final, refined = candidate, True
+    return RansacResult(
+        final,
+        inliers,
+        int(n_trials),
+        int(n_degenerate),
+        residuals=np.asarray(final.residuals((f1, f2)), dtype=np.float64),
+        refined=refined,
+        consensus_model=best,
+    )
 
 
 ESTIMATORS: dict[str, type[PlanarTwoPointModel] | type[FivePointModel]] = {
@@ -804,16 +1091,20 @@ def estimate_relative_pose_from_bearings(
     valid = np.isfinite(f1).all(axis=1) & np.isfinite(f2).all(axis=1)
     n_given = f1.shape[0]
     f1, f2 = f1[valid], f2[valid]
-    result: RansacResult = ransac(
-        (f1, f2),
-        model_class,
-        model_class.min_samples,
-        params.residual_threshold,
-        max_trials=params.max_trials,
-        stop_probability=params.stop_probability,
-        rng=rng,
-        refine=_REFINERS[estimator] if params.refine else None,
-    )
+    result: RansacResult
+    if model_class is PlanarTwoPointModel:
+        result = ransac_two_point(f1, f2, rng, params)
+    else:
+        result = ransac(
+            (f1, f2),
+            model_class,
+            model_class.min_samples,
+            params.residual_threshold,
+            max_trials=params.max_trials,
+            stop_probability=params.stop_probability,
+            rng=rng,
+            refine=_REFINERS[estimator] if params.refine else None,
+        )
     if result.model is None:
         assert result.failure is not None
         raise RelativePoseFailure(result.failure, str(estimator), method, int(f1.shape[0]))
