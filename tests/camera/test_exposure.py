@@ -119,3 +119,14 @@ def test_errors(camera: CameraModel) -> None:
             np.ones((4, 4), bool),
             ExposureParams(max_iterations=1),
         )
+
+
+def test_noise_only_inside_the_noise_region(camera: CameraModel) -> None:
+    radiance = _scene(camera, 1.0)
+    region = fov_mask(camera)
+    clean = expose(radiance, camera).image
+    noisy = expose(radiance, camera, rng=np.random.default_rng(3), noise_region=region).image
+    np.testing.assert_array_equal(noisy[~region], clean[~region])
+    assert np.count_nonzero(noisy[region] != clean[region]) > 0.3 * region.sum()
+    with pytest.raises(InputError, match="noise_region"):
+        expose(radiance, camera, rng=np.random.default_rng(3), noise_region=region[:-1])

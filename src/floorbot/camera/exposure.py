@@ -121,6 +121,7 @@ def expose(
     params: ExposureParams | None = None,
     rng: np.random.Generator | None = None,
     vignetting: NDArray[np.floating] | None = None,
+    noise_region: NDArray[np.bool_] | None = None,
 ) -> ExposureResult:
     """Choose the gain for a linear radiance image and produce the 8-bit camera image.
 
@@ -136,6 +137,9 @@ def expose(
         Draws shot and read noise; without it the image is the noise-free quantised exposure.
     vignetting : ndarray, (H, W), optional
         Relative illumination multiplied onto the radiance (see :func:`vignetting_map`).
+    noise_region : ndarray, (H, W) bool, optional
+        Pixels that get sensor noise (default all); the renderer passes the lens's image
+        circle, outside which the image stays exactly 0.
 
     Returns
     -------
@@ -225,11 +229,20 @@ def expose(
     if rng is not None:
         # shot noise (Poisson, Gaussian approximation) and read noise are independent, so one
         # normal draw with the summed variance s / e_per_dn + read^2 (in DN^2) gives both
-        variance = signal_dn * np.float32(1.0 / p.electrons_per_dn)
+        if noise_region is not None and noise_region.shape != signal_dn.shape:
+            raise InputError(
+                "noise_region", f"expected shape {signal_dn.shape}, got {noise_region.shape}"
+            )
+        region = signal_dn if noise_region is None else signal_dn[noise_region]
+        variance = region * np.float32(1.0 / p.electrons_per_dn)
         variance += np.float32(p.read_noise_dn**2)
-        noise = rng.standard_normal(signal_dn.shape, dtype=np.float32)
+        noise = rng.standard_normal(region.shape, dtype=np.float32)
         noise *= np.sqrt(variance)
-        signal_dn = signal_dn + noise
+        if noise_region is None:
+            signal_dn = signal_dn + noise
+        else:
+            signal_dn = signal_dn.copy()
+            signal_dn[noise_region] += noise
     image = np.clip(np.rint(signal_dn), 0.0, p.max_value_dn).astype(np.uint8)
     return ExposureResult(
         image=image, gain=float(gain), iterations=iterations, metered_mean_dn=mean

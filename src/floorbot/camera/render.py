@@ -44,7 +44,7 @@ from floorbot.body import RobotGeometry
 from floorbot.camera._shade import shade
 from floorbot.camera.exposure import ExposureParams, expose
 from floorbot.camera.lighting import LightingParams, Lightmap, SceneLighting, scene_lighting
-from floorbot.camera.model import CameraModel, EquidistantFisheye
+from floorbot.camera.model import CameraModel, EquidistantFisheye, fov_mask
 from floorbot.camera.scene import Scene, SceneParams, scene_for
 from floorbot.camera.tilt import world_from_camera
 from floorbot.camera.unfold import Unfolder, UnfoldParams
@@ -442,12 +442,21 @@ class Renderer:
         )
         t1 = time.perf_counter()
         exposed = expose(
-            radiance, self._metering, self.params.exposure, rng=np.random.default_rng(seed)
+            radiance,
+            self._metering,
+            self.params.exposure,
+            rng=np.random.default_rng(seed),
+            noise_region=self._image_circle,
         )
         t2 = time.perf_counter()
         timings["expose"] = (t2 - t1) * 1e3
         timings["total"] = (t2 - t0) * 1e3 - timings["prepare"]
         return RenderResult(exposed.image, radiance, exposed.gain, timings)
+
+    @cached_property
+    def _image_circle(self) -> NDArray[np.bool_]:
+        """Pixels inside the lens's field of view (the rest receives no light and no noise)."""
+        return np.asarray(fov_mask(self.camera), dtype=np.bool_)
 
     @cached_property
     def _metering(self) -> Unfolder | CameraModel:

@@ -240,7 +240,12 @@ class PoseGridParams:
     position_sigma_m: float = (
         0.01  # placement error (our choice; the real grid was odometry-driven)
     )
-    heading_sigma_rad: float = math.radians(1.0)  # heading placement error (our choice)
+    # Heading placement error. The dissertation gives none; its min-warping result bounds it:
+    # min-warping's orientation is a multiple of 360/96 = 3.75 deg, and the relative heading of
+    # two grid images is a multiple of 90 deg plus the difference of two placement errors, so a
+    # perfect min-warping still errs by |e_a - e_b| (median 0.674 sqrt(2) sigma). Table 3.2's
+    # median of 0.54 deg thus needs sigma <= 0.57 deg; we take 0.5 deg.
+    heading_sigma_rad: float = math.radians(0.5)
 
     @property
     def extent_m(self) -> tuple[float, float]:
