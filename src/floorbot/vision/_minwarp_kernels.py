@@ -2,12 +2,18 @@
 
 All kernels are ``@njit(cache=True, nogil=True)`` single-threaded loops over ``int16`` / ``uint8`` /
 ``uint16`` / ``int32`` data, written so that LLVM vectorizes the innermost loop (contiguous
-arrays, no negative indices, one absolute difference per statement).
+arrays, no negative indices, one absolute difference per statement). The column distances have
+two interchangeable implementations with bit-identical results: :func:`column_distances_sad`
+(x86-64 with AVX2: ``vpsadbw`` on a column-major layout, called through a numba intrinsic) and
+:func:`column_distances` (portable, row-major, what LLVM vectorizes by itself).
 
 Index conventions (shared with ``minwarp.py``):
 
 * ``w`` image columns; snapshot column ``i``, current-view column ``j``; ``delta = (j - i) mod w``.
 * Scale-plane stack in *diagonal* layout: ``sps[k, delta, i] = d_k(i, (i + delta) mod w)``, uint8.
+* Column-major edge layout (``PreparedImage.columns``): ``cols[m, j]`` holds the ``R`` values
+  ``e+`` of column j, then its ``R`` values ``e-``, then its ``R`` values ``|e| = e+ + e-``, then
+  zeros up to ``COLUMN_BYTES`` (``3 R <= COLUMN_BYTES``).
 * Shuffled stack for the vectorized search (built with numpy in ``minwarp.py``):
   ``shuf[k, delta, res, q] = sps[k, delta, res + step * (q mod n_alpha)]`` for
   ``res < step = w // n_alpha`` and ``q < n_alpha + 96``, so that the snapshot columns
@@ -19,12 +25,20 @@ Index conventions (shared with ``minwarp.py``):
 
 from __future__ import annotations
 
+import platform
+from typing import Any
+
+import llvmlite.binding as llvm_binding
+import numba
 import numpy as np
-from numba import njit
+from llvmlite import ir as llvm_ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 UINT8_MAX = 255
-SEARCH_LANES = (48, 96)  # lane counts of the compiled search kernels (row padding: max)
-# (a constant 32-lane loop gets fully unrolled and then not re-vectorized: 48 and 96 vectorize)
+COLUMN_BYTES = 160  # bytes per column in the column-major layout: 5 AVX2 vectors, 3 R <= 160
+SAD_PAIRS = 8  # column pairs per call of the SAD intrinsic (one snapshot column, 8 deltas)
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
@@ -77,148 +91,373 @@ def column_distances(s_pm, s_sums, c_pm2, c_sums2, plane_s, plane_c, post_scale,
                 out[i] = np.uint8(min(val, top))
 
 
+def sad_kernel_available() -> bool:
+    """Whether :func:`column_distances_sad` can be compiled here: an x86-64 CPU with AVX2 (the
+    ``vpsadbw`` instruction on 32-byte vectors), as seen by numba's code generator."""
+    if platform.machine().lower() not in ("x86_64", "amd64"):
+        return False
+    features = getattr(numba.config, "CPU_FEATURES", None)
+    if features:  # explicit target features (NUMBA_CPU_FEATURES, e.g. for portable caches)
+        return "+avx2" in str(features).split(",")
+    name = getattr(numba.config, "CPU_NAME", None)
+    if name and name != "host":
+        return False  # a named (generic) target (NUMBA_CPU_NAME): do not assume AVX2
+    return bool(llvm_binding.get_host_cpu_features().get("avx2", False))
+
+
+def _sad_intrinsic(n_pairs: int) -> Any:
+    """Numba intrinsic ``f(a, ia, b, ib, out, io, so)`` for ``n_pairs`` column pairs.
+
+    ``a`` and ``b`` are flat uint8 arrays of ``COLUMN_BYTES``-byte columns, ``ia`` / ``ib`` the
+    offsets of the first byte of snapshot column i and of current column j. Writes the sums of
+    absolute differences ``SAD(a_i, b_{j + q})`` over all ``COLUMN_BYTES`` bytes, as uint16, to
+    ``out[io + q so]`` for ``q < n_pairs`` (current columns ``j + q`` are consecutive in ``b``).
+
+    One ``llvm.x86.avx2.psad.bw`` per 32 bytes (sums of 8 byte differences in 4 uint64 lanes); the
+    4 lanes of 4 pairs are reduced together with two shuffle-and-add steps.
+    """
+    n_vec = COLUMN_BYTES // 32
+
+    @intrinsic
+    def sad(typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, out: Any, io: Any, so: Any) -> Any:
+        sig = types.void(a, ia, b, ib, out, io, so)
+
+        def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+            i8, i16, i32, i64 = (llvm_ir.IntType(n) for n in (8, 16, 32, 64))
+            v32x8 = llvm_ir.VectorType(i8, 32)
+            v4x64 = llvm_ir.VectorType(i64, 4)
+            psad = cgutils.get_or_insert_function(
+                builder.module, llvm_ir.FunctionType(v4x64, [v32x8, v32x8]), "llvm.x86.avx2.psad.bw"
+            )
+
+            def data(k: int) -> Any:
+                arr = context.make_array(signature.args[k])(context, builder, args[k])
+                return builder.gep(arr.data, [args[k + 1]])
+
+            def load(ptr: Any, offset: int) -> Any:
+                p = builder.gep(ptr, [llvm_ir.Constant(i64, offset)])
+                return builder.load(builder.bitcast(p, v32x8.as_pointer()), align=1)
+
+            def shuffle(x: Any, y: Any, mask: list[int]) -> Any:
+                m = llvm_ir.Constant(llvm_ir.VectorType(i32, 4), mask)
+                return builder.shuffle_vector(x, y, m)
+
+            pa, pb, po = data(0), data(2), data(4)
+            a_vec = [load(pa, 32 * c) for c in range(n_vec)]
+            lanes = []
+            for q in range(n_pairs):
+                acc = None
+                for c in range(n_vec):
+                    s = builder.call(psad, [a_vec[c], load(pb, q * COLUMN_BYTES + 32 * c)])
+                    acc = s if acc is None else builder.add(acc, s)
+                lanes.append(acc)
+            totals = []
+            for g in range(0, n_pairs - n_pairs % 4, 4):
+                r0, r1, r2, r3 = lanes[g : g + 4]
+                ab = builder.add(shuffle(r0, r1, [0, 4, 2, 6]), shuffle(r0, r1, [1, 5, 3, 7]))
+                cd = builder.add(shuffle(r2, r3, [0, 4, 2, 6]), shuffle(r2, r3, [1, 5, 3, 7]))
+                s4 = builder.add(shuffle(ab, cd, [0, 1, 4, 5]), shuffle(ab, cd, [2, 3, 6, 7]))
+                totals += [builder.extract_element(s4, llvm_ir.Constant(i32, e)) for e in range(4)]
+            for r in lanes[len(totals) :]:
+                lane = [builder.extract_element(r, llvm_ir.Constant(i32, e)) for e in range(4)]
+                totals.append(
+                    builder.add(builder.add(lane[0], lane[1]), builder.add(lane[2], lane[3]))
+                )
+            for q, total in enumerate(totals):
+                offset = builder.mul(args[6], llvm_ir.Constant(i64, q))
+                builder.store(builder.trunc(total, i16), builder.gep(po, [offset]))
+            return context.get_dummy_value()
+
+        return sig, codegen
+
+    return sad
+
+
+_sad_block = _sad_intrinsic(SAD_PAIRS)
+_sad_one = _sad_intrinsic(1)
+
+
+def _min_rows_intrinsic(lanes: int) -> Any:
+    """Numba intrinsic ``f(flat, offs, e0, e1, best)``: ``best[a] = best[a + lanes] =
+    min_{e0 <= e < e1} flat[offs[e] + a]`` for ``a < lanes`` (uint8; 255 if ``e1 <= e0``; the
+    copy lets the caller read any rotation of the lanes contiguously).
+
+    The running minimum stays in ``lanes / 32`` vector registers (uint8 lanes, ``llvm.umin``,
+    portable LLVM IR) instead of a memory buffer that every row would reload and store.
+    """
+    width = 32 if lanes % 32 == 0 else 16
+    n_vec = lanes // width
+
+    @intrinsic
+    def min_rows(typingctx: Any, flat: Any, offs: Any, e0: Any, e1: Any, best: Any) -> Any:
+        sig = types.void(flat, offs, e0, e1, best)
+
+        def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+            i8, i64 = llvm_ir.IntType(8), llvm_ir.IntType(64)
+            vt = llvm_ir.VectorType(i8, width)
+            umin = cgutils.get_or_insert_function(
+                builder.module, llvm_ir.FunctionType(vt, [vt, vt]), f"llvm.umin.v{width}i8"
+            )
+            flat_p = context.make_array(signature.args[0])(context, builder, args[0]).data
+            offs_p = context.make_array(signature.args[1])(context, builder, args[1]).data
+            best_p = context.make_array(signature.args[4])(context, builder, args[4]).data
+            accs = []
+            for _ in range(n_vec):  # entry-block allocas: promoted to registers by mem2reg
+                slot = cgutils.alloca_once(builder, vt)
+                builder.store(llvm_ir.Constant(vt, [UINT8_MAX] * width), slot)
+                accs.append(slot)
+            count = builder.sub(args[3], args[2])
+            with cgutils.for_range(builder, count) as loop:
+                e = builder.add(args[2], loop.index)
+                row = builder.gep(flat_p, [builder.load(builder.gep(offs_p, [e]))])
+                for c in range(n_vec):
+                    p = builder.bitcast(
+                        builder.gep(row, [llvm_ir.Constant(i64, width * c)]), vt.as_pointer()
+                    )
+                    v = builder.load(p, align=1)
+                    builder.store(builder.call(umin, [builder.load(accs[c]), v]), accs[c])
+            for c in range(2 * n_vec):
+                p = builder.bitcast(
+                    builder.gep(best_p, [llvm_ir.Constant(i64, width * c)]), vt.as_pointer()
+                )
+                builder.store(builder.load(accs[c % n_vec]), p, align=1)
+            return context.get_dummy_value()
+
+        return sig, codegen
+
+    return min_rows
+
+
+_min_rows_96 = _min_rows_intrinsic(96)
+_min_rows_48 = _min_rows_intrinsic(48)
+
+
 @njit(cache=True, nogil=True, boundscheck=False)
-def swap_stack(sps, sps_swapped):
+def column_layout(edges, cols):
+    """Column-major layout ``cols`` (M, w, COLUMN_BYTES) uint8 of ``edges`` (M, 2R, w) uint8
+    (see the module docstring): ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows, zero padding."""
+    n_mag = edges.shape[0]
+    rows = edges.shape[1] // 2
+    w = edges.shape[2]
+    for m in range(n_mag):
+        for j in range(w):
+            col = cols[m, j]
+            for r in range(rows):
+                p = edges[m, r, j]
+                n = edges[m, r + rows, j]
+                col[r] = p
+                col[r + rows] = n
+                col[r + 2 * rows] = p + n
+            for r in range(3 * rows, cols.shape[2]):
+                col[r] = 0
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post_scale, stack):
+    """:func:`column_distances` from the column-major layouts with ``vpsadbw`` (AVX2 only),
+    written in search layout: ``stack[k, delta, res, q] = d_k(i, (i + delta) mod w)`` for
+    ``i = res + step q`` (``stack`` (K, w, step, n_alpha) uint8).
+
+    ``s_cols`` / ``c_cols`` (M, w, COLUMN_BYTES) uint8 are the layouts of :func:`column_layout`,
+    ``s_sums`` (M, w) and ``c_sums2`` (M, 2w) float32 the column sums of ``|e|`` (the current
+    view's repeated twice). The SAD of two columns in this layout is
+    ``sum_r |a+ - b+| + |a- - b-| + ||a| - |b||`` = SAD + SADA of the signed edges (e+ and e-
+    are never both non-zero, so ``|a+ - b+| + |a- - b-| = |a - b|``), i.e. twice the uint16 sum
+    of :func:`column_distances`; the normalization is the same float32 expression, so the values
+    are bit-identical. One snapshot column is compared with ``SAD_PAIRS`` consecutive deltas per
+    call; the deltas of a block are normalized (and re-ordered into the search layout) while
+    their sums are in L1.
+    """
+    n_planes = plane_s.shape[0]
+    w = s_cols.shape[1]
+    width = s_cols.shape[2]
+    step = stack.shape[2]
+    n_q = stack.shape[3]
+    flat_s = s_cols.ravel()
+    flat_c = c_cols.ravel()
+    sums = np.empty(SAD_PAIRS * w, np.uint16)
+    row = np.empty(w, np.uint8)
+    one = np.float32(1.0)
+    half = np.float32(0.5)
+    top = np.float32(255.0)
+    for k in range(n_planes):
+        a0 = plane_s[k] * w * width
+        b0 = plane_c[k] * w * width
+        sa = s_sums[plane_s[k]]
+        sb = c_sums2[plane_c[k]]
+        for d0 in range(0, w, SAD_PAIRS):
+            n_d = min(SAD_PAIRS, w - d0)
+            for i in range(w):
+                j = i + d0
+                if j >= w:
+                    j -= w
+                ia = a0 + i * width
+                if n_d == SAD_PAIRS and j + SAD_PAIRS <= w:
+                    _sad_block(flat_s, ia, flat_c, b0 + j * width, sums, i, w)
+                else:  # the deltas of this block wrap around the current view
+                    for d in range(n_d):
+                        jd = j + d
+                        if jd >= w:
+                            jd -= w
+                        _sad_one(flat_s, ia, flat_c, b0 + jd * width, sums, d * w + i, w)
+            for d in range(n_d):
+                delta = d0 + d
+                acc = sums[d * w : (d + 1) * w]
+                sbd = sb[delta : delta + w]
+                for i in range(w):
+                    den = max(sa[i] + sbd[i], one)
+                    val = np.float32(np.uint16(acc[i] >> 1)) * post_scale / den + half
+                    row[i] = np.uint8(min(val, top))
+                out = stack[k, delta]
+                for res in range(step):
+                    for q in range(n_q):
+                        out[res, q] = row[res + step * q]
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def window_minima(shuf, n_planes):
+    """Fill planes ``j K + k`` (j >= 1) of ``shuf`` (J K, w, step, n_alpha) uint8 with the minima
+    of plane k over ``2**j`` consecutive deltas: ``min(shuf[(j-1) K + k, delta],
+    shuf[(j-1) K + k, (delta + 2**(j-1)) mod w])``."""
+    n_levels = shuf.shape[0] // n_planes
+    w = shuf.shape[1]
+    flat = shuf.reshape(shuf.shape[0], w, shuf.shape[2] * shuf.shape[3])
+    for j in range(1, n_levels):
+        h = 1 << (j - 1)
+        for k in range(n_planes):
+            src = flat[(j - 1) * n_planes + k]
+            dst = flat[j * n_planes + k]
+            for delta in range(w):
+                d2 = delta + h
+                if d2 >= w:
+                    d2 -= w
+                row_a = src[delta]
+                row_b = src[d2]
+                out = dst[delta]
+                for i in range(out.shape[0]):
+                    out[i] = min(row_a[i], row_b[i])
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def swap_stack(shuf, shuf_swapped):
     """Stack of the exchanged pair: ``d'_k'(i', j') = d_{K-1-k'}(j', i')`` (Section 3.2.2.1).
 
     With the symmetric scale factors of the stack, the distance of snapshot' column i' (current
-    column) and current' column j' (snapshot column) at factor s_k' is the original distance at the
-    reciprocal factor s_{K-1-k'}; in diagonal layout
-    ``sps'[k', delta', i'] = sps[K-1-k', (-delta') mod w, (i' + delta') mod w]``.
+    column) and current' column j' (snapshot column) at factor s_k' is the original distance at
+    the reciprocal factor s_{K-1-k'}: ``d'_k'(i', i' + delta') = d_{K-1-k'}(i' + delta', i')``,
+    i.e. ``delta = -delta'`` and ``i = i' + delta'``. Both (K, w, step, n_alpha) in search layout.
     """
-    n_planes = sps.shape[0]
-    w = sps.shape[1]
+    n_planes = shuf_swapped.shape[0]
+    w = shuf.shape[1]
+    step = shuf.shape[2]
     for kp in range(n_planes):
         k = n_planes - 1 - kp
         for dp in range(w):
             d = (w - dp) % w
-            src = sps[k, d]
-            dst = sps_swapped[kp, dp]
+            src = shuf[k, d]
+            dst = shuf_swapped[kp, dp]
             for ip in range(w):
-                j = ip + dp
-                if j >= w:
-                    j -= w
-                dst[ip] = src[j]
+                i = ip + dp
+                if i >= w:
+                    i -= w
+                dst[ip % step, ip // step] = src[i % step, i // step]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def compass(sps, psi_cols, out):
-    """Visual compass: ``out[p] = sum_i min_k sps[k, (-psi_cols[p]) mod w, i]`` (zero parallax)."""
-    n_planes = sps.shape[0]
-    w = sps.shape[1]
-    col_min = np.empty(w, np.uint8)
+def compass(shuf, n_planes, psi_cols, out):
+    """Visual compass: ``out[p] = sum_i min_k d_k(i, i - psi_cols[p])`` (zero parallax), from
+    the first ``n_planes`` planes of the search layout (the order of i does not matter)."""
+    w = shuf.shape[1]
+    flat = shuf.reshape(shuf.shape[0], w, shuf.shape[2] * shuf.shape[3])
+    col_min = np.empty(flat.shape[2], np.uint8)
     for p in range(psi_cols.shape[0]):
         delta = (w - psi_cols[p] % w) % w
         col_min[:] = UINT8_MAX
         for k in range(n_planes):
-            row = sps[k, delta]
-            for i in range(w):
-                v = row[i]
-                if v < col_min[i]:
-                    col_min[i] = v
+            row = flat[k, delta]
+            for i in range(col_min.shape[0]):
+                col_min[i] = min(col_min[i], row[i])
         total = 0
-        for i in range(w):
+        for i in range(col_min.shape[0]):
             total += int(col_min[i])
         out[p] = total
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def search_96(shuf, t_start, t_len, t_y, t_k, psi_cols, alpha_start, n_a, n_alpha, out):
+def search(shuf, t_start, t_len, t_y, t_k, t_res, psi_cols, alpha_start, n_a, out):
     """Match values ``out[p, a]`` for hypotheses (psi column ``psi_cols[p]``, alpha index
-    ``alpha_start + a`` modulo n_alpha), ``a < n_a <= 96``.
+    ``(alpha_start + a) mod n_alpha``), ``a < n_a <= n_alpha``.
 
-    ``match = sum_x min_{(y, k) in T[x]} shuf[k, (y - j_psi) mod w, x mod step, x // step + a]``,
-    i.e. the sum over snapshot columns ``i = x + j_alpha`` of the best distance to current column
-    ``i + y - j_psi``. Minima in uint8 over a fixed number of lanes (so LLVM emits whole AVX2
-    vectors), sums in int32.
+    ``match = sum_x min_{(y, k) in T[x]} shuf[k, (y - j_psi) mod w, x mod step, q]`` with
+    ``q = (x // step + alpha_start + a) mod n_alpha``, i.e. the sum over snapshot columns
+    ``i = x + j_alpha`` of the best distance to current column ``i + y - j_psi``. ``t_res[e]``
+    is ``x mod step`` of the column that read e belongs to. The minima are taken over whole rows
+    of n_alpha bytes (uint8, all bearings at once; in registers for n_alpha 96 and 48), then
+    rotated by ``q0 = x // step + alpha_start`` (a contiguous read from the doubled minima) into
+    the int32 sums of the n_a bearings.
     """
     w = shuf.shape[1]
     step = shuf.shape[2]
-    row_len = np.uint64(shuf.shape[3])
+    lanes = shuf.shape[3]
     flat = shuf.ravel()
-    best = np.empty(96, np.uint8)
-    acc = np.empty(96, np.int32)
+    n_reads = t_y.shape[0]
+    offs = np.empty(n_reads, np.int64)
+    best = np.empty(2 * lanes, np.uint8)
+    acc = np.empty(n_a, np.int32)
     for p in range(psi_cols.shape[0]):
         j_psi = psi_cols[p] % w
+        for e in range(n_reads):
+            delta = t_y[e] - j_psi
+            if delta < 0:
+                delta += w
+            if delta < 0:
+                delta += w
+            offs[e] = ((t_k[e] * w + delta) * step + t_res[e]) * lanes
         acc[:] = 0
         for x in range(w):
-            length = t_len[x]
-            if length == 0:
+            e0 = t_start[x]
+            e1 = e0 + t_len[x]
+            if e1 == e0:
                 continue
-            res = x % step
-            q0 = (x // step + alpha_start) % n_alpha
-            best[:] = UINT8_MAX
-            for e in range(t_start[x], t_start[x] + length):
-                delta = t_y[e] - j_psi
-                if delta < 0:
-                    delta += w
-                if delta < 0:
-                    delta += w
-                base = np.uint64((t_k[e] * w + delta) * step + res) * row_len + np.uint64(q0)
+            if lanes == 96:
+                _min_rows_96(flat, offs, e0, e1, best)
+            elif lanes == 48:
+                _min_rows_48(flat, offs, e0, e1, best)
+            else:
+                best[:lanes] = UINT8_MAX
+                for e in range(e0, e1):
+                    row = flat[offs[e] : offs[e] + lanes]
+                    for a in range(lanes):
+                        best[a] = min(best[a], row[a])
+                best[lanes:] = best[:lanes]
+            q0 = (x // step + alpha_start) % lanes
+            rotated = best[q0 : q0 + n_a]
+            if n_a == 96:
                 for a in range(96):
-                    best[a] = min(best[a], flat[base + np.uint64(a)])
-            for a in range(96):
-                acc[a] += best[a]
+                    acc[a] += rotated[a]
+            else:
+                for a in range(n_a):
+                    acc[a] += rotated[a]
         for a in range(n_a):
             out[p, a] = acc[a]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def search_48(shuf, t_start, t_len, t_y, t_k, psi_cols, alpha_start, n_a, n_alpha, out):
-    """Match values ``out[p, a]`` for hypotheses (psi column ``psi_cols[p]``, alpha index
-    ``alpha_start + a`` modulo n_alpha), ``a < n_a <= 48``.
-
-    ``match = sum_x min_{(y, k) in T[x]} shuf[k, (y - j_psi) mod w, x mod step, x // step + a]``,
-    i.e. the sum over snapshot columns ``i = x + j_alpha`` of the best distance to current column
-    ``i + y - j_psi``. Minima in uint8 over a fixed number of lanes (so LLVM emits whole AVX2
-    vectors), sums in int32.
-    """
+def match_at(shuf, t_start, t_len, t_y, t_k, j_alpha, j_psi):
+    """Match value of one hypothesis at full column resolution (fine search), int32."""
     w = shuf.shape[1]
     step = shuf.shape[2]
-    row_len = np.uint64(shuf.shape[3])
-    flat = shuf.ravel()
-    best = np.empty(48, np.uint8)
-    acc = np.empty(48, np.int32)
-    for p in range(psi_cols.shape[0]):
-        j_psi = psi_cols[p] % w
-        acc[:] = 0
-        for x in range(w):
-            length = t_len[x]
-            if length == 0:
-                continue
-            res = x % step
-            q0 = (x // step + alpha_start) % n_alpha
-            best[:] = UINT8_MAX
-            for e in range(t_start[x], t_start[x] + length):
-                delta = t_y[e] - j_psi
-                if delta < 0:
-                    delta += w
-                if delta < 0:
-                    delta += w
-                base = np.uint64((t_k[e] * w + delta) * step + res) * row_len + np.uint64(q0)
-                for a in range(48):
-                    best[a] = min(best[a], flat[base + np.uint64(a)])
-            for a in range(48):
-                acc[a] += best[a]
-        for a in range(n_a):
-            out[p, a] = acc[a]
-
-
-@njit(cache=True, nogil=True, boundscheck=False)
-def match_at(sps, t_start, t_len, t_y, t_k, j_alpha, j_psi):
-    """Match value of one hypothesis at full column resolution (fine search), int32."""
-    w = sps.shape[1]
     total = 0
     for i in range(w):
         x = (i - j_alpha) % w
         length = t_len[x]
         if length == 0:
             continue
+        res = i % step
+        q = i // step
         best = UINT8_MAX
         for e in range(t_start[x], t_start[x] + length):
             delta = (t_y[e] - j_psi) % w
-            v = sps[t_k[e], delta, i]
-            if v < best:
-                best = v
+            best = min(best, shuf[t_k[e], delta, res, q])
         total += int(best)
     return total

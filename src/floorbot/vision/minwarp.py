@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -235,6 +236,23 @@ class PreparedImage:
         rows = self.edges.shape[1] // 2
         return self.edges[:, :rows].astype(np.int16) - self.edges[:, rows:].astype(np.int16)
 
+    @cached_property
+    def columns(self) -> NDArray[np.uint8]:
+        """(M, w, 160) uint8 column-major copy of the edges, computed once on first use.
+
+        Column j of magnification m holds its H-1 values ``e+``, its H-1 values ``e-`` and its
+        H-1 values ``|e|``, then zeros (the layout of the AVX2 column-distance kernel; for
+        images of at most 54 rows).
+        """
+        m, rows2, w = self.edges.shape
+        if 3 * (rows2 // 2) > _k.COLUMN_BYTES:
+            raise ImageFormatError(
+                "PreparedImage", f"column layout holds at most 54 rows, got {rows2 // 2 + 1}"
+            )
+        cols = np.empty((m, w, _k.COLUMN_BYTES), np.uint8)
+        _k.column_layout(self.edges, cols)
+        return cols
+
 
 @dataclass(frozen=True, eq=False)
 class ScalePlaneStack:
@@ -242,22 +260,39 @@ class ScalePlaneStack:
 
     Attributes
     ----------
-    distances : (K, w, w) uint8
-        ``distances[k, delta, i] = d_k(i, (i + delta) mod w)``: distance of snapshot column ``i``
-        and current-view column ``(i + delta) mod w`` at relative vertical scale ``s_k`` (current
-        view seen ``s_k`` times farther away), post-scaled to 0..255.
-    shuffled : (J K, w, w / n_alpha, n_alpha + 96) uint8
-        The same values re-ordered for the search (see ``_minwarp_kernels``), followed by window
-        minima over 2, 4, ... 2**(J-1) consecutive parallaxes (J = 4 levels; a search-time
-        speed-up: a run of template entries on one plane costs one or two reads).
-    swapped, swapped_shuffled : ndarray or None
-        The stack of the exchanged pair (double search only).
+    shuffled : (J K, w, step, n_alpha) uint8
+        The distances in search layout, ``step = w / n_alpha``: ``shuffled[k, delta, res, q] =
+        d_k(i, (i + delta) mod w)`` for snapshot column ``i = res + step q`` (k < K), so that the
+        snapshot columns of all bearings of one template column are contiguous; followed by
+        window minima over 2, 4, ... 2**(J-1) consecutive deltas (planes ``j K + k``, J = 4
+        levels; a search-time speed-up: a run of template entries on one plane costs one or two
+        reads).
+    swapped_shuffled : ndarray or None
+        The same for the exchanged pair (double search only).
     """
 
-    distances: NDArray[np.uint8]
     shuffled: NDArray[np.uint8]
-    swapped: NDArray[np.uint8] | None = None
     swapped_shuffled: NDArray[np.uint8] | None = None
+
+    @cached_property
+    def distances(self) -> NDArray[np.uint8]:
+        """(K, w, w) uint8 ``distances[k, delta, i] = d_k(i, (i + delta) mod w)``: distance of
+        snapshot column ``i`` and current-view column ``(i + delta) mod w`` at relative vertical
+        scale ``s_k`` (current view seen ``s_k`` times farther away), post-scaled to 0..255."""
+        return _natural_order(self.shuffled)
+
+    @cached_property
+    def swapped(self) -> NDArray[np.uint8] | None:
+        """(K, w, w) uint8 :attr:`distances` of the exchanged pair (double search only)."""
+        return None if self.swapped_shuffled is None else _natural_order(self.swapped_shuffled)
+
+
+def _natural_order(shuffled: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    """(K, w, w) copy of the first K planes of a search-layout stack, columns in natural order."""
+    n_k = shuffled.shape[0] // WINDOW_LEVELS
+    base = shuffled[:n_k]
+    w = base.shape[1]
+    return np.ascontiguousarray(base.transpose(0, 1, 3, 2)).reshape(n_k, w, w)
 
 
 @dataclass(frozen=True)
@@ -309,6 +344,7 @@ class _Template:
     read_length: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
     read_y: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
     read_plane: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
+    read_res: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
 
 
 WINDOW_LEVELS = 4  # window minima over 1, 2, 4, 8 consecutive parallaxes
@@ -395,6 +431,7 @@ def _build_template(p: MinWarpingParams) -> _Template:
         read_length=np.asarray(r_len, np.int64),
         read_y=np.asarray([r[0] for r in reads], np.int64),
         read_plane=np.asarray([r[1] for r in reads], np.int64),
+        read_res=np.repeat(np.arange(w) % p.alpha_step_cols, r_len).astype(np.int64),
     )
 
 
@@ -425,6 +462,10 @@ class MinWarping:
         self._plane_s = np.where(ks < half, half - ks, 0).astype(np.int64)
         self._plane_c = np.where(ks > half, ks - half, 0).astype(np.int64)
         self._row_tables = [self._source_rows(m) for m in p.magnifications]
+        # the AVX2 kernel where it compiles and the column fits its layout (bit-identical results)
+        self._sad_kernel = (
+            _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= _k.COLUMN_BYTES
+        )
 
     # ------------------------------------------------------------------ preprocessing
     def _source_rows(
@@ -515,43 +556,51 @@ class MinWarping:
         self._check_prepared(snapshot, "snapshot")
         p = self.params
         w = p.image_width_px
-        c2 = np.concatenate([current.edges, current.edges], axis=2)
-        cs2 = np.concatenate([current.abs_sums, current.abs_sums], axis=1).astype(np.float32)
+        n_k, step, n_a = p.n_scale_planes, p.alpha_step_cols, p.n_alpha
+        shuffled = np.empty((WINDOW_LEVELS * n_k, w, step, n_a), np.uint8)
+        self._distances(current, snapshot, shuffled[:n_k])
+        _k.window_minima(shuffled, n_k)
+        if not p.double_search:
+            return ScalePlaneStack(shuffled)
+        swapped = np.empty_like(shuffled)
+        _k.swap_stack(shuffled[:n_k], swapped[:n_k])
+        _k.window_minima(swapped, n_k)
+        return ScalePlaneStack(shuffled, swapped)
+
+    def _distances(
+        self, current: PreparedImage, snapshot: PreparedImage, out: NDArray[np.uint8]
+    ) -> None:
+        """Fill ``out`` (K, w, step, n_alpha) with the distances in search layout."""
+        p = self.params
+        w, step, n_a = p.image_width_px, p.alpha_step_cols, p.n_alpha
+        post_scale = np.float32(p.post_scale)
+        s_sums = snapshot.abs_sums.astype(np.float32)
+        c_sums = current.abs_sums.astype(np.float32)
+        c_sums2 = np.concatenate([c_sums, c_sums], axis=1)
+        if self._sad_kernel:
+            _k.column_distances_sad(
+                snapshot.columns,
+                s_sums,
+                current.columns,
+                c_sums2,
+                self._plane_s,
+                self._plane_c,
+                post_scale,
+                out,
+            )
+            return
         sps = np.empty((p.n_scale_planes, w, w), np.uint8)
         _k.column_distances(
             snapshot.edges,
-            snapshot.abs_sums.astype(np.float32),
-            c2,
-            cs2,
+            s_sums,
+            np.concatenate([current.edges, current.edges], axis=2),
+            c_sums2,
             self._plane_s,
             self._plane_c,
-            np.float32(p.post_scale),
+            post_scale,
             sps,
         )
-        if not p.double_search:
-            return ScalePlaneStack(sps, self._search_layout(sps))
-        swapped = np.empty_like(sps)
-        _k.swap_stack(sps, swapped)
-        return ScalePlaneStack(sps, self._search_layout(sps), swapped, self._search_layout(swapped))
-
-    def _search_layout(self, sps: NDArray[np.uint8]) -> NDArray[np.uint8]:
-        """Shuffled stack plus window minima (see ``_minwarp_kernels``), with numpy copies."""
-        p = self.params
-        n_k, w, step, n_a = p.n_scale_planes, p.image_width_px, p.alpha_step_cols, p.n_alpha
-        row_len = n_a + max(_k.SEARCH_LANES)
-        out = np.empty((WINDOW_LEVELS * n_k, w, step, row_len), np.uint8)
-        base = out[:n_k]
-        base[..., :n_a] = sps.reshape(n_k, w, n_a, step).transpose(0, 1, 3, 2)
-        for q0 in range(n_a, row_len, n_a):  # repeat along q so reads never wrap
-            n = min(n_a, row_len - q0)
-            base[..., q0 : q0 + n] = base[..., :n]
-        for j in range(1, WINDOW_LEVELS):
-            h = 1 << (j - 1)
-            src = out[(j - 1) * n_k : j * n_k]
-            dst = out[j * n_k : (j + 1) * n_k]
-            np.minimum(src[:, : w - h], src[:, h:], out=dst[:, : w - h])
-            np.minimum(src[:, w - h :], src[:, :h], out=dst[:, w - h :])
-        return out
+        out[:] = sps.reshape(p.n_scale_planes, w, n_a, step).transpose(0, 1, 3, 2)
 
     # ------------------------------------------------------------------ search
     def _window(self, center_rad: float, n: int, step_rad: float) -> tuple[int, int]:
@@ -564,27 +613,19 @@ class MinWarping:
         self, shuf: NDArray[np.uint8], psi_cols: NDArray[np.int64], alpha_start: int, n_a: int
     ) -> NDArray[np.int32]:
         t = self._template
-        n_alpha = self.params.n_alpha
         out = np.empty((len(psi_cols), n_a), np.int32)
-        lanes = max(_k.SEARCH_LANES)
-        for a0 in range(0, n_a, lanes):  # chunks of at most 96 bearings
-            n = min(lanes, n_a - a0)
-            kernel = _k.search_48 if n <= 48 else _k.search_96
-            chunk = np.empty((len(psi_cols), n), np.int32)
-            start = (alpha_start + a0) % n_alpha
-            kernel(
-                shuf,
-                t.read_start,
-                t.read_length,
-                t.read_y,
-                t.read_plane,
-                psi_cols,
-                start,
-                n,
-                n_alpha,
-                chunk,
-            )
-            out[:, a0 : a0 + n] = chunk
+        _k.search(
+            shuf,
+            t.read_start,
+            t.read_length,
+            t.read_y,
+            t.read_plane,
+            t.read_res,
+            psi_cols,
+            alpha_start,
+            n_a,
+            out,
+        )
         return out
 
     def search(
@@ -617,7 +658,7 @@ class MinWarping:
             n_keep = math.ceil(p.compass_search_fraction * p.n_psi - 1e-9)
             if n_keep < p.n_psi:
                 comp = np.empty(p.n_psi, np.int32)
-                _k.compass(stack.distances, psi_idx * sp, comp)
+                _k.compass(stack.shuffled, p.n_scale_planes, psi_idx * sp, comp)
                 psi_idx = np.sort(np.argsort(comp, kind="stable")[:n_keep])
         else:
             if not isinstance(prediction, RelativePose):
@@ -667,14 +708,13 @@ class MinWarping:
         t = self._template
         w = self.params.image_width_px
         total = int(
-            _k.match_at(stack.distances, t.start, t.length, t.y, t.k, alpha_col % w, psi_col % w)
+            _k.match_at(stack.shuffled, t.start, t.length, t.y, t.k, alpha_col % w, psi_col % w)
         )
         if self.params.double_search:
-            assert stack.swapped is not None, "stack computed without double search"
+            swapped = stack.swapped_shuffled
+            assert swapped is not None, "stack computed without double search"
             a2 = (alpha_col + w // 2 - psi_col) % w
-            total += int(
-                _k.match_at(stack.swapped, t.start, t.length, t.y, t.k, a2, (-psi_col) % w)
-            )
+            total += int(_k.match_at(swapped, t.start, t.length, t.y, t.k, a2, (-psi_col) % w))
         return total
 
     def _fine_search(
