@@ -175,7 +175,7 @@ def test_pose_vs_tilt_experiment_smoke() -> None:
     params = PoseTiltParams(
         worlds=("lab",), pairs_per_world=1, tilt_deg=(0.0, 3.0), directions_deg=(90.0,)
     )
-    rows = evaluate_pose_vs_tilt(params, TiltParams(correction_px_per_rad=106.0))
+    rows = evaluate_pose_vs_tilt(params, TiltParams(correction_px_per_rad=180.0))
     assert len(rows) == 2 * len(POSE_METHODS)
     summ = pose_tilt_summary(rows)
     assert set(summ) == set(POSE_METHODS)

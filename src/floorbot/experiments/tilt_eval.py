@@ -55,6 +55,7 @@ from floorbot.camera.tilt import normal_in_tilted
 from floorbot.errors import InputError
 from floorbot.experiments.imagedb import ImageDatabase
 from floorbot.experiments.thesis import thesis_table
+from floorbot.experiments.tiltdb import TiltDbParams, renderer_fn
 from floorbot.vision.tilt import (
     TiltEstimate,
     TiltParams,
@@ -540,6 +541,9 @@ def evaluate_tilt(
         "images": len(db),
         "locations": int(np.unique(truth.location).size),
         "grid": asdict(grid),
+        # area sampling of the database images (tiltdb.TiltDbParams.pixel_samples); databases
+        # written before the parameter existed were point-sampled (1)
+        "pixel_samples": int(db.meta.get("params", {}).get("pixel_samples", 1)),
         "seed": seed,
         "grid_seconds": time.perf_counter() - t0,
     }
@@ -741,7 +745,10 @@ class PoseTiltParams:
     Pairs of poses from the image grid of Section 3.2.1 (16 x 12 locations, 15 cm, four
     headings) in the ``lab`` and ``office`` worlds (the rendered ``LabD``/``OfficeD``
     databases); the current view is rendered tilted by each ``tilt_deg`` in the four cardinal
-    directions (Section 3.3.3); the snapshot is untilted.
+    directions (Section 3.3.3); the snapshot is untilted. ``pixel_samples`` renders the images
+    like the tilt database (area sampling, :func:`floorbot.experiments.tiltdb.renderer_fn`), so
+    that the correction factor learned on the database fits them; 1 gives the renderer's own
+    point-sampled images (those of the Chapter 3 pose databases).
     """
 
     worlds: tuple[str, ...] = ("lab", "office")
@@ -751,6 +758,7 @@ class PoseTiltParams:
     feature_method: str = "ORB-1500"  # Section 3.3.3
     lighting: str = "day"
     seed: int = 0
+    pixel_samples: int = TiltDbParams().pixel_samples
 
     @classmethod
     def quick(cls) -> PoseTiltParams:
@@ -796,8 +804,7 @@ def evaluate_pose_vs_tilt(
         ``bearing_error_deg`` (NaN without an estimate) and, for the corrected method, the
         applied tilt.
     """
-    from floorbot.camera.calibration import calibrated_robot_camera, robot_lens
-    from floorbot.camera.render import Renderer
+    from floorbot.camera.calibration import calibrated_robot_camera
     from floorbot.camera.unfold import Unfolder, UnfoldParams
     from floorbot.errors import EstimationFailure
     from floorbot.experiments.pose_metrics import angular_error, relative_pose_truth
@@ -809,7 +816,6 @@ def evaluate_pose_vs_tilt(
         TiltMethod,
     )
     from floorbot.vision.relpose import estimate_relative_pose
-    from floorbot.world.resolve import resolve_world
 
     camera = calibrated_robot_camera("half")
     unfolder = Unfolder(camera, UnfoldParams(interpolation="bilinear"))
@@ -821,13 +827,13 @@ def evaluate_pose_vs_tilt(
     mask = FeatureMask.from_camera(camera)
     rng = np.random.default_rng(params.seed)
     rows: list[dict[str, Any]] = []
+    render = renderer_fn(params.lighting, "half", params.pixel_samples)
     for world_name in params.worlds:
-        renderer = Renderer(resolve_world(world_name), robot_lens("half"))
         pairs = _grid_pose_pairs(world_name, params.pairs_per_world, rng)
         t0 = time.perf_counter()
         for k, (snap_pose, cur_pose) in enumerate(pairs):
             seed = params.seed * 1_000_003 + k
-            snap_img = renderer.render(snap_pose, lighting=params.lighting, seed=seed).image
+            snap_img = render(world_name, snap_pose, (0.0, 0.0), seed)
             snap_plain = mw.prepare(unfolder.unfold(snap_img))
             snap_corr = corrected.prepare(snap_img)
             snap_feat = extract_features(snap_img, params.feature_method, mask)
@@ -839,9 +845,7 @@ def evaluate_pose_vs_tilt(
                 dirs = params.directions_deg if alpha_deg > 0 else (0.0,)
                 for dir_deg in dirs:
                     tilt = (math.radians(alpha_deg), math.radians(dir_deg))
-                    img = renderer.render(
-                        cur_pose, tilt=tilt, lighting=params.lighting, seed=seed + 7
-                    ).image
+                    img = render(world_name, cur_pose, tilt, seed + 7)
                     cur_corr = corrected.prepare(img)
                     plain = mw.prepare(unfolder.unfold(img))
                     oracle = mw.prepare(unfolder.unfold(img, tilt if alpha_deg else None))
