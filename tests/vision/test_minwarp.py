@@ -246,6 +246,140 @@ def test_column_distances_are_mean_of_nsad_and_nsada(mw, world):
             assert abs(got - min(255.0, ref)) <= 0.5 + 1e-3, (k, i, j)
 
 
+# ------------------------------------------------------------- compiled kernels vs numpy
+def reference_prepare(mw: MinWarping, img: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(M, H-1, w) int64 signed edge images and (M, w) sums of |e|, nearest-row magnification."""
+    e = np.stack([np.diff(img[lo].astype(np.int64), axis=0) for lo, _, _ in mw._row_tables])
+    return e, np.abs(e).sum(axis=1)
+
+
+def reference_stack(mw: MinWarping, snap_img: np.ndarray, cur_img: np.ndarray) -> np.ndarray:
+    """(K, w, w) uint8 stack ``[k, (j - i) mod w, i]`` straight from the definition: integer
+    SAD + SADA of all column pairs, then the kernels' float32 normalization (NumPy float32
+    arithmetic is IEEE like the kernels', so the result must be bit-identical)."""
+    es, ss = reference_prepare(mw, snap_img)
+    ec, sc = reference_prepare(mw, cur_img)
+    ps = np.float32(mw.params.post_scale)
+    out = np.empty((mw.params.n_scale_planes, W, W), np.uint8)
+    i = np.arange(W)
+    for k in range(mw.params.n_scale_planes):
+        a, b = es[mw._plane_s[k]], ec[mw._plane_c[k]]  # (R, w): rows x columns
+        sad = np.abs(a[:, :, None] - b[:, None, :]).sum(axis=0)  # [i, j]
+        sada = np.abs(np.abs(a)[:, :, None] - np.abs(b)[:, None, :]).sum(axis=0)
+        den = (ss[mw._plane_s[k]][:, None] + sc[mw._plane_c[k]][None, :]).astype(np.float32)
+        num = ((sad + sada) // 2).astype(np.float32) * ps
+        val = np.minimum(num / np.maximum(den, np.float32(1.0)) + np.float32(0.5), 255)
+        d = val.astype(np.uint8)  # [i, j]
+        for delta in range(W):
+            out[k, delta] = d[i, (i + delta) % W]
+    return out
+
+
+def reference_match(mw: MinWarping, distances: np.ndarray, psi_cols, alpha_cols) -> np.ndarray:
+    """(P, A) match sums ``sum_i min_{(y, k) in T[i - alpha]} d_k(i, i + y - psi)`` from the plain
+    template entries (no window minima, no search layout)."""
+    t = mw._template
+    xs = np.flatnonzero(t.length)
+    out = np.zeros((len(psi_cols), len(alpha_cols)), np.int64)
+    for p, j_psi in enumerate(psi_cols):
+        rows = distances[t.k, (t.y - j_psi) % W]  # (entries, i)
+        best = np.minimum.reduceat(rows, t.start[xs], axis=0).astype(np.int64)  # (x, i)
+        for a, j_alpha in enumerate(alpha_cols):
+            out[p, a] = best[np.arange(len(xs)), (xs + j_alpha) % W].sum()
+    return out
+
+
+def kernel_inputs():
+    """Image pairs for the kernel comparisons: rendered, uniform noise (edges up to +-255), and
+    images with edge-free columns (zero denominators)."""
+    world = RingWorld(np.random.default_rng(21))
+    rng = np.random.default_rng(22)
+    flat = np.full((H, W), 90, np.uint8)
+    flat[:, 50:120] = rng.integers(0, 256, (H, 70))
+    checker = ((np.indices((H, W)).sum(axis=0) % 2) * 255).astype(np.uint8)
+    return [
+        (world.render(Pose2D(0.1, 0.0, 0.2)), world.render(Pose2D(0.4, 0.3, -1.0))),
+        tuple(rng.integers(0, 256, (2, H, W), dtype=np.uint8)),
+        (flat, np.roll(flat, 40, axis=1)),
+        (checker, np.roll(checker, 1, axis=0)),
+    ]
+
+
+@pytest.fixture(scope="module")
+def kernel_cases(mw):
+    return [(s, c, reference_stack(mw, s, c)) for s, c in kernel_inputs()]
+
+
+def test_prepare_matches_numpy_reference(mw, kernel_cases):
+    for snap_img, _, _ in kernel_cases:
+        prep = mw.prepare(snap_img)
+        e, sums = reference_prepare(mw, snap_img)
+        np.testing.assert_array_equal(prep.edge_images, e)
+        np.testing.assert_array_equal(prep.abs_sums, sums)
+        cols = prep.columns
+        assert cols.shape == (5, W, 160) and cols.dtype == np.uint8
+        r = H - 1
+        np.testing.assert_array_equal(cols[:, :, :r], np.maximum(e, 0).transpose(0, 2, 1))
+        np.testing.assert_array_equal(cols[:, :, r : 2 * r], np.maximum(-e, 0).transpose(0, 2, 1))
+        np.testing.assert_array_equal(cols[:, :, 2 * r : 3 * r], np.abs(e).transpose(0, 2, 1))
+        assert not cols[:, :, 3 * r :].any()
+
+
+@pytest.mark.parametrize("sad_kernel", [True, False], ids=["avx2-psadbw", "portable"])
+def test_column_distance_kernels_match_numpy_reference(mw, kernel_cases, sad_kernel):
+    """Both column-distance kernels reproduce the definition bit for bit, in both layouts."""
+    if sad_kernel and not mw._sad_kernel:
+        pytest.skip("no AVX2 on this machine")
+    k_mw = MinWarping()
+    k_mw._sad_kernel = sad_kernel
+    for snap_img, cur_img, ref in kernel_cases:
+        stack = k_mw.scale_plane_stack(k_mw.prepare(cur_img), k_mw.prepare(snap_img))
+        np.testing.assert_array_equal(stack.distances, ref)
+        # search layout: [k, delta, res, q] is column i = res + 3 q
+        base = stack.shuffled[:9]
+        np.testing.assert_array_equal(base, ref.reshape(9, W, 96, 3).transpose(0, 1, 3, 2))
+        # window minima over 2**j consecutive deltas
+        for j in range(1, 4):
+            win = np.min([np.roll(base, -o, axis=1) for o in range(1 << j)], axis=0)
+            np.testing.assert_array_equal(stack.shuffled[9 * j : 9 * (j + 1)], win)
+
+
+def test_search_kernel_matches_numpy_reference(mw, kernel_cases):
+    """Grid search (window reads, search layout, rotation) and compass against the definition,
+    including a restricted alpha window that wraps around."""
+    snap_img, cur_img, ref = kernel_cases[0]
+    stack = mw.scale_plane_stack(mw.prepare(cur_img), mw.prepare(snap_img))
+    psi_cols = np.array([0, 3, 141, 282], np.int64)
+    got = mw._grid_search(stack.shuffled, psi_cols, 0, 96)
+    np.testing.assert_array_equal(got, reference_match(mw, ref, psi_cols, 3 * np.arange(96)))
+    got = mw._grid_search(stack.shuffled, psi_cols, 88, 24)
+    alphas = 3 * ((88 + np.arange(24)) % 96)
+    np.testing.assert_array_equal(got, reference_match(mw, ref, psi_cols, alphas))
+    comp = np.empty(96, np.int32)
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    kernels.compass(stack.shuffled, 9, 3 * np.arange(96), comp)
+    want = [ref[:, (-3 * p) % W].min(axis=0).sum() for p in range(96)]
+    np.testing.assert_array_equal(comp, want)
+
+
+@pytest.mark.parametrize("n_alpha", [48, 32])
+def test_search_other_bearing_counts_match_reference(kernel_cases, n_alpha):
+    """Rows of 48 bearings (the second register kernel) and of 32 (the generic loop)."""
+    p = MinWarpingParams(n_alpha=n_alpha, n_psi=n_alpha)
+    mw_n = MinWarping(p)
+    snap_img, cur_img, ref = kernel_cases[1]
+    stack = mw_n.scale_plane_stack(mw_n.prepare(cur_img), mw_n.prepare(snap_img))
+    np.testing.assert_array_equal(stack.distances, ref)  # independent of the search grid
+    psi_cols = np.array([0, 45, 279], np.int64)
+    step = p.alpha_step_cols
+    got = mw_n._grid_search(stack.shuffled, psi_cols, 0, n_alpha)
+    want = reference_match(mw_n, ref, psi_cols, step * np.arange(n_alpha))
+    np.testing.assert_array_equal(got, want)
+    res = mw_n.search(stack)
+    assert res.match_raw == mw_n.match_at(stack, res.alpha_col, res.psi_col)
+
+
 def test_identical_images_have_zero_distance_at_unit_scale(mw, world):
     prep = mw.prepare(world.render(Pose2D(0.2, 0.1, -0.4)))
     stack = mw.scale_plane_stack(prep, prep)

@@ -233,6 +233,33 @@ _min_rows_48 = _min_rows_intrinsic(48)
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
+def edge_planes(src, rows, edges, abs_sums):
+    """Vertical edge filter of magnified images (Section 3.2.2.2), for ``prepare``.
+
+    Magnification m consists of the rows ``src[rows[m, r]]`` (``src`` (S, w) uint8 or int16
+    intensities 0..255, ``rows`` (M, H) int64); its edges ``e[r] = I[r + 1] - I[r]`` go to
+    ``edges[m, r] = max(e, 0)`` and ``edges[m, r + H - 1] = max(-e, 0)`` ((M, 2 (H-1), w)
+    uint8), the column sums of ``|e|`` to ``abs_sums`` ((M, w) int32).
+    """
+    n_mag = rows.shape[0]
+    n_edge = rows.shape[1] - 1
+    w = src.shape[1]
+    for m in range(n_mag):
+        sums = abs_sums[m]
+        sums[:] = 0
+        for r in range(n_edge):
+            upper = src[rows[m, r]]
+            lower = src[rows[m, r + 1]]
+            pos = edges[m, r]
+            neg = edges[m, r + n_edge]
+            for j in range(w):
+                e = np.int32(lower[j]) - np.int32(upper[j])
+                pos[j] = np.uint8(max(e, 0))
+                neg[j] = np.uint8(max(-e, 0))
+                sums[j] += abs(e)
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
 def column_layout(edges, cols):
     """Column-major layout ``cols`` (M, w, COLUMN_BYTES) uint8 of ``edges`` (M, 2R, w) uint8
     (see the module docstring): ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows, zero padding."""

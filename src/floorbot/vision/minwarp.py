@@ -462,6 +462,12 @@ class MinWarping:
         self._plane_s = np.where(ks < half, half - ks, 0).astype(np.int64)
         self._plane_c = np.where(ks > half, ks - half, 0).astype(np.int64)
         self._row_tables = [self._source_rows(m) for m in p.magnifications]
+        # (M, H) source rows of the magnified images: in the input image (nearest row), or in
+        # the stack of interpolated magnified images
+        self._source_row_table = np.stack([lo for lo, _, _ in self._row_tables])
+        self._stacked_rows = np.arange(self._source_row_table.size).reshape(
+            self._source_row_table.shape
+        )
         # the AVX2 kernel where it compiles and the column fits its layout (bit-identical results)
         self._sad_kernel = (
             _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= _k.COLUMN_BYTES
@@ -516,16 +522,15 @@ class MinWarping:
         n_mag = len(self._row_tables)
         edges = np.empty((n_mag, 2 * rows, p.image_width_px), np.uint8)
         abs_sums = np.empty((n_mag, p.image_width_px), np.int32)
-        for m_idx, (lo, hi, frac) in enumerate(self._row_tables):
-            if p.interpolation:
+        if p.interpolation:
+            mags = np.empty((n_mag, p.image_height_px, p.image_width_px), np.int16)
+            for m_idx, (lo, hi, frac) in enumerate(self._row_tables):
                 f = frac[:, None]
-                mag = np.rint(img[lo] * (1.0 - f) + img[hi] * f).astype(np.int16)
-            else:
-                mag = img[lo].astype(np.int16)
-            e = mag[1:] - mag[:-1]
-            edges[m_idx, :rows] = np.maximum(e, 0)
-            edges[m_idx, rows:] = np.maximum(-e, 0)
-            abs_sums[m_idx] = np.abs(e).sum(axis=0)
+                mags[m_idx] = np.rint(img[lo] * (1.0 - f) + img[hi] * f)
+            src = mags.reshape(n_mag * p.image_height_px, p.image_width_px)
+            _k.edge_planes(src, self._stacked_rows, edges, abs_sums)
+        else:
+            _k.edge_planes(img, self._source_row_table, edges, abs_sums)
         return PreparedImage(edges=edges, abs_sums=abs_sums)
 
     def _check_prepared(self, image: PreparedImage, name: str) -> None:
