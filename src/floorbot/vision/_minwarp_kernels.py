@@ -254,8 +254,8 @@ def edge_planes(src, rows, edges, abs_sums):
             neg = edges[m, r + n_edge]
             for j in range(w):
                 e = np.int32(lower[j]) - np.int32(upper[j])
-                pos[j] = np.uint8(max(e, 0))
-                neg[j] = np.uint8(max(-e, 0))
+                pos[j] = max(e, 0)
+                neg[j] = max(-e, 0)
                 sums[j] += abs(e)
 
 
