@@ -353,3 +353,18 @@ def test_builtin_worlds_render_plausible_images(name: str) -> None:
         assert (inside == 255).mean() < 0.3  # lamps and windows saturate, not the whole image
         assert (inside < 5).mean() < 0.05
         assert inside.std() > 25  # structure, not a flat grey
+
+
+def test_pixel_samples_area_sample_the_pixels(renderer: Renderer) -> None:
+    fine = Renderer(renderer.world, params=RenderParams(pixel_samples=3))
+    a, _ = renderer.render_radiance(POSE, lighting="day")
+    b, _ = fine.render_radiance(POSE, lighting="day")
+    disc = _disc(renderer)
+    assert np.corrcoef(a[disc], b[disc])[0, 1] > 0.95
+    # averaging 3 x 3 sub-pixel rays removes sub-pixel detail: less pixel-to-pixel variation
+    assert (
+        np.abs(np.diff(b, axis=1))[disc[:, 1:]].mean()
+        < np.abs(np.diff(a, axis=1))[disc[:, 1:]].mean()
+    )
+    with pytest.raises(InputError, match="pixel_samples"):
+        RenderParams(pixel_samples=0)

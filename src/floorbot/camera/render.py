@@ -73,6 +73,12 @@ class RenderParams:
         Albedo of the robot's lid.
     supersampling_high : int
         Rays per pixel and axis in the high quality.
+    pixel_samples : int
+        Rays per pixel and axis in the default quality (a regular sub-pixel grid, averaged:
+        area sampling). 1 (one ray through the pixel centre) keeps the robot's camera fast; real
+        pixels integrate the light over their area, and a half-resolution pixel bins 2 x 2
+        sensor pixels (Section 3.2.2.2), so with point sampling the gradient direction at a
+        sharp edge errs by ~9 deg RMS (``docs/experiments-tilt.md``). The image databases use 4.
     exposure : ExposureParams
         Exposure control and sensor noise (:mod:`floorbot.camera.exposure`).
     metering : str
@@ -88,10 +94,15 @@ class RenderParams:
     vignetting_at_horizon: float = 0.8
     lid_albedo: float = 0.1
     supersampling_high: int = 2
+    pixel_samples: int = 1
     exposure: ExposureParams = field(default_factory=ExposureParams)
     metering: str = "mask"
 
     def __post_init__(self) -> None:
+        for name in ("supersampling_high", "pixel_samples"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or value < 1:
+                raise InputError("RenderParams", f"must be an integer >= 1, got {value!r}", name)
         if self.metering not in ("mask", "unfolded"):
             raise InputError("RenderParams", f"unknown metering {self.metering!r}", "metering")
 
@@ -301,7 +312,7 @@ class Renderer:
             raise InputError("tilt", f"tilt must be finite, got {tilt!r}")
         timings: dict[str, float] = {}
         t0 = time.perf_counter()
-        samples = self.params.supersampling_high if quality == "high" else 1
+        samples = self.params.supersampling_high if quality == "high" else self.params.pixel_samples
         bundle = _bundle_cached(self.camera, self.params, samples)
         scene = self.scene
         grid = light.grid

@@ -315,18 +315,22 @@ def build_pose_database(
 
 
 @lru_cache(maxsize=4)
-def world_renderer(world_name: str, resolution: str) -> Renderer:
+def world_renderer(world_name: str, resolution: str, pixel_samples: int = 1) -> Renderer:
     """A renderer of a world (any ``resolve_world`` spec) through the robot's true lens.
 
     Cached per process, so joblib workers that render many images of one database build the
-    world's model and light grids once. ``resolution`` is ``"half"`` or ``"full"``.
+    world's model and light grids once. ``resolution`` is ``"half"`` or ``"full"``;
+    ``pixel_samples`` rays per pixel and axis (:attr:`~floorbot.camera.render.RenderParams.
+    pixel_samples`, area sampling).
     """
     from floorbot.camera.calibration import robot_lens
-    from floorbot.camera.render import Renderer
+    from floorbot.camera.render import Renderer, RenderParams
     from floorbot.world.resolve import resolve_world
 
     if resolution not in ("half", "full"):
         raise InputError("resolution", f"expected 'half' or 'full', got {resolution!r}")
     return Renderer(
-        resolve_world(world_name), robot_lens("half" if resolution == "half" else "full")
+        resolve_world(world_name),
+        robot_lens("half" if resolution == "half" else "full"),
+        RenderParams(pixel_samples=pixel_samples),
     )

@@ -15,6 +15,12 @@ placement seed (the real grids were recorded separately for day and night); the 
 :func:`floorbot.world.catalog.image_grid_origin`. Rendering runs in parallel through joblib
 (chunks of poses per worker; each worker keeps one renderer per world and resolution), and the
 result does not depend on the number of workers (every image has its own noise seed).
+
+Pixels are area-sampled: 2 x 2 rays per sensor pixel, averaged (:data:`PIXEL_SAMPLES`,
+:attr:`floorbot.camera.render.RenderParams.pixel_samples`). A real pixel integrates the light
+over its area and a half-resolution pixel bins 2 x 2 of them (Section 3.2.2.2); one ray through
+the pixel centre gives jagged edges whose gradient directions err by ~9 deg RMS, which the
+feature detectors, min-warping's edge filter and the tilt estimators all read.
 """
 
 from __future__ import annotations
@@ -80,14 +86,23 @@ def database_seed(base: str, seed: int) -> int:
     return seed * 10 + list(BASES).index(base)
 
 
+PIXEL_SAMPLES: dict[str, int] = {"full": 2, "half": 4}
+"""Rays per pixel and axis of the database images: 2 x 2 per sensor pixel, and a half-resolution
+pixel bins 2 x 2 sensor pixels (area sampling, see the module docstring)."""
+
+
 def _render_chunk(
-    world_name: str, lighting: str, resolution: str, poses: list[tuple[float, float, float, int]]
+    world_name: str,
+    lighting: str,
+    resolution: str,
+    poses: list[tuple[float, float, float, int]],
+    pixel_samples: int = 1,
 ) -> list[np.ndarray]:
     """Render ``(x, y, theta, noise_seed)`` poses in one worker (single-threaded OpenCV)."""
     import cv2
 
     cv2.setNumThreads(1)
-    r = world_renderer(world_name, resolution)
+    r = world_renderer(world_name, resolution, pixel_samples)
     return [r.render(Pose2D(x, y, th), lighting=lighting, seed=s).image for x, y, th, s in poses]
 
 
@@ -149,9 +164,13 @@ def build_database(
     ]
     n_chunks = max(1, min(len(jobs), 4 * max(1, workers)))
     chunks = [list(c) for c in np.array_split(np.arange(len(jobs)), n_chunks) if len(c)]
-    fn = render_chunk or _render_chunk
     parts = Parallel(n_jobs=workers)(
-        delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
+        delayed(render_chunk)(world_name, lighting, resolution, [jobs[i] for i in c])
+        if render_chunk is not None
+        else delayed(_render_chunk)(
+            world_name, lighting, resolution, [jobs[i] for i in c], PIXEL_SAMPLES[resolution]
+        )
+        for c in chunks
     )
     images = [img for part in parts for img in part]
     meta: dict[str, Any] = {
@@ -161,6 +180,7 @@ def build_database(
         "world": world_name,
         "lighting": lighting,
         "resolution": resolution,
+        "pixel_samples": PIXEL_SAMPLES[resolution] if render_chunk is None else None,
         "seed": db_seed,
         "grid": asdict(grid),
         "grid_origin_xy_m": list(origin),
