@@ -23,6 +23,7 @@ from floorbot.vision.relpose import (
     central_reprojection_error,
     estimate_relative_pose,
     estimate_relative_pose_from_bearings,
+    ransac_five_point,
     ransac_two_point,
     refine_two_point,
 )
@@ -504,3 +505,38 @@ def test_vectorized_error_kernel_equals_the_row_loop():
     expected = _errors_kernel(rots, trans, f1, f2)
     assert np.array_equal(_errors(rots, trans, f1, f2), expected)
     assert np.isfinite(expected).all()
+
+
+@pytest.mark.parametrize("adaptive", [True, False])
+def test_lean_five_point_ransac_equals_the_generic_estimator(adaptive):
+    data_rng = np.random.default_rng(8)
+    f1, f2, _ = scene(data_rng, -0.7, 0.5, n=150, outlier_ratio=0.5, noise_rad=2e-3)
+    params = RelativePoseParams(max_trials=120)
+    for seed in range(4):
+        rng_a, rng_b = np.random.default_rng(seed), np.random.default_rng(seed)
+        generic = ransac(
+            (f1, f2),
+            FivePointModel,
+            8,
+            params.residual_threshold,
+            max_trials=params.max_trials,
+            rng=rng_a,
+            stopping_rule=None if adaptive else (lambda progress: False),
+        )
+        lean = ransac_five_point(f1, f2, rng_b, params, adaptive=adaptive)
+        assert (lean.n_trials, lean.n_degenerate) == (generic.n_trials, generic.n_degenerate)
+        assert np.array_equal(lean.inliers, generic.inliers)
+        assert np.array_equal(lean.model.rotation, generic.model.rotation)
+        assert np.array_equal(lean.model.translation, generic.model.translation)
+        assert rng_a.random() == rng_b.random()
+    # non-finite data and too few data take the generic loop
+    f2_nan = f2.copy()
+    f2_nan[0] = np.nan
+    a = ransac_five_point(f1, f2_nan, np.random.default_rng(0), params)
+    b = ransac((f1, f2_nan), FivePointModel, 8, 3e-5, max_trials=120, rng=np.random.default_rng(0))
+    assert a.n_trials == b.n_trials and np.array_equal(a.inliers, b.inliers)
+    few = ransac_five_point(f1[:20], f2[:20], np.random.default_rng(0), params)
+    ref = ransac(
+        (f1[:20], f2[:20]), FivePointModel, 8, 3e-5, max_trials=120, rng=np.random.default_rng(0)
+    )
+    assert few.n_trials == ref.n_trials and np.array_equal(few.inliers, ref.inliers)

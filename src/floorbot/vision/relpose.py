@@ -72,7 +72,13 @@ from scipy.optimize import least_squares
 from floorbot.errors import EstimationFailure, InputError
 from floorbot.geometry import wrap_angle
 from floorbot.vision.features import Features, match_features
-from floorbot.vision.ransac import RansacFailure, RansacResult, ransac
+from floorbot.vision.ransac import (
+    RansacFailure,
+    RansacProgress,
+    RansacResult,
+    adaptive_stopping,
+    ransac,
+)
 
 if TYPE_CHECKING:
     from floorbot.vision.minwarp import RelativePose
@@ -89,6 +95,7 @@ __all__ = [
     "central_reprojection_error",
     "estimate_relative_pose",
     "estimate_relative_pose_from_bearings",
+    "ransac_five_point",
     "ransac_two_point",
     "refine_five_point",
     "refine_two_point",
@@ -148,6 +155,11 @@ def _errors_kernel(
     f1: NDArray[np.float64],
     f2: NDArray[np.float64],
 ) -> NDArray[np.float64]:  # pragma: no cover - compiled
+    """OpenGV errors (K, N) on (N, 3) bearings: the plain row loop of the module docstring.
+
+    The estimators use :func:`_errors_one` (same operations, vectorizable); this loop is kept
+    as its readable reference, and a test checks that both agree bit for bit.
+    """
     k_count, n = rotations.shape[0], f1.shape[0]
     out = np.empty((k_count, n))
     for k in range(k_count):
@@ -312,6 +324,13 @@ def central_reprojection_error(
 
 
 # --- models -------------------------------------------------------------------------------------
+@njit(cache=True, nogil=True)
+def _unit3(v: NDArray[np.float64]) -> NDArray[np.float64]:  # pragma: no cover - compiled
+    """``v / |v|`` for a 3-vector (a new array)."""
+    norm = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return v / norm
+
+
 class _CentralRelativePose:
     """A hypothesis ``(R, t)`` with OpenGV residuals and the floor-plane projection."""
 
@@ -320,8 +339,7 @@ class _CentralRelativePose:
 
     def __init__(self, rotation: NDArray[np.float64], translation: NDArray[np.float64]) -> None:
         self.rotation = np.asarray(rotation, dtype=np.float64)
-        t = np.asarray(translation, dtype=np.float64)
-        self.translation = t / np.linalg.norm(t)
+        self.translation = _unit3(np.asarray(translation, dtype=np.float64).reshape(3))
 
     def residuals(self, data: tuple[NDArray[Any], ...]) -> NDArray[np.float64]:
         """OpenGV reprojection errors (N,) of ``data = (bearings_snapshot, bearings_current)``."""
@@ -563,7 +581,9 @@ def _two_point_finish(
             m += 1
     if m == 0:
         return False, 0.0, 0.0
-    best = _argmin_quality(_errors_kernel(rots[:m], trans[:m], p, q))
+    best = _argmin_quality(
+        _errors_soa(rots[:m], trans[:m], np.ascontiguousarray(p.T), np.ascontiguousarray(q.T))
+    )
     if best < 0:
         return False, 0.0, 0.0
     return True, psis[best], alphas[best]
@@ -680,7 +700,9 @@ def _five_point_finish(
         m += 4
     if m == 0:
         return False, np.eye(3), np.zeros(3)
-    best = _argmin_quality(_errors_kernel(rots[:m], trans[:m], p, q))
+    best = _argmin_quality(
+        _errors_soa(rots[:m], trans[:m], np.ascontiguousarray(p.T), np.ascontiguousarray(q.T))
+    )
     if best < 0:
         return False, np.eye(3), np.zeros(3)
     return True, rots[best].copy(), trans[best].copy()
@@ -853,6 +875,152 @@ def ransac_two_point(
         inliers,
         int(n_trials),
         int(n_degenerate),
+        residuals=np.asarray(final.residuals((f1, f2)), dtype=np.float64),
+        refined=refined,
+        consensus_model=best,
+    )
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _consensus(
+    rotation: NDArray[np.float64],
+    translation: NDArray[np.float64],
+    f1t: NDArray[np.float64],
+    f2t: NDArray[np.float64],
+    threshold: float,
+    res: NDArray[np.float64],
+    inliers: NDArray[np.bool_],
+) -> tuple[int, float]:  # pragma: no cover - compiled
+    """Residuals of one hypothesis into ``res``, its consensus set into ``inliers``; returns the
+    consensus size and the sum of the inlier residuals (added sequentially)."""
+    _errors_one(rotation, translation, f1t, f2t, res)
+    count = 0
+    total = 0.0
+    for i in range(res.shape[0]):
+        inside = abs(res[i]) < threshold
+        inliers[i] = inside
+        if inside:
+            count += 1
+            total += abs(res[i])
+    return count, total
+
+
+def ransac_five_point(
+    bearings_snapshot: NDArray[np.float64],
+    bearings_current: NDArray[np.float64],
+    rng: np.random.Generator,
+    params: RelativePoseParams | None = None,
+    *,
+    adaptive: bool = True,
+) -> RansacResult:
+    """Five-point RANSAC (Section 3.2.3.2) in a lean loop.
+
+    The result of ``ransac((bearings_snapshot, bearings_current), FivePointModel, 8, ...)``
+    with the same samples, hypotheses, consensus sets and trial counts, and the same caveat as
+    :func:`ransac_two_point` (residual sums of equal-size consensus sets are added
+    sequentially). The minimal solver is still poselib's, called from Python; sampling and model
+    building follow ``uniform_sample`` and :meth:`FivePointModel.from_estimate` step by step,
+    and the residuals, consensus test and ranking run in one compiled call, which removes most
+    of the generic loop's per-trial overhead (~100 µs down to ~30 µs, most of it poselib's).
+
+    Parameters
+    ----------
+    bearings_snapshot, bearings_current : (N, 3) float64 ndarray
+        Unit bearings.
+    rng : numpy.random.Generator
+    params : RelativePoseParams, optional
+    adaptive : bool
+        ``False`` runs all ``params.max_trials`` trials (for benchmarks).
+
+    Returns
+    -------
+    RansacResult
+        As :func:`floorbot.vision.ransac.ransac`; ``model`` is a :class:`FivePointModel`.
+    """
+    params = RelativePoseParams() if params is None else params
+    f1 = np.ascontiguousarray(bearings_snapshot, dtype=np.float64)
+    f2 = np.ascontiguousarray(bearings_current, dtype=np.float64)
+    if f1.ndim != 2 or f1.shape[1] != 3 or f1.shape != f2.shape:
+        raise InputError("bearings", f"expected two (N, 3) arrays, got {f1.shape}, {f2.shape}")
+    refine = refine_five_point if params.refine else None
+    n = f1.shape[0]
+    k = FivePointModel.min_samples
+    if 4 * k > n or not (np.isfinite(f1).all() and np.isfinite(f2).all()):
+        # Generator.choice sampling, or non-finite samples to reject: the generic loop
+        return ransac(
+            (f1, f2),
+            FivePointModel,
+            k,
+            params.residual_threshold,
+            max_trials=params.max_trials,
+            stop_probability=params.stop_probability,
+            rng=rng,
+            refine=refine,
+            stopping_rule=None if adaptive else (lambda progress: False),
+        )
+    f1t, f2t = _by_coordinate(f1), _by_coordinate(f2)
+    threshold = float(params.residual_threshold)
+    stop = adaptive_stopping(params.stop_probability)
+    s = FivePointModel.solver_samples
+    res = np.empty(n)
+    inliers = np.zeros(n, dtype=bool)
+    best_inliers = np.zeros(n, dtype=bool)
+    best: FivePointModel | None = None
+    best_count, best_sum = 0, math.inf
+    n_trials = n_degenerate = 0
+    while n_trials < params.max_trials:
+        n_trials += 1
+        while True:  # uniform_sample
+            idx = (rng.random(k) * n).astype(np.intp)
+            if len(set(idx.tolist())) == k:
+                break
+        p, q = f1[idx], f2[idx]
+        model = None
+        if not (_has_repeats(p, s) or _has_repeats(q, s)):
+            essentials = poselib.essential_matrix_5pt(q[:s], p[:s])
+            if essentials:
+                ok, rot, tr = _five_point_finish(np.array(essentials, dtype=np.float64), p, q)
+                if ok:
+                    model = FivePointModel(rot, tr)
+        if model is None:
+            n_degenerate += 1
+        else:
+            count, total = _consensus(
+                model.rotation, model.translation, f1t, f2t, threshold, res, inliers
+            )
+            if count > best_count or (count == best_count and best is None):
+                better = True
+            elif count == best_count:
+                better = total < best_sum
+            else:
+                better = False
+            if better:
+                best, best_count, best_sum = model, count, total
+                best_inliers[:] = inliers
+        if (
+            best is not None
+            and adaptive
+            and stop(RansacProgress(n_trials, n, k, best_count, best_sum))
+        ):
+            break
+    if best is None:
+        return RansacResult(
+            None,
+            np.zeros(n, dtype=bool),
+            n_trials,
+            n_degenerate,
+            failure=RansacFailure.NO_VALID_MODEL,
+        )
+    final, refined = best, False
+    if refine is not None and best_count > 0:
+        candidate = refine(best, (f1[best_inliers], f2[best_inliers]))
+        if candidate is not None:
+            final, refined = candidate, True
+    return RansacResult(
+        final,
+        best_inliers,
+        n_trials,
+        n_degenerate,
         residuals=np.asarray(final.residuals((f1, f2)), dtype=np.float64),
         refined=refined,
         consensus_model=best,
@@ -1092,19 +1260,8 @@ def estimate_relative_pose_from_bearings(
     n_given = f1.shape[0]
     f1, f2 = f1[valid], f2[valid]
     result: RansacResult
-    if model_class is PlanarTwoPointModel:
-        result = ransac_two_point(f1, f2, rng, params)
-    else:
-        result = ransac(
-            (f1, f2),
-            model_class,
-            model_class.min_samples,
-            params.residual_threshold,
-            max_trials=params.max_trials,
-            stop_probability=params.stop_probability,
-            rng=rng,
-            refine=_REFINERS[estimator] if params.refine else None,
-        )
+    fast = ransac_two_point if model_class is PlanarTwoPointModel else ransac_five_point
+    result = fast(f1, f2, rng, params)
     if result.model is None:
         assert result.failure is not None
         raise RelativePoseFailure(result.failure, str(estimator), method, int(f1.shape[0]))
