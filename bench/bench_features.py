@@ -3,17 +3,23 @@
 A textured room (walls and ceiling covered with scikit-image sample images) is rendered into an
 equidistant fisheye image pair at full resolution (1280 x 1024, horizon disc ~880 px) from two
 robot poses 0.34 m apart, and binned 2 x 2 for the half-resolution mode (640 x 512). For each
-feature method we time, single-threaded as in Section 3.2.4.2 (``cv2.setNumThreads(1)``):
+feature method we time, single-threaded as in Section 3.2.4.2 (OpenCV, BLAS and numba on one
+thread):
 
 * extraction of one image (masked to the disc above the horizon, cropped),
 * mutual brute-force matching of the pair,
-* two-point and five-point RANSAC (ε = 3e-5, at most 1000 trials, no LM refinement),
+* two-point and five-point RANSAC (ε = 3e-5, at most 1000 trials, no LM refinement; the
+  compiled two-point and lean five-point loops of ``floorbot.vision.relpose``, which give the
+  generic ``ransac`` estimator's results),
 
 and the "homing" total (extraction of one image + matching + RANSAC, Tables 3.10 / 3.11). The
 dissertation's desktop medians (Core i7-4790K, 2014) stand beside ours: per phase from Tables
 3.6 / 3.8 (parsed from the dissertation text when it is available), homing totals from
 ``thesis-tables.yaml``. Our scene is synthetic, so feature and match counts (printed) differ from
-Table 3.3, and RANSAC time depends strongly on the inlier ratio.
+Table 3.3, and RANSAC time depends strongly on the inlier ratio. A row per method times OpenCV's
+``cv2.BFMatcher(norm, crossCheck=True)``, whose matches ``match_features`` reproduces, for
+comparison. ``floorbot bench pose`` times the homing scenario on rendered lab image pairs, whose
+feature counts and inlier ratios are closer to the real databases'.
 """
 
 from __future__ import annotations
@@ -21,29 +27,32 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 import cv2
+import numba
 import numpy as np
 import skimage.data
 import yaml
+from threadpoolctl import threadpool_limits
 
 from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.vision.features import (
+    FEATURE_METHODS,
     FeatureMask,
     available_feature_methods,
     extract_features,
     match_features,
 )
-from floorbot.vision.ransac import ransac
 from floorbot.vision.relpose import (
-    ESTIMATORS,
     RelativePoseFailure,
-    RelativePoseParams,
     bearings_in_robot,
     estimate_relative_pose_from_bearings,
+    ransac_five_point,
+    ransac_two_point,
 )
 
 CAMERA_HEIGHT_M = 0.09
@@ -206,15 +215,23 @@ def _bench_method(
 
     t_ext = time_call(lambda: extract_features(img_cur, method, mask), repeats)
     t_match = time_call(lambda: match_features(f_cur, f_snap), repeats)
+    bf = cv2.BFMatcher(FEATURE_METHODS[method].norm, crossCheck=True)
+    t_bf = time_call(lambda: bf.match(f_cur.descriptors, f_snap.descriptors), max(1, repeats // 2))
     ref = phase_ref.get(f"{method} two-point", (None, None, None))
     rows = [
         BenchRow(f"{method} extraction ({res})", t_ext, ref[0], phase_label),
         BenchRow(f"{method} matching ({res})", t_match, ref[1], phase_label),
+        BenchRow(
+            f"{method} matching, cv2.BFMatcher crossCheck (same matches) ({res})",
+            t_bf,
+            ref[1],
+            phase_label,
+        ),
     ]
     notes = []
     for estimator in ("two-point", "five-point"):
         name = f"{method} {estimator}"
-        model = ESTIMATORS[estimator]
+        fast = ransac_two_point if estimator == "two-point" else ransac_five_point
 
         def run(est: str = estimator) -> object:
             try:
@@ -224,16 +241,8 @@ def _bench_method(
             except RelativePoseFailure as exc:
                 return exc
 
-        def run_all_trials(m: type = model) -> object:
-            return ransac(
-                (b_snap, b_cur),
-                m,
-                m.min_samples,
-                RelativePoseParams().residual_threshold,
-                max_trials=RelativePoseParams().max_trials,
-                rng=np.random.default_rng(0),
-                stopping_rule=lambda progress: False,
-            )
+        def run_all_trials(fast: Callable[..., object] = fast) -> object:
+            return fast(b_snap, b_cur, np.random.default_rng(0), adaptive=False)
 
         t_ransac = time_call(run, repeats)
         t_full = time_call(run_all_trials, max(1, repeats // 2))
@@ -277,7 +286,15 @@ def main(repeats: int = 7) -> None:
     ref_dir = _reference_dir()
     tables = yaml.safe_load((ref_dir / "thesis-tables.yaml").read_text(encoding="utf-8"))
     phases = _phase_tables(ref_dir / "fleer2018-dissertation.md")
-    cv2.setNumThreads(1)  # single core, as in Section 3.2.4.2
+    cv2.setNumThreads(1)  # single core, as in Section 3.2.4.2 (OpenCV, BLAS, numba)
+    numba.set_num_threads(1)
+    with threadpool_limits(1):
+        _run(tables, phases, repeats)
+
+
+def _run(
+    tables: dict, phases: dict[str, dict[str, tuple[float, float, float]]], repeats: int
+) -> None:
 
     full_cam = Fisheye(1280, 1024, 280.0, 639.5, 511.5)
     full_snap, full_cur = render(full_cam, SNAPSHOT), render(full_cam, CURRENT)

@@ -1,0 +1,367 @@
+"""Benchmark: "homing" time of every pose-estimation method (Section 3.3.2, Tables 3.10 / 3.11).
+
+The homing scenario of Section 3.3.2: a robot takes an image and estimates its pose relative to a
+stored snapshot whose preprocessing is cached. Per method and image pair we time, single-threaded
+(OpenCV, BLAS and numba on one thread, as Section 3.2.4.2 pins each program to one core):
+
+* feature methods: :func:`~floorbot.vision.features.extract_features` of the current image +
+  :func:`~floorbot.vision.relpose.estimate_relative_pose` against the snapshot's features
+  (mutual brute-force matching, robot-frame bearings, two- or five-point RANSAC with ε = 3e-5,
+  at most 1000 trials, no refinement);
+* min-warping: unfolding + :meth:`MinWarping.prepare` of the current image, then
+  :meth:`MinWarping.scale_plane_stack` and :meth:`MinWarping.search` against the prepared
+  snapshot (Table 3.9's three phases). Like the dissertation, min-warping always works on the
+  half-resolution images, so its row is the same in both tables.
+
+Images: the built-in ``lab`` world rendered in day light through the simulator's true lens, at
+seeded poses on the image grid of Section 3.2.1 (15 cm lattice, one of four headings plus the
+grid's placement noise), as the ``LabD`` database would hold them; bearings and unfolding use the
+calibrated camera model, as the evaluation does. Random pairs of these images (distances
+0.15-2.5 m) stand in for the dissertation's 10 000 random pairs per database.
+
+Each pair is timed ``repeats`` times; the pair's time is the median of its repeats (wall clock,
+as the dissertation measured), and the table gives the median and 95th percentile over pairs
+beside the desktop figures (Core i7-4790K) of Tables 3.10 / 3.11. CPU time (``process_time``) is
+printed too: on the shared development machine other processes inflate wall-clock times.
+
+A second table is evidence for the feature *counts*: our renderer yields more BRISK features than
+the real images (Table 3.3), and matching cost grows with the product of the counts. It repeats
+the BRISK and SIFT homing with both images' features cut to the Table 3.3 mean count (the
+highest detector responses, ties in detection order, before description; detection cost is
+unchanged), and BRISK with the detection threshold raised until the mean count is near Table
+3.3's (so detection does less work too). These are measurement aids only; the detectors keep
+their Table A.3 parameters everywhere else.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import time
+from collections.abc import Callable
+from dataclasses import replace
+from typing import Any
+
+import cv2
+import numba
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+from floorbot.camera.calibration import calibrated_robot_camera
+from floorbot.camera.unfold import Unfolder, UnfoldParams
+from floorbot.errors import EstimationFailure
+from floorbot.experiments.imagedb import world_renderer
+from floorbot.experiments.thesis import thesis_table, thesis_tables_path
+from floorbot.geometry import Pose2D
+from floorbot.vision.features import (
+    FEATURE_METHODS,
+    FeatureMask,
+    FeatureMethod,
+    Features,
+    available_feature_methods,
+    extract_features,
+    get_feature_method,
+)
+from floorbot.vision.minwarp import MinWarping
+from floorbot.vision.relpose import estimate_relative_pose
+
+WORLD = "lab"
+LIGHTING = "day"
+N_IMAGES = 8
+N_PAIRS = 12
+GRID_STEP_M = 0.15  # Section 3.2.1
+GRID_SIZE = (16, 12)
+SEED = 20180  # poses, placement noise, image noise, pair choice and RANSAC seeds
+ESTIMATORS = ("two-point", "five-point")
+TABLES = {"full": "table_3_10_homing_full_res_ms", "half": "table_3_11_homing_half_res_ms"}
+CAPPED_METHODS = ("BRISK", "SIFT")
+
+
+def _poses(rng: np.random.Generator) -> list[Pose2D]:
+    """Distinct grid locations, a cardinal heading each, with small placement noise."""
+    from floorbot.world.catalog import image_grid_origin
+
+    origin = image_grid_origin(world_renderer(WORLD, "half").world)
+    cells = rng.choice(GRID_SIZE[0] * GRID_SIZE[1], size=N_IMAGES, replace=False)
+    poses = []
+    for c in cells:
+        i, j = divmod(int(c), GRID_SIZE[1])
+        x = origin[0] + i * GRID_STEP_M + rng.normal(0, 0.01)
+        y = origin[1] + j * GRID_STEP_M + rng.normal(0, 0.01)
+        theta = int(rng.integers(4)) * math.pi / 2 + rng.normal(0, math.radians(2))
+        poses.append(Pose2D(x, y, theta))
+    return poses
+
+
+def _pairs(rng: np.random.Generator) -> list[tuple[int, int]]:
+    """Ordered (snapshot, current) pairs of distinct images."""
+    all_pairs = [(a, b) for a in range(N_IMAGES) for b in range(N_IMAGES) if a != b]
+    pick = rng.choice(len(all_pairs), size=min(N_PAIRS, len(all_pairs)), replace=False)
+    return [all_pairs[int(k)] for k in pick]
+
+
+def _timed(fn: Callable[[], Any], repeats: int) -> tuple[float, float, Any]:
+    """Median wall and CPU milliseconds of ``repeats`` calls after one warm-up, and a result."""
+    out = fn()
+    wall, cpu = [], []
+    for _ in range(repeats):
+        t0, c0 = time.perf_counter(), time.process_time()
+        fn()
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return 1e3 * float(np.median(wall)), 1e3 * float(np.median(cpu)), out
+
+
+def _half_res_counts() -> dict[str, float]:
+    """Mean feature counts of Table 3.3's half-resolution rows (from the dissertation text)."""
+    md = thesis_tables_path().parent / "fleer2018-dissertation.md"
+    if not md.is_file():
+        return {}
+    pattern = re.compile(r"^(ORB-500|ORB-1500|SIFT|SURF|BRISK) \(half-res\)\t([\d.]+)\t")
+    out = {}
+    for line in md.read_text(encoding="utf-8").splitlines():
+        m = pattern.match(line.strip())
+        if m:
+            out[m.group(1)] = float(m.group(2))
+    return out
+
+
+def _capped_extractor(method: str, mask: FeatureMask, n_keep: int) -> Callable[[Any], Features]:
+    """Detection, then only the ``n_keep`` strongest keypoints described (measurement aid).
+
+    Both images of a pair are cut, as both would have had fewer features."""
+    fm = get_feature_method(method)
+    detector = fm.create()
+    crop_mask = np.ascontiguousarray(
+        mask.mask[mask.row0 : mask.row1, mask.col0 : mask.col1], dtype=np.uint8
+    )
+
+    def extract(image: Any) -> Features:
+        crop = np.ascontiguousarray(image[mask.row0 : mask.row1, mask.col0 : mask.col1])
+        kps = detector.detect(crop, crop_mask)
+        order = np.argsort([-kp.response for kp in kps], kind="stable")[:n_keep]
+        kps, desc = detector.compute(crop, [kps[int(k)] for k in order])
+        pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
+        pts += (mask.col0, mask.row0)
+        return Features(fm.name, pts, desc, image.shape[:2])
+
+    return extract
+
+
+def _brisk_with_count(
+    images: list[np.ndarray], mask: FeatureMask, target: float
+) -> tuple[FeatureMethod, float]:
+    """BRISK with the detection threshold whose mean count on ``images`` is nearest ``target``
+    (thresholds 30, 35, ..., 150; measurement aid, Table A.3 keeps 30)."""
+    base = FEATURE_METHODS["BRISK"]
+    best: tuple[float, FeatureMethod, float] | None = None
+    for threshold in range(30, 155, 5):
+        fm = replace(base, params=replace(base.params, threshold=threshold))
+        mean = float(np.mean([len(extract_features(i, fm, mask)) for i in images]))
+        if best is None or abs(mean - target) < best[0]:
+            best = (abs(mean - target), fm, mean)
+        if mean < target:
+            break
+    assert best is not None
+    return best[1], best[2]
+
+
+def _stats(values: list[float]) -> tuple[float, float]:
+    return float(np.median(values)), float(np.percentile(values, 95))
+
+
+def _fmt(v: float | None) -> str:
+    return "-" if v is None or not math.isfinite(v) else f"{v:.4g}"
+
+
+def _feature_rows(
+    res: str,
+    images: list[np.ndarray],
+    pairs: list[tuple[int, int]],
+    repeats: int,
+    extractor: Callable[[str, Any], Features],
+    methods: list[str],
+) -> dict[str, dict[str, Any]]:
+    """Per ``"<method> <estimator>"``: per-pair wall/CPU times and what RANSAC saw."""
+    cam = calibrated_robot_camera("full" if res == "full" else "half")
+    out: dict[str, dict[str, Any]] = {}
+    for method in methods:
+        snaps = {k: extractor(method, images[k]) for k in {s for s, _ in pairs}}
+        for estimator in ESTIMATORS:
+            rec: dict[str, Any] = {"wall": [], "cpu": [], "features": [], "matches": []}
+            rec.update({"inliers": [], "trials": [], "failures": 0})
+            for n_pair, (s, c) in enumerate(pairs):
+                snap = snaps[s]
+                seed = [SEED, n_pair]
+
+                def homing(
+                    img: np.ndarray = images[c],
+                    snap: Features = snap,
+                    seed: list[int] = seed,
+                    estimator: str = estimator,
+                    method: str = method,
+                ) -> Any:
+                    cur = extractor(method, img)
+                    try:
+                        return cur, estimate_relative_pose(
+                            method, estimator, cur, snap, cam, np.random.default_rng(seed)
+                        )
+                    except EstimationFailure as exc:
+                        return cur, exc
+
+                wall, cpu, (cur, est) = _timed(homing, repeats)
+                rec["wall"].append(wall)
+                rec["cpu"].append(cpu)
+                rec["features"].append(len(cur))
+                if isinstance(est, EstimationFailure):
+                    rec["failures"] += 1
+                    rec["matches"].append(getattr(est, "n_matches", 0))
+                else:
+                    rec["matches"].append(est.n_matches)
+                    rec["inliers"].append(est.n_inliers)
+                    rec["trials"].append(est.n_trials)
+            out[f"{method} {estimator}"] = rec
+    return out
+
+
+def _minwarp_record(
+    images: list[np.ndarray], pairs: list[tuple[int, int]], repeats: int
+) -> dict[str, Any]:
+    """Min-warping homing on half-resolution images: unfold + prepare current, stack, search."""
+    cam = calibrated_robot_camera("half")
+    unfolder = Unfolder(cam, UnfoldParams(interpolation="nearest"))
+    mw = MinWarping()
+    prepared = {k: mw.prepare(unfolder.unfold(images[k])) for k in {s for s, _ in pairs}}
+    rec: dict[str, Any] = {"wall": [], "cpu": [], "failures": 0}
+    for s, c in pairs:
+
+        def homing(img: np.ndarray = images[c], snap: Any = prepared[s]) -> Any:
+            cur = mw.prepare(unfolder.unfold(img))
+            return mw.search(mw.scale_plane_stack(cur, snap))
+
+        wall, cpu, _ = _timed(homing, repeats)
+        rec["wall"].append(wall)
+        rec["cpu"].append(cpu)
+    return rec
+
+
+def _table(
+    title: str,
+    records: dict[str, dict[str, Any]],
+    reference: Any,
+    reference_row: Callable[[str], str] = lambda name: name,
+) -> str:
+    lines = [
+        f"## {title}",
+        "",
+        "| method | median ms | p95 ms | desktop median | desktop p95 | ours / ref | CPU median ms"
+        " | features | matches | inliers | trials | no estimate |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for name, rec in records.items():
+        med, p95 = _stats(rec["wall"])
+        cpu_med, _ = _stats(rec["cpu"])
+        ref_med = ref_p95 = None
+        row = reference_row(name)
+        if row in reference.rows:
+            ref_med = float(reference.value(row, "desktop_median"))
+            ref_p95 = float(reference.value(row, "desktop_p95"))
+        ratio = f"{med / ref_med:.2f}" if ref_med else "-"
+
+        def mid(key: str, rec: dict[str, Any] = rec) -> str:
+            v = rec.get(key)
+            return f"{np.median(v):.0f}" if v else "-"
+
+        lines.append(
+            f"| {name} | {_fmt(med)} | {_fmt(p95)} | {_fmt(ref_med)} | {_fmt(ref_p95)} | {ratio}"
+            f" | {_fmt(cpu_med)} | {mid('features')} | {mid('matches')} | {mid('inliers')}"
+            f" | {mid('trials')} | {rec['failures']}/{len(rec['wall'])} |"
+        )
+    return "\n".join(lines)
+
+
+def main(repeats: int = 5) -> None:
+    """Time the homing scenario of every method on rendered lab image pairs, both resolutions."""
+    cv2.setNumThreads(1)  # one core, Section 3.2.4.2
+    numba.set_num_threads(1)
+    rng = np.random.default_rng(SEED)
+    poses = _poses(rng)
+    pairs = _pairs(rng)
+    counts_half = _half_res_counts()
+    counts_full = {
+        k: float(v[0]) for k, v in thesis_table("table_3_3_features_and_matches").rows.items()
+    }
+    methods = available_feature_methods()
+    with threadpool_limits(1):
+        images = {
+            res: [
+                world_renderer(WORLD, res).render(p, lighting=LIGHTING, seed=SEED + k).image
+                for k, p in enumerate(poses)
+            ]
+            for res in ("full", "half")
+        }
+        dists = [math.hypot(poses[s].x - poses[c].x, poses[s].y - poses[c].y) for s, c in pairs]
+        mw = _minwarp_record(images["half"], pairs, repeats)
+        for res in ("full", "half"):
+            cam = calibrated_robot_camera("full" if res == "full" else "half")
+            mask = FeatureMask.from_camera(cam)
+
+            def extractor(method: str, image: Any, mask: FeatureMask = mask) -> Features:
+                return extract_features(image, method, mask)
+
+            records = _feature_rows(res, images[res], pairs, repeats, extractor, methods)
+            records["Min-warping"] = mw
+            reference = thesis_table(TABLES[res])
+            h, w = images[res][0].shape
+            table = "3.10" if res == "full" else "3.11"
+            print(
+                _table(f"Homing, {res} resolution ({w}x{h}) vs Table {table}", records, reference)
+            )
+            print()
+            counts = counts_full if res == "full" else counts_half
+            capped: dict[str, dict[str, Any]] = {}
+            for method in (m for m in CAPPED_METHODS if m in methods and m in counts):
+                n_keep = round(counts[method])
+                cut = _capped_extractor(method, mask, n_keep)
+                part = _feature_rows(
+                    res, images[res], pairs, repeats, lambda _m, i, cut=cut: cut(i), [method]
+                )
+                for name, rec in part.items():
+                    capped[f"{name}, capped to {n_keep} features"] = rec
+            if "BRISK" in methods and "BRISK" in counts:
+                fm, mean_count = _brisk_with_count(images[res], mask, counts["BRISK"])
+                part = _feature_rows(
+                    res,
+                    images[res],
+                    pairs,
+                    repeats,
+                    lambda _m, i, fm=fm, mask=mask: extract_features(i, fm, mask),
+                    ["BRISK"],
+                )
+                for name, rec in part.items():
+                    label = f"threshold {fm.params.threshold} (~{mean_count:.0f} features)"
+                    capped[f"{name}, {label}"] = rec
+            if capped:
+                title = (
+                    f"Evidence: {res} resolution with about the Table 3.3 feature counts (cut to"
+                    " the strongest, or a higher BRISK detection threshold)"
+                )
+                print(_table(title, capped, reference, lambda name: name.split(",")[0]))
+                print()
+    load = os.getloadavg()
+    print(
+        f"{len(pairs)} pairs of {N_IMAGES} rendered {WORLD} images ({LIGHTING}), pair distances"
+        f" {min(dists):.2f}-{max(dists):.2f} m (median {np.median(dists):.2f} m); {repeats}"
+        " repeats per pair (median), table over pairs. Min-warping uses the half-resolution"
+        " images in both tables, as the dissertation."
+    )
+    print(
+        f"Wall-clock times; load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on"
+        f" {os.cpu_count()} CPUs (shared machines inflate wall medians; CPU medians less so)."
+        " features/matches/inliers/trials are medians over pairs."
+    )
+
+
+if __name__ == "__main__":
+    main()
