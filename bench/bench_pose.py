@@ -4,10 +4,12 @@ The homing scenario of Section 3.3.2: a robot takes an image and estimates its p
 stored snapshot whose preprocessing is cached. Per method and image pair we time, single-threaded
 (OpenCV, BLAS and numba on one thread, as Section 3.2.4.2 pins each program to one core):
 
-* feature methods: :func:`~floorbot.vision.features.extract_features` of the current image +
-  :func:`~floorbot.vision.relpose.estimate_relative_pose` against the snapshot's features
-  (mutual brute-force matching, robot-frame bearings, two- or five-point RANSAC with ε = 3e-5,
-  at most 1000 trials, no refinement);
+* feature methods: :func:`~floorbot.vision.features.extract_features` of the current image,
+  mutual brute-force matching against the snapshot's features
+  (:func:`~floorbot.vision.features.match_features`), robot-frame bearings of the current
+  image's matched keypoints (the snapshot's features and bearings are cached) and two- or
+  five-point RANSAC (:func:`~floorbot.vision.relpose.estimate_relative_pose_from_bearings`,
+  ε = 3e-5, at most 1000 trials, no refinement) -- what ``estimate_relative_pose`` does;
 * min-warping: unfolding + :meth:`MinWarping.prepare` of the current image, then
   :meth:`MinWarping.scale_plane_stack` and :meth:`MinWarping.search` against the prepared
   snapshot (Table 3.9's three phases). Like the dissertation, min-warping always works on the
@@ -62,9 +64,10 @@ from floorbot.vision.features import (
     available_feature_methods,
     extract_features,
     get_feature_method,
+    match_features,
 )
 from floorbot.vision.minwarp import MinWarping
-from floorbot.vision.relpose import estimate_relative_pose
+from floorbot.vision.relpose import bearings_in_robot, estimate_relative_pose_from_bearings
 
 WORLD = "lab"
 LIGHTING = "day"
@@ -188,24 +191,32 @@ def _feature_rows(
     out: dict[str, dict[str, Any]] = {}
     for method in methods:
         snaps = {k: extractor(method, images[k]) for k in {s for s, _ in pairs}}
+        # the snapshot's preprocessing is cached (Section 3.3.2): features and their bearings
+        snap_bearings = {k: bearings_in_robot(cam, f.keypoints_px) for k, f in snaps.items()}
         for estimator in ESTIMATORS:
             rec: dict[str, Any] = {"wall": [], "cpu": [], "features": [], "matches": []}
             rec.update({"inliers": [], "trials": [], "failures": 0})
             for n_pair, (s, c) in enumerate(pairs):
-                snap = snaps[s]
                 seed = [SEED, n_pair]
 
                 def homing(
                     img: np.ndarray = images[c],
-                    snap: Features = snap,
+                    snap: Features = snaps[s],
+                    b_snap: np.ndarray = snap_bearings[s],
                     seed: list[int] = seed,
                     estimator: str = estimator,
                     method: str = method,
                 ) -> Any:
                     cur = extractor(method, img)
+                    matches = match_features(cur, snap)
+                    b_cur = bearings_in_robot(cam, cur.keypoints_px[matches.pairs[:, 0]])
                     try:
-                        return cur, estimate_relative_pose(
-                            method, estimator, cur, snap, cam, np.random.default_rng(seed)
+                        return cur, estimate_relative_pose_from_bearings(
+                            estimator,
+                            b_snap[matches.pairs[:, 1]],
+                            b_cur,
+                            np.random.default_rng(seed),
+                            method=method,
                         )
                     except EstimationFailure as exc:
                         return cur, exc
