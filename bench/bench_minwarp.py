@@ -1,20 +1,22 @@
 """Benchmark: min-warping phases and the homing scenario (Section 3.3.2, Tables 3.9 / 3.10).
 
-Times, single-threaded (numba kernels are compiled without ``parallel``; Section 3.2.4.2 pins each
-program to one core):
+Times, single-threaded (numba kernels are compiled without ``parallel``, OpenCV is set to one
+thread; Section 3.2.4.2 pins each program to one core):
 
-(a) column distances -- the 9-plane scale-plane stack of one pair (Table 3.9 "column distances"),
+(a) column distances -- the 9-plane scale-plane stack of one pair in search layout, with the
+    window minima the search reads (Table 3.9 "column distances"); both images prepared before,
 (b) search -- the 96 x 96 grid with compass acceleration (fraction 0.3, Table 3.9 "search"), and
     the cleaning robot's restricted search (a quarter of the alpha and psi ranges around a
     predicted pose, Section 3.2.2.1; not timed in the dissertation),
-(c) the homing scenario minus unfolding: ``prepare`` of the current image (edge filter and
-    magnifications) + column distances + search against a prepared snapshot. The dissertation's
-    homing figure (Table 3.10) also contains unfolding (about 1.1 ms, Table 3.9), which
-    ``floorbot.camera.unfold`` does and which is not timed here.
+(c) the homing scenario of Table 3.10: unfolding of the current camera image (7x7 prefilter,
+    nearest-neighbour unfolding, histogram equalization; ``floorbot.camera.unfold``) + ``prepare``
+    (magnifications, edge filter, column layout) + column distances + search against a prepared
+    snapshot; and the same without the unfolding.
 
-Loop counts of all phases are independent of image content, so the inputs are two seeded,
-blurred, histogram-equalized random panoramas (48 x 288 uint8). The reference figures are the
-desktop medians (Core i7-4790K, 2014) from ``thesis-tables.yaml``.
+Loop counts of all phases are independent of image content, so the inputs are seeded random
+images: two blurred, histogram-equalized panoramas (48 x 288 uint8) for the min-warping phases and
+a uniform-noise 640 x 512 camera image for the unfolding. The reference figures are the desktop
+medians (Core i7-4790K, 2014) from ``thesis-tables.yaml``.
 """
 
 from __future__ import annotations
@@ -29,6 +31,8 @@ import numpy as np
 import yaml
 
 from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
+from floorbot.camera.calibration import calibrated_robot_camera
+from floorbot.camera.unfold import Unfolder
 from floorbot.errors import InputError
 from floorbot.vision.minwarp import MinWarping, MinWarpingParams, RelativePose
 
@@ -70,6 +74,15 @@ def _cpu_time_call(fn: Callable[[], object], repeats: int) -> TimingStats:
 
 def main(repeats: int = 15) -> None:
     """Print medians of the min-warping phases beside Table 3.9 / 3.10 desktop medians."""
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)
+    try:
+        _run(repeats)
+    finally:
+        cv2.setNumThreads(threads)
+
+
+def _run(repeats: int) -> None:
     tables = _thesis_tables()
     t39 = dict(
         zip(
@@ -96,8 +109,16 @@ def main(repeats: int = 15) -> None:
     stack = mw.scale_plane_stack(current, snapshot)
     prediction = RelativePose(bearing_rad=1.0, orientation_rad=-0.6)
 
-    def homing() -> None:
+    camera = calibrated_robot_camera("half")
+    unfolder = Unfolder(camera)
+    camera_img = rng.integers(0, 256, (camera.height, camera.width), dtype=np.uint8)
+    unfolder.unfold(camera_img)  # build the mapping once (cached afterwards)
+
+    def homing_prepared() -> None:
         mw.search(mw.scale_plane_stack(mw.prepare(current_img), snapshot))
+
+    def homing() -> None:
+        mw.search(mw.scale_plane_stack(mw.prepare(unfolder.unfold(camera_img)), snapshot))
 
     phases: list[tuple[str, Callable[[], object], float | None, str]] = [
         (
@@ -119,22 +140,28 @@ def main(repeats: int = 15) -> None:
             "",
         ),
         (
-            "prepare one image (edge filter + 5 magnifications)",
-            lambda: mw.prepare(current_img),
+            "prepare one image (5 magnifications, edge filter, column layout)",
+            lambda: mw.prepare(current_img).columns,
             None,
             "",
         ),
         (
-            "(a) + (b) distances + search (target <= 6.7 ms)",
+            "(a) + (b) distances + search",
             lambda: mw.estimate(current, snapshot),
             t39["distances_median"] + t39["search_median"],
             "Table 3.9 desktop, sum",
         ),
         (
-            "(c) homing minus unfolding: prepare + distances + search",
+            "(c) homing without unfolding: prepare + distances + search",
+            homing_prepared,
+            None,
+            "",
+        ),
+        (
+            "(c) homing: unfold + prepare + distances + search",
             homing,
             t310["desktop_median"],
-            "Table 3.10 desktop (incl. ~1.1 ms unfolding)",
+            "Table 3.10 desktop",
         ),
     ]
     load = os.getloadavg()[0]

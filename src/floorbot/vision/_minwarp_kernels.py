@@ -232,6 +232,74 @@ _min_rows_96 = _min_rows_intrinsic(96)
 _min_rows_48 = _min_rows_intrinsic(48)
 
 
+def _transpose16_typer(
+    typingctx: Any, src: Any, i_src: Any, s_stride: Any, dst: Any, i_dst: Any, d_stride: Any
+) -> Any:
+    """Numba intrinsic: transpose a 16 x 16 byte block, ``dst[i_dst + c d_stride + r] =
+    src[i_src + r s_stride + c]`` for ``r, c < 16``: 16 vector loads, four rounds of the perfect
+    shuffle (``new[2i], new[2i+1]`` = low / high byte interleave of ``v[i], v[i+8]``; portable
+    LLVM IR, ``punpck{l,h}bw`` on x86), 16 vector stores."""
+    sig = types.void(src, i_src, s_stride, dst, i_dst, d_stride)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        i8, i32, i64 = llvm_ir.IntType(8), llvm_ir.IntType(32), llvm_ir.IntType(64)
+        v16 = llvm_ir.VectorType(i8, 16)
+        src_p = context.make_array(signature.args[0])(context, builder, args[0]).data
+        dst_p = context.make_array(signature.args[3])(context, builder, args[3]).data
+
+        def row_ptr(base: Any, start: Any, stride: Any, r: int) -> Any:
+            offset = builder.add(start, builder.mul(stride, llvm_ir.Constant(i64, r)))
+            return builder.bitcast(builder.gep(base, [offset]), v16.as_pointer())
+
+        masks = [
+            llvm_ir.Constant(
+                llvm_ir.VectorType(i32, 16), [h + (b // 2) + 16 * (b % 2) for b in range(16)]
+            )
+            for h in (0, 8)
+        ]
+        v = [builder.load(row_ptr(src_p, args[1], args[2], r), align=1) for r in range(16)]
+        for _ in range(4):
+            v = [builder.shuffle_vector(v[i], v[i + 8], m) for i in range(8) for m in masks]
+        for c in range(16):
+            builder.store(v[c], row_ptr(dst_p, args[4], args[5], c), align=1)
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+_transpose16: Any = intrinsic(_transpose16_typer)
+
+
+def _deinterleave3_typer(
+    typingctx: Any, src: Any, i_src: Any, dst: Any, i_dst: Any, stride: Any
+) -> Any:
+    """Numba intrinsic: ``dst[i_dst + r stride + q] = src[i_src + 3 q + r]`` for ``r < 3``,
+    ``q < 32`` (96 bytes split by residue modulo 3; one vector load, three shuffles, portable
+    LLVM IR that x86 lowers to ``vpshufb`` / blends)."""
+    sig = types.void(src, i_src, dst, i_dst, stride)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        i8, i32, i64 = llvm_ir.IntType(8), llvm_ir.IntType(32), llvm_ir.IntType(64)
+        v96 = llvm_ir.VectorType(i8, 96)
+        v32 = llvm_ir.VectorType(i8, 32)
+        src_p = context.make_array(signature.args[0])(context, builder, args[0]).data
+        dst_p = context.make_array(signature.args[2])(context, builder, args[2]).data
+        p = builder.bitcast(builder.gep(src_p, [args[1]]), v96.as_pointer())
+        v = builder.load(p, align=1)
+        for r in range(3):
+            mask = llvm_ir.Constant(llvm_ir.VectorType(i32, 32), [r + 3 * q for q in range(32)])
+            part = builder.shuffle_vector(v, llvm_ir.Constant(v96, None), mask)
+            offset = builder.add(args[3], builder.mul(args[4], llvm_ir.Constant(i64, r)))
+            q = builder.bitcast(builder.gep(dst_p, [offset]), v32.as_pointer())
+            builder.store(part, q, align=1)
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+_deinterleave3: Any = intrinsic(_deinterleave3_typer)
+
+
 @njit(cache=True, nogil=True, boundscheck=False)
 def edge_planes(src, rows, edges, abs_sums):
     """Vertical edge filter of magnified images (Section 3.2.2.2), for ``prepare``.
@@ -262,21 +330,44 @@ def edge_planes(src, rows, edges, abs_sums):
 @njit(cache=True, nogil=True, boundscheck=False)
 def column_layout(edges, cols):
     """Column-major layout ``cols`` (M, w, COLUMN_BYTES) uint8 of ``edges`` (M, 2R, w) uint8
-    (see the module docstring): ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows, zero padding."""
+    (see the module docstring): ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows, zero padding.
+
+    The rows are first stacked row-major (padded to a multiple of 16), then transposed in
+    16 x 16 byte blocks (:func:`_transpose16`; a scalar loop if w is not a multiple of 16).
+    """
     n_mag = edges.shape[0]
     rows = edges.shape[1] // 2
     w = edges.shape[2]
+    width = cols.shape[2]
+    n_t = min((3 * rows + 15) // 16 * 16, width)
+    stacked = np.zeros((n_t, w), np.uint8)
+    flat_t = stacked.ravel()
+    flat_cols = cols.ravel()
     for m in range(n_mag):
+        for r in range(rows):
+            pos = edges[m, r]
+            neg = edges[m, r + rows]
+            t_pos = stacked[r]
+            t_neg = stacked[r + rows]
+            t_abs = stacked[r + 2 * rows]
+            for j in range(w):
+                p = pos[j]
+                n = neg[j]
+                t_pos[j] = p
+                t_neg[j] = n
+                t_abs[j] = p + n
+        if w % 16 == 0 and n_t % 16 == 0:
+            for r0 in range(0, n_t, 16):
+                for j0 in range(0, w, 16):
+                    _transpose16(
+                        flat_t, r0 * w + j0, w, flat_cols, (m * w + j0) * width + r0, width
+                    )
+        else:
+            for j in range(w):
+                for r in range(n_t):
+                    cols[m, j, r] = stacked[r, j]
         for j in range(w):
-            col = cols[m, j]
-            for r in range(rows):
-                p = edges[m, r, j]
-                n = edges[m, r + rows, j]
-                col[r] = p
-                col[r + rows] = n
-                col[r + 2 * rows] = p + n
-            for r in range(3 * rows, cols.shape[2]):
-                col[r] = 0
+            cols[m, j, n_t:] = 0
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
@@ -302,6 +393,7 @@ def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post
     n_q = stack.shape[3]
     flat_s = s_cols.ravel()
     flat_c = c_cols.ravel()
+    flat_out = stack.ravel()
     sums = np.empty(SAD_PAIRS * w, np.uint16)
     row = np.empty(w, np.uint8)
     one = np.float32(1.0)
@@ -335,10 +427,15 @@ def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post
                     den = max(sa[i] + sbd[i], one)
                     val = np.float32(np.uint16(acc[i] >> 1)) * post_scale / den + half
                     row[i] = np.uint8(min(val, top))
-                out = stack[k, delta]
-                for res in range(step):
-                    for q in range(n_q):
-                        out[res, q] = row[res + step * q]
+                if step == 3 and n_q % 32 == 0:
+                    o = (k * w + delta) * w
+                    for c in range(0, n_q, 32):
+                        _deinterleave3(row, 3 * c, flat_out, o + c, n_q)
+                else:
+                    out = stack[k, delta]
+                    for res in range(step):
+                        for q in range(n_q):
+                            out[res, q] = row[res + step * q]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
