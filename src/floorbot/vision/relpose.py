@@ -1101,9 +1101,6 @@ def refine_five_point(
     return FivePointModel(rot, tr)
 
 
-_REFINERS: dict[str, Any] = {"two-point": refine_two_point, "five-point": refine_five_point}
-
-
 # --- the pipeline -------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class RelativePoseParams:
