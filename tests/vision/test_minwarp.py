@@ -260,8 +260,9 @@ def reference_stack(mw: MinWarping, snap_img: np.ndarray, cur_img: np.ndarray) -
     es, ss = reference_prepare(mw, snap_img)
     ec, sc = reference_prepare(mw, cur_img)
     ps = np.float32(mw.params.post_scale)
-    out = np.empty((mw.params.n_scale_planes, W, W), np.uint8)
-    i = np.arange(W)
+    w = mw.params.image_width_px
+    out = np.empty((mw.params.n_scale_planes, w, w), np.uint8)
+    i = np.arange(w)
     for k in range(mw.params.n_scale_planes):
         a, b = es[mw._plane_s[k]], ec[mw._plane_c[k]]  # (R, w): rows x columns
         sad = np.abs(a[:, :, None] - b[:, None, :]).sum(axis=0)  # [i, j]
@@ -270,8 +271,8 @@ def reference_stack(mw: MinWarping, snap_img: np.ndarray, cur_img: np.ndarray) -
         num = ((sad + sada) // 2).astype(np.float32) * ps
         val = np.minimum(num / np.maximum(den, np.float32(1.0)) + np.float32(0.5), 255)
         d = val.astype(np.uint8)  # [i, j]
-        for delta in range(W):
-            out[k, delta] = d[i, (i + delta) % W]
+        for delta in range(w):
+            out[k, delta] = d[i, (i + delta) % w]
     return out
 
 
@@ -361,6 +362,17 @@ def test_search_kernel_matches_numpy_reference(mw, kernel_cases):
     kernels.compass(stack.shuffled, 9, 3 * np.arange(96), comp)
     want = [ref[:, (-3 * p) % W].min(axis=0).sum() for p in range(96)]
     np.testing.assert_array_equal(comp, want)
+
+
+def test_kernels_on_a_narrow_image_match_reference():
+    """w = 60 (not a multiple of 8 or 16): partial SAD blocks, scalar transpose and re-ordering."""
+    p = MinWarpingParams(image_width_px=60, n_alpha=20, n_psi=20)
+    mw_n = MinWarping(p)
+    snap_img, cur_img = np.random.default_rng(23).integers(0, 256, (2, H, 60), dtype=np.uint8)
+    stack = mw_n.scale_plane_stack(mw_n.prepare(cur_img), mw_n.prepare(snap_img))
+    np.testing.assert_array_equal(stack.distances, reference_stack(mw_n, snap_img, cur_img))
+    res = mw_n.search(stack)
+    assert res.match_raw == mw_n.match_at(stack, res.alpha_col, res.psi_col)
 
 
 @pytest.mark.parametrize("n_alpha", [48, 32])

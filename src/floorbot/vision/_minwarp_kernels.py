@@ -1,24 +1,31 @@
 """Compiled small-integer kernels of min-warping (private; see :mod:`floorbot.vision.minwarp`).
 
-All kernels are ``@njit(cache=True, nogil=True)`` single-threaded loops over ``int16`` / ``uint8`` /
-``uint16`` / ``int32`` data, written so that LLVM vectorizes the innermost loop (contiguous
-arrays, no negative indices, one absolute difference per statement). The column distances have
-two interchangeable implementations with bit-identical results: :func:`column_distances_sad`
-(x86-64 with AVX2: ``vpsadbw`` on a column-major layout, called through a numba intrinsic) and
-:func:`column_distances` (portable, row-major, what LLVM vectorizes by itself).
+All kernels are ``@njit(cache=True, nogil=True)`` single-threaded loops (no ``parallel``, no
+``fastmath``) over ``uint8`` / ``uint16`` / ``int32`` data, written so that LLVM vectorizes the
+innermost loops (contiguous arrays, indices numba knows to be non-negative, no slice assignments
+in hot loops). Where LLVM cannot find the vector code by itself, small numba intrinsics emit it:
+
+* ``_sad_intrinsic`` -- ``vpsadbw`` (``llvm.x86.avx2.psad.bw``, x86-64 with AVX2 only) for the
+  column distances, :func:`column_distances_sad`. :func:`column_distances` is the portable
+  row-major kernel with bit-identical results, used where AVX2 is missing;
+* ``_min_rows_intrinsic`` -- the running minimum of the search in vector registers;
+* ``_deinterleave3`` / ``_transpose16`` -- byte shuffles for the layout changes.
+
+The last three are target-independent LLVM IR (``llvm.umin``, ``shufflevector``).
 
 Index conventions (shared with ``minwarp.py``):
 
 * ``w`` image columns; snapshot column ``i``, current-view column ``j``; ``delta = (j - i) mod w``.
-* Scale-plane stack in *diagonal* layout: ``sps[k, delta, i] = d_k(i, (i + delta) mod w)``, uint8.
+* Scale-plane stack in *diagonal* layout: ``sps[k, delta, i] = d_k(i, (i + delta) mod w)``, uint8
+  (``ScalePlaneStack.distances``; what :func:`column_distances` writes).
+* *Search layout* (``ScalePlaneStack.shuffled``): ``shuf[k, delta, res, q] = sps[k, delta,
+  res + step q]`` for ``res < step = w // n_alpha`` and ``q < n_alpha``, so that the snapshot
+  columns ``i = x + step a`` of all bearings ``a`` of a template column x form one contiguous row
+  (rotated by ``x // step``); planes ``j K + k`` hold minima over windows of ``2**j``
+  consecutive deltas. :func:`column_distances_sad` writes planes ``k < K`` directly.
 * Column-major edge layout (``PreparedImage.columns``): ``cols[m, j]`` holds the ``R`` values
   ``e+`` of column j, then its ``R`` values ``e-``, then its ``R`` values ``|e| = e+ + e-``, then
   zeros up to ``COLUMN_BYTES`` (``3 R <= COLUMN_BYTES``).
-* Shuffled stack for the vectorized search (built with numpy in ``minwarp.py``):
-  ``shuf[k, delta, res, q] = sps[k, delta, res + step * (q mod n_alpha)]`` for
-  ``res < step = w // n_alpha`` and ``q < n_alpha + 96``, so that the snapshot columns
-  ``i = x + step * a`` of consecutive alpha indices ``a`` are contiguous for every template
-  column x; planes ``j K + k`` hold minima over windows of ``2**j`` consecutive deltas.
 * Template in CSR form: entries ``t_start[x] .. t_start[x] + t_len[x] - 1`` of ``t_y`` (parallax in
   columns, signed) and ``t_k`` (scale plane) for relative column ``x = (i - j_alpha) mod w``.
 """
