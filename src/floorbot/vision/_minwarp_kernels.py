@@ -32,6 +32,7 @@ Index conventions (shared with ``minwarp.py``):
 
 from __future__ import annotations
 
+import functools
 import platform
 from typing import Any
 
@@ -98,6 +99,7 @@ def column_distances(s_pm, s_sums, c_pm2, c_sums2, plane_s, plane_c, post_scale,
                 out[i] = np.uint8(min(val, top))
 
 
+@functools.cache
 def sad_kernel_available() -> bool:
     """Whether :func:`column_distances_sad` can be compiled here: an x86-64 CPU with AVX2 (the
     ``vpsadbw`` instruction on 32-byte vectors), as seen by numba's code generator."""
