@@ -9,7 +9,7 @@ in hot loops). Where LLVM cannot find the vector code by itself, small numba int
   column distances, :func:`column_distances_sad`. :func:`column_distances` is the portable
   row-major kernel with bit-identical results, used where AVX2 is missing;
 * ``_min_rows_intrinsic`` -- the running minimum of the search in vector registers;
-* ``_deinterleave3`` / ``_transpose16`` -- byte shuffles for the layout changes.
+* ``_deinterleave3`` / ``_transpose_intrinsic`` -- shuffles for the layout changes.
 
 The last three are target-independent LLVM IR (``llvm.umin``, ``shufflevector``).
 
@@ -115,12 +115,13 @@ def sad_kernel_available() -> bool:
 
 
 def _sad_intrinsic(n_pairs: int) -> Any:
-    """Numba intrinsic ``f(a, ia, b, ib, out, io, so)`` for ``n_pairs`` column pairs.
+    """Numba intrinsic ``f(a, ia, b, ib, out, io)`` for ``n_pairs`` column pairs.
 
     ``a`` and ``b`` are flat uint8 arrays of ``COLUMN_BYTES``-byte columns, ``ia`` / ``ib`` the
     offsets of the first byte of snapshot column i and of current column j. Writes the sums of
     absolute differences ``SAD(a_i, b_{j + q})`` over all ``COLUMN_BYTES`` bytes, as uint16, to
-    ``out[io + q so]`` for ``q < n_pairs`` (current columns ``j + q`` are consecutive in ``b``).
+    ``out[io + q]`` for ``q < n_pairs`` (current columns ``j + q`` are consecutive in ``b``; one
+    vector store).
 
     One ``llvm.x86.avx2.psad.bw`` per 32 bytes (sums of 8 byte differences in 4 uint64 lanes); the
     4 lanes of 4 pairs are reduced together with two shuffle-and-add steps.
@@ -128,8 +129,8 @@ def _sad_intrinsic(n_pairs: int) -> Any:
     n_vec = COLUMN_BYTES // 32
 
     @intrinsic
-    def sad(typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, out: Any, io: Any, so: Any) -> Any:
-        sig = types.void(a, ia, b, ib, out, io, so)
+    def sad(typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, out: Any, io: Any) -> Any:
+        sig = types.void(a, ia, b, ib, out, io)
 
         def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
             i8, i16, i32, i64 = (llvm_ir.IntType(n) for n in (8, 16, 32, 64))
@@ -172,9 +173,12 @@ def _sad_intrinsic(n_pairs: int) -> Any:
                 totals.append(
                     builder.add(builder.add(lane[0], lane[1]), builder.add(lane[2], lane[3]))
                 )
+            vec = llvm_ir.Constant(llvm_ir.VectorType(i16, n_pairs), None)
             for q, total in enumerate(totals):
-                offset = builder.mul(args[6], llvm_ir.Constant(i64, q))
-                builder.store(builder.trunc(total, i16), builder.gep(po, [offset]))
+                vec = builder.insert_element(
+                    vec, builder.trunc(total, i16), llvm_ir.Constant(i32, q)
+                )
+            builder.store(vec, builder.bitcast(po, vec.type.as_pointer()), align=2)
             return context.get_dummy_value()
 
         return sig, codegen
@@ -241,42 +245,53 @@ _min_rows_96 = _min_rows_intrinsic(96)
 _min_rows_48 = _min_rows_intrinsic(48)
 
 
-def _transpose16_typer(
-    typingctx: Any, src: Any, i_src: Any, s_stride: Any, dst: Any, i_dst: Any, d_stride: Any
-) -> Any:
-    """Numba intrinsic: transpose a 16 x 16 byte block, ``dst[i_dst + c d_stride + r] =
-    src[i_src + r s_stride + c]`` for ``r, c < 16``: 16 vector loads, four rounds of the perfect
-    shuffle (``new[2i], new[2i+1]`` = low / high byte interleave of ``v[i], v[i+8]``; portable
-    LLVM IR, ``punpck{l,h}bw`` on x86), 16 vector stores."""
-    sig = types.void(src, i_src, s_stride, dst, i_dst, d_stride)
+def _transpose_intrinsic(n: int, bits: int) -> Any:
+    """Numba intrinsic ``f(src, i_src, s_stride, dst, i_dst, d_stride)``: transpose an n x n
+    block of ``bits``-bit elements, ``dst[i_dst + c d_stride + r] = src[i_src + r s_stride + c]``
+    for ``r, c < n`` (strides and offsets in elements): n vector loads, log2(n) rounds of the
+    perfect shuffle (``new[2i], new[2i+1]`` = low / high interleave of ``v[i], v[i + n/2]``;
+    portable LLVM IR, ``punpck{l,h}{bw,wd}`` on x86), n vector stores."""
+    rounds = n.bit_length() - 1
 
-    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
-        i8, i32, i64 = llvm_ir.IntType(8), llvm_ir.IntType(32), llvm_ir.IntType(64)
-        v16 = llvm_ir.VectorType(i8, 16)
-        src_p = context.make_array(signature.args[0])(context, builder, args[0]).data
-        dst_p = context.make_array(signature.args[3])(context, builder, args[3]).data
+    def transpose(
+        typingctx: Any, src: Any, i_src: Any, s_stride: Any, dst: Any, i_dst: Any, d_stride: Any
+    ) -> Any:
+        sig = types.void(src, i_src, s_stride, dst, i_dst, d_stride)
 
-        def row_ptr(base: Any, start: Any, stride: Any, r: int) -> Any:
-            offset = builder.add(start, builder.mul(stride, llvm_ir.Constant(i64, r)))
-            return builder.bitcast(builder.gep(base, [offset]), v16.as_pointer())
+        def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+            i32, i64 = llvm_ir.IntType(32), llvm_ir.IntType(64)
+            vt = llvm_ir.VectorType(llvm_ir.IntType(bits), n)
+            src_p = context.make_array(signature.args[0])(context, builder, args[0]).data
+            dst_p = context.make_array(signature.args[3])(context, builder, args[3]).data
 
-        masks = [
-            llvm_ir.Constant(
-                llvm_ir.VectorType(i32, 16), [h + (b // 2) + 16 * (b % 2) for b in range(16)]
-            )
-            for h in (0, 8)
-        ]
-        v = [builder.load(row_ptr(src_p, args[1], args[2], r), align=1) for r in range(16)]
-        for _ in range(4):
-            v = [builder.shuffle_vector(v[i], v[i + 8], m) for i in range(8) for m in masks]
-        for c in range(16):
-            builder.store(v[c], row_ptr(dst_p, args[4], args[5], c), align=1)
-        return context.get_dummy_value()
+            def row_ptr(base: Any, start: Any, stride: Any, r: int) -> Any:
+                offset = builder.add(start, builder.mul(stride, llvm_ir.Constant(i64, r)))
+                return builder.bitcast(builder.gep(base, [offset]), vt.as_pointer())
 
-    return sig, codegen
+            masks = [
+                llvm_ir.Constant(
+                    llvm_ir.VectorType(i32, n), [h + (b // 2) + n * (b % 2) for b in range(n)]
+                )
+                for h in (0, n // 2)
+            ]
+            v = [builder.load(row_ptr(src_p, args[1], args[2], r), align=1) for r in range(n)]
+            for _ in range(rounds):
+                v = [
+                    builder.shuffle_vector(v[i], v[i + n // 2], m)
+                    for i in range(n // 2)
+                    for m in masks
+                ]
+            for c in range(n):
+                builder.store(v[c], row_ptr(dst_p, args[4], args[5], c), align=1)
+            return context.get_dummy_value()
+
+        return sig, codegen
+
+    return intrinsic(transpose)
 
 
-_transpose16: Any = intrinsic(_transpose16_typer)
+_transpose16 = _transpose_intrinsic(16, 8)  # 16 x 16 uint8
+_transpose8 = _transpose_intrinsic(8, 16)  # 8 x 8 uint16
 
 
 def _deinterleave3_typer(
@@ -342,7 +357,7 @@ def column_layout(edges, cols):
     (see the module docstring): ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows, zero padding.
 
     The rows are first stacked row-major (padded to a multiple of 16), then transposed in
-    16 x 16 byte blocks (:func:`_transpose16`; a scalar loop if w is not a multiple of 16).
+    16 x 16 byte blocks (``_transpose16``; a scalar loop if w is not a multiple of 16).
     """
     n_mag = edges.shape[0]
     rows = edges.shape[1] // 2
@@ -403,6 +418,7 @@ def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post
     flat_s = s_cols.ravel()
     flat_c = c_cols.ravel()
     flat_out = stack.ravel()
+    sums_t = np.empty(SAD_PAIRS * w, np.uint16)
     sums = np.empty(SAD_PAIRS * w, np.uint16)
     row = np.empty(w, np.uint8)
     one = np.float32(1.0)
@@ -415,19 +431,27 @@ def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post
         sb = c_sums2[plane_c[k]]
         for d0 in range(0, w, SAD_PAIRS):
             n_d = min(SAD_PAIRS, w - d0)
-            for i in range(w):
+            for i in range(w):  # sums_t[i, d]: the deltas of one column are contiguous
                 j = i + d0
                 if j >= w:
                     j -= w
                 ia = a0 + i * width
+                o = i * SAD_PAIRS
                 if n_d == SAD_PAIRS and j + SAD_PAIRS <= w:
-                    _sad_block(flat_s, ia, flat_c, b0 + j * width, sums, i, w)
+                    _sad_block(flat_s, ia, flat_c, b0 + j * width, sums_t, o)
                 else:  # the deltas of this block wrap around the current view
                     for d in range(n_d):
                         jd = j + d
                         if jd >= w:
                             jd -= w
-                        _sad_one(flat_s, ia, flat_c, b0 + jd * width, sums, d * w + i, w)
+                        _sad_one(flat_s, ia, flat_c, b0 + jd * width, sums_t, o + d)
+            if w % SAD_PAIRS == 0:  # sums[d, i] = sums_t[i, d] in 8 x 8 blocks
+                for i0 in range(0, w, SAD_PAIRS):
+                    _transpose8(sums_t, i0 * SAD_PAIRS, SAD_PAIRS, sums, i0, w)
+            else:
+                for i in range(w):
+                    for d in range(n_d):
+                        sums[d * w + i] = sums_t[i * SAD_PAIRS + d]
             for d in range(n_d):
                 delta = d0 + d
                 acc = sums[d * w : (d + 1) * w]
