@@ -16,11 +16,10 @@ placement seed (the real grids were recorded separately for day and night); the 
 (chunks of poses per worker; each worker keeps one renderer per world and resolution), and the
 result does not depend on the number of workers (every image has its own noise seed).
 
-Pixels are area-sampled: 2 x 2 rays per sensor pixel, averaged (:data:`PIXEL_SAMPLES`,
-:attr:`floorbot.camera.render.RenderParams.pixel_samples`). A real pixel integrates the light
-over its area and a half-resolution pixel bins 2 x 2 of them (Section 3.2.2.2); one ray through
-the pixel centre gives jagged edges whose gradient directions err by ~9 deg RMS, which the
-feature detectors, min-warping's edge filter and the tilt estimators all read.
+Half-resolution pixels are binned like the camera's: 2 x 2 rays per pixel, one per sensor pixel,
+averaged (:data:`PIXEL_SAMPLES`, :attr:`floorbot.camera.render.RenderParams.pixel_samples`;
+Section 3.2.2.2). The renderer's own half-resolution mode casts one ray through the pixel centre,
+which gives jagged edges (gradient directions ~9 deg RMS off the edge normal).
 """
 
 from __future__ import annotations
@@ -86,9 +85,12 @@ def database_seed(base: str, seed: int) -> int:
     return seed * 10 + list(BASES).index(base)
 
 
-PIXEL_SAMPLES: dict[str, int] = {"full": 2, "half": 4}
-"""Rays per pixel and axis of the database images: 2 x 2 per sensor pixel, and a half-resolution
-pixel bins 2 x 2 sensor pixels (area sampling, see the module docstring)."""
+PIXEL_SAMPLES: dict[str, int] = {"full": 1, "half": 2}
+"""Rays per pixel and axis of the database images: one per sensor pixel, and a half-resolution
+pixel bins 2 x 2 sensor pixels (Section 3.2.2.2). (The tilt database samples 2 x 2 rays per
+sensor pixel, :mod:`floorbot.experiments.tiltdb`: Chapter 4 reads gradient directions, which
+need it; here 4 x 4 rays per half-resolution pixel would cost 0.55 s per image against 0.12 s,
+and min-warping's errors on LabD were the same, 0.52 / 1.49 deg vs 0.52 / 1.47 deg median.)"""
 
 
 def _render_chunk(
