@@ -15,12 +15,10 @@ from floorbot.experiments.tiltdb import (
     EnvironmentSpec,
     TiltDbParams,
     TiltLocation,
-    bin_pixels,
     build_tilt_database,
     choose_locations,
     open_tilt_database,
     renderer_fn,
-    supersampled_lens,
     tilt_configurations,
     tilt_records,
     wheel_heights,
@@ -181,39 +179,6 @@ def test_choose_locations_unknown_room() -> None:
 
 
 # ------------------------------------------------------------------------------ area sampling
-def test_supersampled_lens_inverts_binning() -> None:
-    from floorbot.camera.calibration import robot_lens
-
-    half, full = robot_lens("half"), robot_lens("full")
-    twice = supersampled_lens(half, 2)
-    assert (twice.width, twice.height) == (full.width, full.height)
-    assert twice.focal_px_per_rad == full.focal_px_per_rad
-    np.testing.assert_allclose(twice.centre, full.centre, atol=1e-12)
-    rays = np.random.default_rng(0).normal(size=(50, 3))
-    rays[:, 2] = np.abs(rays[:, 2]) + 0.2
-    for k in (1, 2, 3, 4):
-        fine = supersampled_lens(half, k)
-        # a coarse pixel p is the fine pixel k p + (k - 1) / 2
-        np.testing.assert_allclose(
-            fine.project(rays), k * half.project(rays) + (k - 1) / 2, atol=1e-9
-        )
-        np.testing.assert_array_equal(fine.camera_from_robot, half.camera_from_robot)
-    with pytest.raises(InputError, match="samples"):
-        supersampled_lens(half, 0)
-
-
-def test_bin_pixels_block_means_and_errors() -> None:
-    img = np.arange(24, dtype=np.float64).reshape(4, 6)
-    out = bin_pixels(img, 2)
-    assert out.shape == (2, 3) and out.dtype == np.float32
-    np.testing.assert_allclose(out, [[3.5, 5.5, 7.5], [15.5, 17.5, 19.5]])
-    np.testing.assert_array_equal(bin_pixels(img, 1), img.astype(np.float32))
-    with pytest.raises(InputError, match="divisible"):
-        bin_pixels(img, 4)
-    with pytest.raises(InputError, match="samples"):
-        bin_pixels(img, 1.5)  # type: ignore[arg-type]
-
-
 def test_pixel_samples_validated() -> None:
     assert TiltDbParams().pixel_samples == 4
     with pytest.raises(InputError, match="pixel_samples"):
@@ -238,7 +203,7 @@ def _edge_direction_errors_deg(image: np.ndarray, theta: float) -> np.ndarray:
 
 def test_area_sampling_gives_accurate_edge_gradients() -> None:
     """Point-sampled sharp edges give Scharr directions many degrees off (the reason for
-    ``pixel_samples``); the block mean of 4 x 4 samples is within ~1-2 degrees."""
+    ``pixel_samples``); the mean of 4 x 4 samples per pixel is within ~1-2 degrees."""
     import cv2
 
     n = 40
@@ -248,7 +213,7 @@ def test_area_sampling_gives_accurate_edge_gradients() -> None:
             yy, xx = (np.mgrid[0 : n * k, 0 : n * k] + 0.5) / k
             step = ((xx - n / 2) * math.cos(theta) + (yy - n / 2) * math.sin(theta) + 0.3) > 0
             fine = cv2.GaussianBlur(50.0 + 100.0 * step, (0, 0), 0.5 * k)  # 0.5 px lens blur
-            img = np.round(bin_pixels(fine, k)).astype(np.uint8)
+            img = np.round(fine.reshape(n, k, n, k).mean(axis=(1, 3))).astype(np.uint8)
             errors[k].append(_edge_direction_errors_deg(img, theta))
     rms = {k: float(np.sqrt(np.mean(np.concatenate(e) ** 2))) for k, e in errors.items()}
     assert rms[1] > 5.0

@@ -36,16 +36,13 @@ change any vanishing point.
 
 Pixels are area-sampled (:attr:`TiltDbParams.pixel_samples`, :func:`renderer_fn`). The camera's
 half-resolution mode bins 2 x 2 sensor pixels (Section 3.2.2.2) and every sensor pixel integrates
-the light over its area, so a half-resolution pixel is the mean radiance over its square. The
-renderer's own half-resolution mode casts one ray through each pixel's centre (point sampling,
-0.5 px Gaussian lens blur): on a sharp straight edge the 3 x 3 Scharr gradient of such an image
-points up to ~17° (95th percentile; 8.7° RMS) away from the edge normal, where an area-sampled
-image gives ~1°. Chapter 4 estimates the tilt from exactly these gradient directions, so we render
-each image through a lens ``pixel_samples`` times finer than the target resolution (4: 2 x 2
-point samples per binned sensor pixel), take the mean of every ``pixel_samples²`` block
-(:func:`bin_pixels`) and expose that radiance with the renderer's exposure and sensor-noise
-model at the target resolution. The measurements behind this choice are in
-``docs/experiments-tilt.md``; ``pixel_samples=1`` reproduces the renderer's point sampling.
+the light over its area, so a half-resolution pixel is the mean radiance over its square. With
+one ray through each pixel's centre (point sampling, 0.5 px Gaussian lens blur) the 3 x 3 Scharr
+gradient on a sharp straight edge points 8.7° RMS (95th percentile ~17°) away from the edge
+normal, where a 4 x 4 area-sampled pixel gives ~1°. Chapter 4 estimates the tilt from exactly
+these gradient directions, so the database renders 4 x 4 rays per pixel (2 x 2 per binned sensor
+pixel, as the pose databases do). The measurements behind this choice are in
+``docs/experiments-tilt.md``; ``pixel_samples=1`` reproduces point sampling.
 
 The database is an :mod:`floorbot.experiments.imagedb` directory with the columns
 ``location, environment, world, kind, wheel, spacer_mm, x, y, theta, left_m, right_m, caster_m,
@@ -57,8 +54,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import asdict, dataclass, replace
-from functools import lru_cache
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -66,7 +62,6 @@ import numpy as np
 import shapely
 
 from floorbot.body import RobotGeometry
-from floorbot.camera.model import EquidistantFisheye
 from floorbot.camera.tilt import tilt_from_wheel_heights
 from floorbot.errors import InputError
 from floorbot.experiments.imagedb import ImageDatabase, Value, world_renderer, write_database
@@ -372,115 +367,27 @@ RenderFn = Callable[[str, Pose2D, tuple[float, float], int], np.ndarray]
 """``render(world, pose, (alpha, beta), image_seed) -> (H, W) uint8``."""
 
 
-def supersampled_lens(lens: EquidistantFisheye, samples: int) -> EquidistantFisheye:
-    """The same lens with pixels ``samples`` times smaller along each axis.
-
-    Pixel ``j`` of ``lens`` covers the fine pixels ``samples * j`` to ``samples * j + samples -
-    1`` (the inverse of :meth:`~floorbot.camera.model.EquidistantFisheye.binned`, which is the
-    case ``samples = 2``): a coarse coordinate ``p`` is the fine coordinate ``samples * p +
-    (samples - 1) / 2``. The extrinsic rotation and the field of view are unchanged.
-
-    Raises
-    ------
-    InputError
-        ``samples`` is not a positive integer.
-    """
-    if int(samples) != samples or samples < 1:
-        raise InputError("samples", f"must be a positive integer, got {samples!r}")
-    k = int(samples)
-    c = lens.centre
-    return replace(
-        lens,
-        width=lens.width * k,
-        height=lens.height * k,
-        focal_px_per_rad=lens.focal_px_per_rad * k,
-        centre_px=(k * float(c[0]) + (k - 1) / 2.0, k * float(c[1]) + (k - 1) / 2.0),
-    )
-
-
-def bin_pixels(image: np.ndarray, samples: int) -> np.ndarray:
-    """Mean of every ``samples x samples`` block: ``(H k, W k)`` float -> ``(H, W)`` float32.
-
-    Raises
-    ------
-    InputError
-        Not a 2-D image, or its size is not a multiple of ``samples``.
-    """
-    a = np.asarray(image)
-    k = int(samples)
-    if k != samples or k < 1:
-        raise InputError("samples", f"must be a positive integer, got {samples!r}")
-    if a.ndim != 2 or a.shape[0] % k or a.shape[1] % k:
-        raise InputError(
-            "image", f"expected a 2-D image with sides divisible by {k}, got shape {a.shape}"
-        )
-    h, w = a.shape[0] // k, a.shape[1] // k
-    return np.asarray(a.reshape(h, k, w, k).mean(axis=(1, 3)), dtype=np.float32)
-
-
-@lru_cache(maxsize=2)
-def _fine_renderer(world_name: str, resolution: str, samples: int) -> Any:
-    """A renderer of a world through the true lens made ``samples`` times finer (cached)."""
-    from floorbot.camera.calibration import robot_lens
-    from floorbot.camera.render import Renderer
-    from floorbot.world.resolve import resolve_world
-
-    lens = robot_lens("half" if resolution == "half" else "full")
-    return Renderer(resolve_world(world_name), supersampled_lens(lens, samples))
-
-
 def renderer_fn(
     lighting: str = "day", resolution: str = "half", pixel_samples: int = 4
 ) -> RenderFn:
     """The default render callable: the built-in renderer with the true lens (one per world).
 
-    ``pixel_samples = 1``: the renderer's image at ``resolution`` (one ray through each pixel
-    centre). ``pixel_samples = k > 1``: area sampling (module docstring): the linear radiance
-    through :func:`supersampled_lens` (``k x k`` rays per pixel, the lens blur at the same
-    physical width), :func:`bin_pixels`, then :func:`floorbot.camera.exposure.expose` with the
-    renderer's exposure and sensor-noise parameters, metering and image circle at
-    ``resolution`` (as :meth:`floorbot.camera.render.Renderer.render` does).
+    ``pixel_samples`` rays per pixel and axis, averaged (area sampling,
+    :attr:`floorbot.camera.render.RenderParams.pixel_samples`; module docstring); 1 is one ray
+    through each pixel centre.
     """
     if resolution not in ("half", "full"):
         raise InputError("resolution", f"expected 'half' or 'full', got {resolution!r}")
-    if int(pixel_samples) != pixel_samples or pixel_samples < 1:
+    if not isinstance(pixel_samples, int) or pixel_samples < 1:
         raise InputError("pixel_samples", f"must be a positive integer, got {pixel_samples!r}")
-    k = int(pixel_samples)
 
-    if k == 1:
-
-        def render(world: str, pose: Pose2D, tilt: tuple[float, float], seed: int) -> np.ndarray:
-            result = world_renderer(world, resolution).render(
-                pose, tilt=tilt, lighting=lighting, seed=seed
-            )
-            return np.asarray(result.image)
-
-        return render
-
-    from floorbot.camera.calibration import robot_lens
-    from floorbot.camera.exposure import expose
-    from floorbot.camera.model import fov_mask
-    from floorbot.camera.unfold import Unfolder, UnfoldParams
-
-    lens = robot_lens("half" if resolution == "half" else "full")
-    circle = np.asarray(fov_mask(lens), dtype=np.bool_)
-
-    def render_binned(world: str, pose: Pose2D, tilt: tuple[float, float], seed: int) -> np.ndarray:
-        fine = _fine_renderer(world, resolution, k)
-        radiance, _ = fine.render_radiance(pose, tilt=tilt, lighting=lighting)
-        metering: Any = lens
-        if fine.params.metering == "unfolded":
-            metering = Unfolder(lens, UnfoldParams(equalize=False))
-        exposed = expose(
-            bin_pixels(radiance, k),
-            metering,
-            fine.params.exposure,
-            rng=np.random.default_rng(seed),
-            noise_region=circle,
+    def render(world: str, pose: Pose2D, tilt: tuple[float, float], seed: int) -> np.ndarray:
+        result = world_renderer(world, resolution, pixel_samples).render(
+            pose, tilt=tilt, lighting=lighting, seed=seed
         )
-        return np.asarray(exposed.image)
+        return np.asarray(result.image)
 
-    return render_binned
+    return render
 
 
 def _collides(world_name: str, x: float, y: float) -> bool:
