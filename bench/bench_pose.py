@@ -334,6 +334,13 @@ def main(repeats: int = 5) -> None:
             capped: dict[str, dict[str, Any]] = {}
             for method in (m for m in CAPPED_METHODS if m in methods and m in counts):
                 n_keep = round(counts[method])
+                ours = np.median([len(extract_features(i, method, mask)) for i in images[res]])
+                if ours <= n_keep:
+                    print(
+                        f"({method}, {res}: {ours:.0f} features per image, not above Table 3.3's"
+                        f" {n_keep}; no capped rows)"
+                    )
+                    continue
                 cut = _capped_extractor(method, mask, n_keep)
                 part = _feature_rows(
                     res, images[res], pairs, repeats, lambda _m, i, cut=cut: cut(i), [method]
