@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -435,19 +436,12 @@ class SceneLighting:
         return VisibilityGrid(values, float(x0), float(y0), float(cell), heights)
 
     @cached_property
-    def lightmap(self) -> Lightmap:
-        """The default quality's :class:`Lightmap` (computed on first use with the shading
-        kernel's own irradiance model, from the visibility grid)."""
-        from floorbot.camera._shade import irradiance_at
-
-        layout, points, normals = _lightmap_layout(self.scene, self.params.lightmap_cell_m)
-        p = self.params
-        grid = self.grid
-        lights = self.lights
-        irradiance = np.zeros(layout.n_texels, np.float32)
-        irradiance_at(
-            points,
-            normals,
+    def kernel_arrays(self) -> tuple[Any, ...]:
+        """The lights and the visibility grid in the argument order of the shading kernels
+        (:mod:`floorbot.camera._shade`): position, intensity, axis, lobe, soft2, bounce, side, up,
+        then the grid's cells, corners, reach, shape (nz, ny, nx), x0, y0, cell and heights."""
+        lights, grid = self.lights, self.grid
+        return (
             lights.position,
             lights.intensity,
             lights.axis,
@@ -464,6 +458,22 @@ class SceneLighting:
             grid.y0,
             grid.cell_m,
             grid.heights_m,
+        )
+
+    @cached_property
+    def lightmap(self) -> Lightmap:
+        """The default quality's :class:`Lightmap` (computed on first use with the shading
+        kernel's own irradiance model, from the visibility grid)."""
+        from floorbot.camera._shade import irradiance_at
+
+        layout, points, normals = _lightmap_layout(self.scene, self.params.lightmap_cell_m)
+        p = self.params
+        irradiance = np.zeros(layout.n_texels, np.float32)
+        kernel: Any = irradiance_at  # a numba dispatcher, called with the arrays unpacked
+        kernel(
+            points,
+            normals,
+            *self.kernel_arrays,
             p.normal_offset_m,
             p.indirect_fraction,
             p.indirect_radius_m**2,

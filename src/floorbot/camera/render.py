@@ -315,7 +315,6 @@ class Renderer:
         samples = self.params.supersampling_high if quality == "high" else self.params.pixel_samples
         bundle = _bundle_cached(self.camera, self.params, samples)
         scene = self.scene
-        grid = light.grid
         lightmap = light.lightmap if use_lightmap else _NO_LIGHTMAP
         rotation, origin = self.camera_in_world(pose, (alpha, beta))
         t1 = time.perf_counter()
@@ -332,7 +331,8 @@ class Renderer:
         t3 = time.perf_counter()
         out = np.empty(len(dirs), np.float32)
         lp = self.params.lighting
-        shade(
+        kernel: Any = shade  # a numba dispatcher, called with the lights' arrays unpacked
+        kernel(
             origin,
             dirs,
             prim,
@@ -355,22 +355,7 @@ class Renderer:
             scene.atlas.level_h,
             scene.atlas.level_w,
             scene.atlas.level_inv_texel,
-            lights.position,
-            lights.intensity,
-            lights.axis,
-            lights.lobe,
-            lights.soft2,
-            lights.bounce,
-            lights.side,
-            lights.up,
-            grid.cells,
-            grid.corners,
-            grid.reach,
-            grid.values.shape[1:4],
-            grid.x0,
-            grid.y0,
-            grid.cell_m,
-            grid.heights_m,
+            *light.kernel_arrays,
             vis_exact,
             quality == "high" and lights.count > 0,
             lp.normal_offset_m,
