@@ -72,3 +72,20 @@ def test_bad_arguments(tmp_path, capsys):
 def test_help_without_subcommand(capsys):
     assert main(["eval"]) == 1
     assert main(["db"]) == 1
+
+
+def test_eval_tilt_refuses_a_point_sampled_database(tmp_path, capsys):
+    from dataclasses import replace
+
+    from floorbot.experiments.tiltdb import TiltDbParams, TiltLocation, build_tilt_database
+
+    locations = [TiltLocation("e", "w", "open", 0.0, 0.0, 0.0)]
+    build_tilt_database(
+        tmp_path / "tilt-half",
+        locations=locations,
+        params=replace(TiltDbParams(), pixel_samples=1),
+        render=lambda *a: np.zeros((4, 4), np.uint8),
+    )
+    argv = ["eval", "tilt", "--quick", "--no-build", "--db-dir", str(tmp_path)]
+    line = _one_line_error(capsys, [*argv, "--out", str(tmp_path / "out")])
+    assert "pixel_samples=1" in line and "tilt-half" in line

@@ -110,3 +110,12 @@ def test_build_with_the_renderer(tmp_path):
     img = db.image(1)
     assert img.dtype == np.uint8 and img.std() > 5
     assert db.meta["grid_origin_xy_m"] == [0.8, 0.75]
+    assert db.meta["pixel_samples"] == 2
+    assert len(build_database(tmp_path, "OfficeN", "half", grid=grid)) == 2  # reused
+    # a database rendered another way (an older version's point sampling) is not reused
+    meta_path = tmp_path / "OfficeN-half" / "meta.json"
+    meta = json.loads(meta_path.read_text())
+    meta["pixel_samples"] = 1
+    meta_path.write_text(json.dumps(meta))
+    with pytest.raises(InputError, match="pixel_samples=1"):
+        build_database(tmp_path, "OfficeN", "half", grid=grid)

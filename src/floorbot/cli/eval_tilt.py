@@ -50,7 +50,11 @@ def _tilt(args: argparse.Namespace) -> int:
         write_outputs,
     )
     from floorbot.experiments.tilt_figures import figure_4_25, write_tilt_figures
-    from floorbot.experiments.tiltdb import build_tilt_database, open_tilt_database
+    from floorbot.experiments.tiltdb import (
+        TiltDbParams,
+        build_tilt_database,
+        open_tilt_database,
+    )
 
     if args.pairs is not None and args.pairs < 1:
         raise InputError("--pairs", f"must be >= 1, got {args.pairs}")
@@ -67,6 +71,14 @@ def _tilt(args: argparse.Namespace) -> int:
             progress=lambda d, n: print(f"  {d}/{n}") if d % 50 == 0 or d == n else None,
         )
     db = open_tilt_database(db_path)
+    built = db.meta.get("params", {}).get("pixel_samples", 1)
+    if built != TiltDbParams().pixel_samples:
+        raise InputError(
+            str(db_path),
+            f"rendered with pixel_samples={built}, this version renders "
+            f"{TiltDbParams().pixel_samples} rays per pixel and axis; remove it to rebuild",
+            "pixel_samples",
+        )
     grid = TiltGrid.quick() if args.quick else TiltGrid()
     result = evaluate_tilt(
         db, calibrated_robot_camera("half"), grid=grid, seed=args.seed, progress=print

@@ -154,7 +154,17 @@ def build_database(
     name = database_name(base, resolution, quick=quick)
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
-        return ImageDatabase(target)
+        db = ImageDatabase(target)
+        built = db.meta.get("pixel_samples")
+        if render_chunk is None and built != PIXEL_SAMPLES[resolution]:
+            raise InputError(
+                str(target),
+                f"rendered with pixel_samples={built!r}, this version renders "
+                f"{PIXEL_SAMPLES[resolution]} rays per pixel and axis; rebuild it "
+                "(floorbot db build --overwrite)",
+                "pixel_samples",
+            )
+        return db
     grid = PoseGridParams() if grid is None else grid
     world_name, lighting = BASES[base]
     db_seed = database_seed(base, seed)
