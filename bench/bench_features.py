@@ -9,8 +9,8 @@ thread):
 * extraction of one image (masked to the disc above the horizon, cropped),
 * mutual brute-force matching of the pair,
 * two-point and five-point RANSAC (ε = 3e-5, at most 1000 trials, no LM refinement; the
-  compiled two-point and lean five-point loops of ``floorbot.vision.relpose``, which give the
-  generic ``ransac`` estimator's results),
+  shared ``floorbot.vision.ransac.ransac`` estimator with the two models of
+  ``floorbot.vision.relpose``),
 
 and the "homing" total (extraction of one image + matching + RANSAC, Tables 3.10 / 3.11). The
 dissertation's desktop medians (Core i7-4790K, 2014) stand beside ours: per phase from Tables
@@ -27,8 +27,8 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numba
@@ -47,12 +47,13 @@ from floorbot.vision.features import (
     extract_features,
     match_features,
 )
+from floorbot.vision.ransac import ransac
 from floorbot.vision.relpose import (
+    FivePointModel,
+    PlanarTwoPointModel,
     RelativePoseFailure,
     bearings_in_robot,
     estimate_relative_pose_from_bearings,
-    ransac_five_point,
-    ransac_two_point,
 )
 
 CAMERA_HEIGHT_M = 0.09
@@ -231,7 +232,7 @@ def _bench_method(
     notes = []
     for estimator in ("two-point", "five-point"):
         name = f"{method} {estimator}"
-        fast = ransac_two_point if estimator == "two-point" else ransac_five_point
+        model = PlanarTwoPointModel if estimator == "two-point" else FivePointModel
 
         def run(est: str = estimator) -> object:
             try:
@@ -241,8 +242,16 @@ def _bench_method(
             except RelativePoseFailure as exc:
                 return exc
 
-        def run_all_trials(fast: Callable[..., object] = fast) -> object:
-            return fast(b_snap, b_cur, np.random.default_rng(0), adaptive=False)
+        def run_all_trials(model: Any = model) -> object:
+            return ransac(
+                (b_snap, b_cur),
+                model,
+                model.min_samples,
+                3e-5,
+                max_trials=1000,
+                rng=np.random.default_rng(0),
+                stopping_rule=lambda progress: False,
+            )
 
         t_ransac = time_call(run, repeats)
         t_full = time_call(run_all_trials, max(1, repeats // 2))

@@ -11,7 +11,7 @@ from floorbot.errors import EstimationFailure, InputError
 from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.vision.features import Features
 from floorbot.vision.minwarp import RelativePose
-from floorbot.vision.ransac import RansacFailure, ransac
+from floorbot.vision.ransac import RansacFailure
 from floorbot.vision.relpose import (
     FivePointModel,
     PlanarTwoPointModel,
@@ -23,9 +23,6 @@ from floorbot.vision.relpose import (
     central_reprojection_error,
     estimate_relative_pose,
     estimate_relative_pose_from_bearings,
-    ransac_five_point,
-    ransac_two_point,
-    refine_two_point,
 )
 
 ESTIMATORS = ("two-point", "five-point")
@@ -432,68 +429,6 @@ def test_pipeline_failures_and_method_checks():
 
 
 # --- compiled two-point RANSAC -----------------------------------------------------------------
-@pytest.mark.parametrize("adaptive", [True, False])
-@pytest.mark.parametrize("outlier_ratio", [0.0, 0.5, 0.8])
-def test_compiled_two_point_ransac_equals_the_generic_estimator(adaptive, outlier_ratio):
-    """ransac_two_point draws the same samples and keeps the same hypothesis as ransac()."""
-    data_rng = np.random.default_rng(7)
-    f1, f2, _ = scene(data_rng, 0.4, -1.1, n=200, outlier_ratio=outlier_ratio, noise_rad=2e-3)
-    params = RelativePoseParams(max_trials=300)
-    for seed in range(8):
-        rng_a, rng_b = np.random.default_rng(seed), np.random.default_rng(seed)
-        generic = ransac(
-            (f1, f2),
-            PlanarTwoPointModel,
-            3,
-            params.residual_threshold,
-            max_trials=params.max_trials,
-            stop_probability=params.stop_probability,
-            rng=rng_a,
-            stopping_rule=None if adaptive else (lambda progress: False),
-        )
-        fast = ransac_two_point(f1, f2, rng_b, params, adaptive=adaptive)
-        assert fast.n_trials == generic.n_trials
-        assert fast.n_degenerate == generic.n_degenerate
-        assert np.array_equal(fast.inliers, generic.inliers)
-        assert (fast.model.psi, fast.model.alpha) == (generic.model.psi, generic.model.alpha)
-        assert np.array_equal(fast.residuals, generic.residuals)
-        assert rng_a.random() == rng_b.random()  # the generator advanced by the same draws
-        if not adaptive:
-            assert fast.n_trials == params.max_trials
-
-
-def test_compiled_two_point_ransac_refines_and_falls_back_for_few_data():
-    rng = np.random.default_rng(3)
-    f1, f2, _ = scene(rng, -0.2, 2.0, n=60, outlier_ratio=0.2, noise_rad=1e-3)
-    refined = ransac_two_point(f1, f2, np.random.default_rng(0), RelativePoseParams(refine=True))
-    generic = ransac(
-        (f1, f2),
-        PlanarTwoPointModel,
-        3,
-        3e-5,
-        rng=np.random.default_rng(0),
-        refine=refine_two_point,
-    )
-    assert refined.refined and generic.refined
-    assert refined.model.psi == generic.model.psi
-    assert refined.model.alpha == generic.model.alpha
-    # fewer than 12 data: uniform_sample uses Generator.choice, so the generic loop runs
-    few = ransac_two_point(f1[:8], f2[:8], np.random.default_rng(1))
-    ref = ransac((f1[:8], f2[:8]), PlanarTwoPointModel, 3, 3e-5, rng=np.random.default_rng(1))
-    assert few.n_trials == ref.n_trials and np.array_equal(few.inliers, ref.inliers)
-    with pytest.raises(InputError, match="bearings"):
-        ransac_two_point(f1, f2[:, :2], np.random.default_rng(0))
-
-
-def test_compiled_two_point_ransac_reports_degenerate_data():
-    same = np.tile([[0.0, 0.0, 1.0]], (20, 1))
-    result = ransac_two_point(
-        same, same, np.random.default_rng(0), RelativePoseParams(max_trials=5)
-    )
-    assert result.model is None and result.failure is RansacFailure.NO_VALID_MODEL
-    assert result.n_trials == 5 == result.n_degenerate
-
-
 def test_vectorized_error_kernel_equals_the_row_loop():
     """The (3, N) kernel used by every residual gives the (N, 3) kernel's values bit for bit."""
     rng = np.random.default_rng(11)
@@ -505,38 +440,3 @@ def test_vectorized_error_kernel_equals_the_row_loop():
     expected = _errors_kernel(rots, trans, f1, f2)
     assert np.array_equal(_errors(rots, trans, f1, f2), expected)
     assert np.isfinite(expected).all()
-
-
-@pytest.mark.parametrize("adaptive", [True, False])
-def test_lean_five_point_ransac_equals_the_generic_estimator(adaptive):
-    data_rng = np.random.default_rng(8)
-    f1, f2, _ = scene(data_rng, -0.7, 0.5, n=150, outlier_ratio=0.5, noise_rad=2e-3)
-    params = RelativePoseParams(max_trials=120)
-    for seed in range(4):
-        rng_a, rng_b = np.random.default_rng(seed), np.random.default_rng(seed)
-        generic = ransac(
-            (f1, f2),
-            FivePointModel,
-            8,
-            params.residual_threshold,
-            max_trials=params.max_trials,
-            rng=rng_a,
-            stopping_rule=None if adaptive else (lambda progress: False),
-        )
-        lean = ransac_five_point(f1, f2, rng_b, params, adaptive=adaptive)
-        assert (lean.n_trials, lean.n_degenerate) == (generic.n_trials, generic.n_degenerate)
-        assert np.array_equal(lean.inliers, generic.inliers)
-        assert np.array_equal(lean.model.rotation, generic.model.rotation)
-        assert np.array_equal(lean.model.translation, generic.model.translation)
-        assert rng_a.random() == rng_b.random()
-    # non-finite data and too few data take the generic loop
-    f2_nan = f2.copy()
-    f2_nan[0] = np.nan
-    a = ransac_five_point(f1, f2_nan, np.random.default_rng(0), params)
-    b = ransac((f1, f2_nan), FivePointModel, 8, 3e-5, max_trials=120, rng=np.random.default_rng(0))
-    assert a.n_trials == b.n_trials and np.array_equal(a.inliers, b.inliers)
-    few = ransac_five_point(f1[:20], f2[:20], np.random.default_rng(0), params)
-    ref = ransac(
-        (f1[:20], f2[:20]), FivePointModel, 8, 3e-5, max_trials=120, rng=np.random.default_rng(0)
-    )
-    assert few.n_trials == ref.n_trials and np.array_equal(few.inliers, ref.inliers)

@@ -74,9 +74,7 @@ from floorbot.geometry import wrap_angle
 from floorbot.vision.features import Features, match_features
 from floorbot.vision.ransac import (
     RansacFailure,
-    RansacProgress,
     RansacResult,
-    adaptive_stopping,
     ransac,
 )
 
@@ -95,8 +93,6 @@ __all__ = [
     "central_reprojection_error",
     "estimate_relative_pose",
     "estimate_relative_pose_from_bearings",
-    "ransac_five_point",
-    "ransac_two_point",
     "refine_five_point",
     "refine_two_point",
 ]
@@ -401,7 +397,6 @@ class PlanarTwoPointModel(_CentralRelativePose):
     solver_samples: ClassVar[int] = 2
 
     def __init__(self, orientation_rad: float, bearing_rad: float) -> None:
-        # the compiled RANSAC (ransac_two_point) builds its hypotheses with the same kernels
         self.psi = _wrap(float(orientation_rad))
         self.alpha = _wrap(float(bearing_rad))
         self.rotation, self.translation = _planar_rt(self.psi, self.alpha)
@@ -708,325 +703,6 @@ def _five_point_finish(
     return True, rots[best].copy(), trans[best].copy()
 
 
-@njit(cache=True, nogil=True, boundscheck=False)
-def _two_point_ransac_kernel(
-    rng: np.random.Generator,
-    f1: NDArray[np.float64],
-    f2: NDArray[np.float64],
-    f1t: NDArray[np.float64],
-    f2t: NDArray[np.float64],
-    threshold: float,
-    max_trials: int,
-    stop_probability: float,
-    adaptive: bool,
-) -> tuple[int, int, bool, float, float, NDArray[np.bool_]]:  # pragma: no cover - compiled
-    """:func:`floorbot.vision.ransac.ransac` with :class:`PlanarTwoPointModel`, compiled.
-
-    The same steps on the same random numbers: ``uniform_sample`` (i.i.d. ``floor(n U)``
-    triples, redrawn until distinct; needs ``n >= 12``), ``PlanarTwoPointModel.from_estimate``
-    of the sample, OpenGV residuals of all data, ranking by consensus size then by the lower
-    residual sum, and the adaptive stop of ``adaptive_stopping``. Returns trials, degenerate
-    trials, whether a model was found, the best sample's raw (ψ, α) and its consensus set.
-    """
-    n = f1.shape[0]
-    k = 3  # PlanarTwoPointModel.min_samples
-    eps = np.finfo(np.float64).eps
-    log_nom = math.log(max(eps, 1.0 - stop_probability))
-    best_inliers = np.zeros(n, dtype=np.bool_)
-    inliers = np.zeros(n, dtype=np.bool_)
-    best_count = 0
-    best_sum = np.inf
-    have_model = False
-    best_psi = 0.0
-    best_alpha = 0.0
-    n_trials = 0
-    n_degenerate = 0
-    p = np.empty((k, 3))
-    q = np.empty((k, 3))
-    res = np.empty(n)
-    while n_trials < max_trials:
-        n_trials += 1
-        while True:
-            u = rng.random(k)
-            i0, i1, i2 = int(u[0] * n), int(u[1] * n), int(u[2] * n)
-            if i0 != i1 and i0 != i2 and i1 != i2:
-                break
-        for c in range(3):
-            p[0, c], p[1, c], p[2, c] = f1[i0, c], f1[i1, c], f1[i2, c]
-            q[0, c], q[1, c], q[2, c] = f2[i0, c], f2[i1, c], f2[i2, c]
-        ok, psi, alpha = _two_point_minimal(p, q)
-        if not ok:
-            n_degenerate += 1
-        else:
-            rot, t = _planar_rt(_wrap(psi), _wrap(alpha))
-            _errors_one(rot, t, f1t, f2t, res)
-            count = 0
-            total = 0.0
-            for i in range(n):
-                inside = abs(res[i]) < threshold
-                inliers[i] = inside
-                if inside:
-                    count += 1
-                    total += abs(res[i])
-            if count > best_count or (count == best_count and not have_model):
-                better = True
-            elif count == best_count:
-                better = total < best_sum
-            else:
-                better = False
-            if better:
-                have_model = True
-                best_count, best_sum = count, total
-                best_psi, best_alpha = psi, alpha
-                best_inliers[:] = inliers
-        if have_model and adaptive:
-            # required_trials(best_count, n, k, stop_probability)
-            if stop_probability <= 0.0:
-                break
-            if best_count > 0:
-                w = min(1.0, best_count / n)
-                denom = min(1.0 - eps, max(eps, 1.0 - math.pow(w, float(k))))
-                if n_trials >= math.ceil(log_nom / math.log(denom)):
-                    break
-    return n_trials, n_degenerate, have_model, best_psi, best_alpha, best_inliers
-
-
-def ransac_two_point(
-    bearings_snapshot: NDArray[np.float64],
-    bearings_current: NDArray[np.float64],
-    rng: np.random.Generator,
-    params: RelativePoseParams | None = None,
-    *,
-    adaptive: bool = True,
-) -> RansacResult:
-    """Two-point RANSAC (Section 3.2.3.2) as one compiled loop.
-
-    The result of ``ransac((bearings_snapshot, bearings_current), PlanarTwoPointModel, 3,
-    params.residual_threshold, max_trials=..., stop_probability=..., rng=rng,
-    refine=refine_two_point if params.refine else None)`` — same samples drawn from ``rng``
-    (which advances as there), same hypotheses, consensus sets, trial counts and model — at a
-    few microseconds per trial instead of ~50 µs of Python per trial. One difference is
-    possible in principle: hypotheses with equal consensus sizes are ranked by their residual
-    sums, which are added sequentially here and pairwise by NumPy there, so two different
-    hypotheses whose sums differ only by rounding could be ranked differently.
-
-    Parameters
-    ----------
-    bearings_snapshot, bearings_current : (N, 3) float64 ndarray
-        Unit bearings, finite (as :func:`estimate_relative_pose_from_bearings` prepares them).
-    rng : numpy.random.Generator
-    params : RelativePoseParams, optional
-        Threshold ε, trial limit, stop probability and refinement.
-    adaptive : bool
-        ``False`` runs all ``params.max_trials`` trials (no adaptive stop; for benchmarks).
-
-    Returns
-    -------
-    RansacResult
-        As :func:`floorbot.vision.ransac.ransac`; ``model`` is a :class:`PlanarTwoPointModel`.
-    """
-    params = RelativePoseParams() if params is None else params
-    f1 = np.ascontiguousarray(bearings_snapshot, dtype=np.float64)
-    f2 = np.ascontiguousarray(bearings_current, dtype=np.float64)
-    if f1.ndim != 2 or f1.shape[1] != 3 or f1.shape != f2.shape:
-        raise InputError("bearings", f"expected two (N, 3) arrays, got {f1.shape}, {f2.shape}")
-    refine = refine_two_point if params.refine else None
-    n = f1.shape[0]
-    k = PlanarTwoPointModel.min_samples
-    if 4 * k > n:  # uniform_sample draws with Generator.choice here: the generic loop
-        return ransac(
-            (f1, f2),
-            PlanarTwoPointModel,
-            k,
-            params.residual_threshold,
-            max_trials=params.max_trials,
-            stop_probability=params.stop_probability,
-            rng=rng,
-            refine=refine,
-            stopping_rule=None if adaptive else (lambda progress: False),
-        )
-    n_trials, n_degenerate, found, psi, alpha, inliers = _two_point_ransac_kernel(
-        rng,
-        f1,
-        f2,
-        _by_coordinate(f1),
-        _by_coordinate(f2),
-        float(params.residual_threshold),
-        int(params.max_trials),
-        float(params.stop_probability),
-        bool(adaptive),
-    )
-    if not found:
-        return RansacResult(
-            None,
-            np.zeros(n, dtype=bool),
-            int(n_trials),
-            int(n_degenerate),
-            failure=RansacFailure.NO_VALID_MODEL,
-        )
-    best = PlanarTwoPointModel(psi, alpha)
-    final, refined = best, False
-    if refine is not None and inliers.any():
-        candidate = refine(best, (f1[inliers], f2[inliers]))
-        if candidate is not None:
-            final, refined = candidate, True
-    return RansacResult(
-        final,
-        inliers,
-        int(n_trials),
-        int(n_degenerate),
-        residuals=np.asarray(final.residuals((f1, f2)), dtype=np.float64),
-        refined=refined,
-        consensus_model=best,
-    )
-
-
-@njit(cache=True, nogil=True, boundscheck=False)
-def _consensus(
-    rotation: NDArray[np.float64],
-    translation: NDArray[np.float64],
-    f1t: NDArray[np.float64],
-    f2t: NDArray[np.float64],
-    threshold: float,
-    res: NDArray[np.float64],
-    inliers: NDArray[np.bool_],
-) -> tuple[int, float]:  # pragma: no cover - compiled
-    """Residuals of one hypothesis into ``res``, its consensus set into ``inliers``; returns the
-    consensus size and the sum of the inlier residuals (added sequentially)."""
-    _errors_one(rotation, translation, f1t, f2t, res)
-    count = 0
-    total = 0.0
-    for i in range(res.shape[0]):
-        inside = abs(res[i]) < threshold
-        inliers[i] = inside
-        if inside:
-            count += 1
-            total += abs(res[i])
-    return count, total
-
-
-def ransac_five_point(
-    bearings_snapshot: NDArray[np.float64],
-    bearings_current: NDArray[np.float64],
-    rng: np.random.Generator,
-    params: RelativePoseParams | None = None,
-    *,
-    adaptive: bool = True,
-) -> RansacResult:
-    """Five-point RANSAC (Section 3.2.3.2) in a lean loop.
-
-    The result of ``ransac((bearings_snapshot, bearings_current), FivePointModel, 8, ...)``
-    with the same samples, hypotheses, consensus sets and trial counts, and the same caveat as
-    :func:`ransac_two_point` (residual sums of equal-size consensus sets are added
-    sequentially). The minimal solver is still poselib's, called from Python; sampling and model
-    building follow ``uniform_sample`` and :meth:`FivePointModel.from_estimate` step by step,
-    and the residuals, consensus test and ranking run in one compiled call, which removes most
-    of the generic loop's per-trial overhead (~100 µs down to ~30 µs, most of it poselib's).
-
-    Parameters
-    ----------
-    bearings_snapshot, bearings_current : (N, 3) float64 ndarray
-        Unit bearings.
-    rng : numpy.random.Generator
-    params : RelativePoseParams, optional
-    adaptive : bool
-        ``False`` runs all ``params.max_trials`` trials (for benchmarks).
-
-    Returns
-    -------
-    RansacResult
-        As :func:`floorbot.vision.ransac.ransac`; ``model`` is a :class:`FivePointModel`.
-    """
-    params = RelativePoseParams() if params is None else params
-    f1 = np.ascontiguousarray(bearings_snapshot, dtype=np.float64)
-    f2 = np.ascontiguousarray(bearings_current, dtype=np.float64)
-    if f1.ndim != 2 or f1.shape[1] != 3 or f1.shape != f2.shape:
-        raise InputError("bearings", f"expected two (N, 3) arrays, got {f1.shape}, {f2.shape}")
-    refine = refine_five_point if params.refine else None
-    n = f1.shape[0]
-    k = FivePointModel.min_samples
-    if 4 * k > n or not (np.isfinite(f1).all() and np.isfinite(f2).all()):
-        # Generator.choice sampling, or non-finite samples to reject: the generic loop
-        return ransac(
-            (f1, f2),
-            FivePointModel,
-            k,
-            params.residual_threshold,
-            max_trials=params.max_trials,
-            stop_probability=params.stop_probability,
-            rng=rng,
-            refine=refine,
-            stopping_rule=None if adaptive else (lambda progress: False),
-        )
-    f1t, f2t = _by_coordinate(f1), _by_coordinate(f2)
-    threshold = float(params.residual_threshold)
-    stop = adaptive_stopping(params.stop_probability)
-    s = FivePointModel.solver_samples
-    res = np.empty(n)
-    inliers = np.zeros(n, dtype=bool)
-    best_inliers = np.zeros(n, dtype=bool)
-    best: FivePointModel | None = None
-    best_count, best_sum = 0, math.inf
-    n_trials = n_degenerate = 0
-    while n_trials < params.max_trials:
-        n_trials += 1
-        while True:  # uniform_sample
-            idx = (rng.random(k) * n).astype(np.intp)
-            if len(set(idx.tolist())) == k:
-                break
-        p, q = f1[idx], f2[idx]
-        model = None
-        if not (_has_repeats(p, s) or _has_repeats(q, s)):
-            essentials = poselib.essential_matrix_5pt(q[:s], p[:s])
-            if essentials:
-                ok, rot, tr = _five_point_finish(np.array(essentials, dtype=np.float64), p, q)
-                if ok:
-                    model = FivePointModel(rot, tr)
-        if model is None:
-            n_degenerate += 1
-        else:
-            count, total = _consensus(
-                model.rotation, model.translation, f1t, f2t, threshold, res, inliers
-            )
-            if count > best_count or (count == best_count and best is None):
-                better = True
-            elif count == best_count:
-                better = total < best_sum
-            else:
-                better = False
-            if better:
-                best, best_count, best_sum = model, count, total
-                best_inliers[:] = inliers
-        if (
-            best is not None
-            and adaptive
-            and stop(RansacProgress(n_trials, n, k, best_count, best_sum))
-        ):
-            break
-    if best is None:
-        return RansacResult(
-            None,
-            np.zeros(n, dtype=bool),
-            n_trials,
-            n_degenerate,
-            failure=RansacFailure.NO_VALID_MODEL,
-        )
-    final, refined = best, False
-    if refine is not None and best_count > 0:
-        candidate = refine(best, (f1[best_inliers], f2[best_inliers]))
-        if candidate is not None:
-            final, refined = candidate, True
-    return RansacResult(
-        final,
-        best_inliers,
-        n_trials,
-        n_degenerate,
-        residuals=np.asarray(final.residuals((f1, f2)), dtype=np.float64),
-        refined=refined,
-        consensus_model=best,
-    )
-
-
 ESTIMATORS: dict[str, type[PlanarTwoPointModel] | type[FivePointModel]] = {
     "two-point": PlanarTwoPointModel,
     "five-point": FivePointModel,
@@ -1257,8 +933,21 @@ def estimate_relative_pose_from_bearings(
     n_given = f1.shape[0]
     f1, f2 = f1[valid], f2[valid]
     result: RansacResult
-    fast = ransac_two_point if model_class is PlanarTwoPointModel else ransac_five_point
-    result = fast(f1, f2, rng, params)
+    refine = (
+        (refine_two_point if model_class is PlanarTwoPointModel else refine_five_point)
+        if params.refine
+        else None
+    )
+    result = ransac(
+        (f1, f2),
+        model_class,
+        model_class.min_samples,
+        params.residual_threshold,
+        max_trials=params.max_trials,
+        stop_probability=params.stop_probability,
+        rng=rng,
+        refine=refine,
+    )
     if result.model is None:
         assert result.failure is not None
         raise RelativePoseFailure(result.failure, str(estimator), method, int(f1.shape[0]))
