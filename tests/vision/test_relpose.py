@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from numba import njit
 
 from floorbot.errors import EstimationFailure, InputError
 from floorbot.geometry import Pose2D, wrap_angle
@@ -18,7 +19,6 @@ from floorbot.vision.relpose import (
     RelativePoseFailure,
     RelativePoseParams,
     _errors,
-    _errors_kernel,
     bearings_in_robot,
     central_reprojection_error,
     estimate_relative_pose,
@@ -429,6 +429,60 @@ def test_pipeline_failures_and_method_checks():
 
 
 # --- compiled two-point RANSAC -----------------------------------------------------------------
+@njit(cache=True)
+def _errors_kernel(
+    rotations: np.ndarray,
+    translations: np.ndarray,
+    f1: np.ndarray,
+    f2: np.ndarray,
+) -> np.ndarray:
+    """OpenGV errors (K, N) on (N, 3) bearings: the plain row loop, the reference of the
+    vectorized kernel in ``floorbot.vision.relpose``."""
+    k_count, n = rotations.shape[0], f1.shape[0]
+    out = np.empty((k_count, n))
+    for k in range(k_count):
+        r = rotations[k]
+        tx, ty, tz = translations[k, 0], translations[k, 1], translations[k, 2]
+        for i in range(n):
+            ax, ay, az = f1[i, 0], f1[i, 1], f1[i, 2]
+            # current bearing in the snapshot frame
+            bx = r[0, 0] * f2[i, 0] + r[0, 1] * f2[i, 1] + r[0, 2] * f2[i, 2]
+            by = r[1, 0] * f2[i, 0] + r[1, 1] * f2[i, 1] + r[1, 2] * f2[i, 2]
+            bz = r[2, 0] * f2[i, 0] + r[2, 1] * f2[i, 1] + r[2, 2] * f2[i, 2]
+            c = ax * bx + ay * by + az * bz
+            det = c * c - 1.0  # A = [[1, -c], [c, -1]] for unit vectors
+            if det > -1e-12:
+                # (anti)parallel rays: OpenGV's system is singular (NaN); we put the point at
+                # infinity along f1, which reprojects as f1 into both views
+                e = 0.5 * ((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2)
+            else:
+                b0 = tx * ax + ty * ay + tz * az
+                b1 = tx * bx + ty * by + tz * bz
+                lam0 = (c * b1 - b0) / det
+                lam1 = (b1 - c * b0) / det
+                px = 0.5 * (lam0 * ax + tx + lam1 * bx)  # midpoint, snapshot frame
+                py = 0.5 * (lam0 * ay + ty + lam1 * by)
+                pz = 0.5 * (lam0 * az + tz + lam1 * bz)
+                n1 = math.sqrt(px * px + py * py + pz * pz)
+                qx, qy, qz = px - tx, py - ty, pz - tz
+                n2 = math.sqrt(qx * qx + qy * qy + qz * qz)
+                if n1 < 1e-300 or n2 < 1e-300:
+                    e = 4.0
+                else:
+                    # 1 - f·r = |f - r|^2 / 2 for unit f, r; the second term compared after
+                    # rotating the current bearing into the snapshot frame
+                    e = 0.5 * (
+                        (ax - px / n1) ** 2
+                        + (ay - py / n1) ** 2
+                        + (az - pz / n1) ** 2
+                        + (bx - qx / n2) ** 2
+                        + (by - qy / n2) ** 2
+                        + (bz - qz / n2) ** 2
+                    )
+            out[k, i] = e if math.isfinite(e) else 4.0
+    return out
+
+
 def test_vectorized_error_kernel_equals_the_row_loop():
     """The (3, N) kernel used by every residual gives the (N, 3) kernel's values bit for bit."""
     rng = np.random.default_rng(11)

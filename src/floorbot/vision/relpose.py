@@ -145,63 +145,6 @@ def _rotvec_matrix(w: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def _errors_kernel(
-    rotations: NDArray[np.float64],
-    translations: NDArray[np.float64],
-    f1: NDArray[np.float64],
-    f2: NDArray[np.float64],
-) -> NDArray[np.float64]:  # pragma: no cover - compiled
-    """OpenGV errors (K, N) on (N, 3) bearings: the plain row loop of the module docstring.
-
-    The estimators use :func:`_errors_one` (same operations, vectorizable); this loop is kept
-    as its readable reference, and a test checks that both agree bit for bit.
-    """
-    k_count, n = rotations.shape[0], f1.shape[0]
-    out = np.empty((k_count, n))
-    for k in range(k_count):
-        r = rotations[k]
-        tx, ty, tz = translations[k, 0], translations[k, 1], translations[k, 2]
-        for i in range(n):
-            ax, ay, az = f1[i, 0], f1[i, 1], f1[i, 2]
-            # current bearing in the snapshot frame
-            bx = r[0, 0] * f2[i, 0] + r[0, 1] * f2[i, 1] + r[0, 2] * f2[i, 2]
-            by = r[1, 0] * f2[i, 0] + r[1, 1] * f2[i, 1] + r[1, 2] * f2[i, 2]
-            bz = r[2, 0] * f2[i, 0] + r[2, 1] * f2[i, 1] + r[2, 2] * f2[i, 2]
-            c = ax * bx + ay * by + az * bz
-            det = c * c - 1.0  # A = [[1, -c], [c, -1]] for unit vectors
-            if det > -1e-12:
-                # (anti)parallel rays: OpenGV's system is singular (NaN); we put the point at
-                # infinity along f1, which reprojects as f1 into both views
-                e = 0.5 * ((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2)
-            else:
-                b0 = tx * ax + ty * ay + tz * az
-                b1 = tx * bx + ty * by + tz * bz
-                lam0 = (c * b1 - b0) / det
-                lam1 = (b1 - c * b0) / det
-                px = 0.5 * (lam0 * ax + tx + lam1 * bx)  # midpoint, snapshot frame
-                py = 0.5 * (lam0 * ay + ty + lam1 * by)
-                pz = 0.5 * (lam0 * az + tz + lam1 * bz)
-                n1 = math.sqrt(px * px + py * py + pz * pz)
-                qx, qy, qz = px - tx, py - ty, pz - tz
-                n2 = math.sqrt(qx * qx + qy * qy + qz * qz)
-                if n1 < 1e-300 or n2 < 1e-300:
-                    e = 4.0
-                else:
-                    # 1 - f·r = |f - r|^2 / 2 for unit f, r; the second term compared after
-                    # rotating the current bearing into the snapshot frame
-                    e = 0.5 * (
-                        (ax - px / n1) ** 2
-                        + (ay - py / n1) ** 2
-                        + (az - pz / n1) ** 2
-                        + (bx - qx / n2) ** 2
-                        + (by - qy / n2) ** 2
-                        + (bz - qz / n2) ** 2
-                    )
-            out[k, i] = e if math.isfinite(e) else 4.0
-    return out
-
-
-@njit(cache=True, nogil=True, boundscheck=False)
 def _errors_one(
     r: NDArray[np.float64],
     t: NDArray[np.float64],
@@ -209,10 +152,11 @@ def _errors_one(
     f2t: NDArray[np.float64],
     out: NDArray[np.float64],
 ) -> None:  # pragma: no cover - compiled
-    """:func:`_errors_kernel` for one hypothesis on bearings stored by coordinate (3, N).
+    """OpenGV errors of one hypothesis on bearings stored by coordinate (3, N) (module docstring).
 
-    The same operations in the same order (identical results), written without branches and
-    on contiguous coordinate rows so that LLVM vectorizes it: ~3x faster than the (N, 3) loop.
+    Written without branches on contiguous coordinate rows so that LLVM vectorizes it (~3x
+    faster than a loop over (N, 3) rows); ``tests/vision/test_relpose.py`` keeps the plain row
+    loop as its reference and checks that both agree bit for bit.
     """
     n = f1t.shape[1]
     r00, r01, r02 = r[0, 0], r[0, 1], r[0, 2]
