@@ -24,6 +24,7 @@ which gives jagged edges (gradient directions ~9 deg RMS off the edge normal).
 
 from __future__ import annotations
 
+import functools
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import asdict
@@ -176,13 +177,9 @@ def build_database(
     ]
     n_chunks = max(1, min(len(jobs), 4 * max(1, workers)))
     chunks = [list(c) for c in np.array_split(np.arange(len(jobs)), n_chunks) if len(c)]
+    fn = render_chunk or functools.partial(_render_chunk, pixel_samples=PIXEL_SAMPLES[resolution])
     parts = Parallel(n_jobs=workers)(
-        delayed(render_chunk)(world_name, lighting, resolution, [jobs[i] for i in c])
-        if render_chunk is not None
-        else delayed(_render_chunk)(
-            world_name, lighting, resolution, [jobs[i] for i in c], PIXEL_SAMPLES[resolution]
-        )
-        for c in chunks
+        delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
     )
     images = [img for part in parts for img in part]
     meta: dict[str, Any] = {
