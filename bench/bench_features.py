@@ -31,13 +31,11 @@ from pathlib import Path
 from typing import Any
 
 import cv2
-import numba
 import numpy as np
 import skimage.data
 import yaml
-from threadpoolctl import threadpool_limits
 
-from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
+from floorbot.benchmarking import BenchRow, TimingStats, format_table, single_core, time_call
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.vision.features import (
@@ -295,9 +293,7 @@ def main(repeats: int = 7) -> None:
     ref_dir = _reference_dir()
     tables = yaml.safe_load((ref_dir / "thesis-tables.yaml").read_text(encoding="utf-8"))
     phases = _phase_tables(ref_dir / "fleer2018-dissertation.md")
-    cv2.setNumThreads(1)  # single core, as in Section 3.2.4.2 (OpenCV, BLAS, numba)
-    numba.set_num_threads(1)
-    with threadpool_limits(1):
+    with single_core():  # as in Section 3.2.4.2
         _run(tables, phases, repeats)
 
 

@@ -30,7 +30,7 @@ import cv2
 import numpy as np
 import yaml
 
-from floorbot.benchmarking import BenchRow, TimingStats, format_table, time_call
+from floorbot.benchmarking import BenchRow, TimingStats, format_table, single_core, time_call
 from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.camera.unfold import Unfolder
 from floorbot.errors import InputError
@@ -74,12 +74,8 @@ def _cpu_time_call(fn: Callable[[], object], repeats: int) -> TimingStats:
 
 def main(repeats: int = 15) -> None:
     """Print medians of the min-warping phases beside Table 3.9 / 3.10 desktop medians."""
-    threads = cv2.getNumThreads()
-    cv2.setNumThreads(1)
-    try:
+    with single_core():
         _run(repeats)
-    finally:
-        cv2.setNumThreads(threads)
 
 
 def _run(repeats: int) -> None:

@@ -46,10 +46,10 @@ from dataclasses import replace
 from typing import Any
 
 import cv2
-import numba
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from floorbot.benchmarking import single_core
 from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.camera.unfold import Unfolder, UnfoldParams
 from floorbot.errors import EstimationFailure
@@ -294,8 +294,11 @@ def _table(
 
 def main(repeats: int = 5) -> None:
     """Time the homing scenario of every method on rendered lab image pairs, both resolutions."""
-    cv2.setNumThreads(1)  # one core, Section 3.2.4.2
-    numba.set_num_threads(1)
+    with single_core():  # Section 3.2.4.2
+        _main(repeats)
+
+
+def _main(repeats: int) -> None:
     rng = np.random.default_rng(SEED)
     poses = _poses(rng)
     pairs = _pairs(rng)

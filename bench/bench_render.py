@@ -13,11 +13,9 @@ from __future__ import annotations
 import functools
 import time
 
-import cv2
 import numpy as np
-from threadpoolctl import threadpool_limits
 
-from floorbot.benchmarking import BenchRow, format_table, time_call
+from floorbot.benchmarking import BenchRow, format_table, single_core, time_call
 from floorbot.camera.render import Renderer
 from floorbot.geometry import Pose2D
 from floorbot.world.resolve import resolve_world
@@ -25,13 +23,8 @@ from floorbot.world.resolve import resolve_world
 
 def main(repeats: int = 7) -> None:
     """Time default- and high-quality renders in built-in worlds and print Markdown tables."""
-    threads = cv2.getNumThreads()
-    cv2.setNumThreads(1)
-    try:
-        with threadpool_limits(1):
-            _run(repeats)
-    finally:
-        cv2.setNumThreads(threads)
+    with single_core():
+        _run(repeats)
 
 
 def _render_and_record(

@@ -21,10 +21,9 @@ import time
 from collections.abc import Callable
 from dataclasses import replace
 
-import cv2
 import numpy as np
 
-from floorbot.benchmarking import BenchRow, format_table, time_call
+from floorbot.benchmarking import BenchRow, format_table, single_core, time_call
 from floorbot.camera.calibration import calibrated_robot_camera, robot_lens
 from floorbot.errors import InputError
 from floorbot.experiments.thesis import thesis_table
@@ -76,7 +75,11 @@ def _cpu_median_ms(call: Callable[[], object], n: int) -> float:
 
 def main(repeats: int = 15) -> None:
     """Print median ms per image for every method/variant beside Table 4.4 (desktop)."""
-    cv2.setNumThreads(1)
+    with single_core():
+        _main(repeats)
+
+
+def _main(repeats: int) -> None:
     camera = calibrated_robot_camera("half")
     rng = np.random.default_rng(0)
     random_tilts = [

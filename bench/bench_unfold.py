@@ -6,10 +6,9 @@ core). Run with ``floorbot bench unfold``.
 
 from __future__ import annotations
 
-import cv2
 import numpy as np
 
-from floorbot.benchmarking import BenchRow, format_table, time_call
+from floorbot.benchmarking import BenchRow, format_table, single_core, time_call
 from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.camera.unfold import Unfolder, UnfoldParams
 
@@ -19,12 +18,8 @@ def main(repeats: int = 15) -> None:
 
     OpenCV runs single-threaded here, like the dissertation's single-core measurements.
     """
-    threads = cv2.getNumThreads()
-    cv2.setNumThreads(1)
-    try:
+    with single_core():
         _run(repeats)
-    finally:
-        cv2.setNumThreads(threads)
 
 
 def _run(repeats: int) -> None:

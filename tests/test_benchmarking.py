@@ -23,3 +23,17 @@ def test_format_table_ratio():
     assert "| x |" in table and "ref" in table
     ratio = float(table.splitlines()[-1].split("|")[-2])
     assert ratio == pytest.approx(stats.median_ms / 2.0, abs=0.01)
+
+
+def test_single_core_limits_and_restores_the_thread_pools():
+    import cv2
+    import numba
+    from threadpoolctl import threadpool_info
+
+    from floorbot.benchmarking import single_core
+
+    before = (cv2.getNumThreads(), numba.get_num_threads())
+    with single_core():
+        assert cv2.getNumThreads() == 1 and numba.get_num_threads() == 1
+        assert all(pool["num_threads"] == 1 for pool in threadpool_info())
+    assert (cv2.getNumThreads(), numba.get_num_threads()) == before

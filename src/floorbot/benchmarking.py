@@ -7,7 +7,8 @@ noisy, and print the dissertation's figure beside ours. Nothing here asserts on 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +22,25 @@ class TimingStats:
     p95_ms: float
     min_ms: float
     repeats: int
+
+
+@contextmanager
+def single_core() -> Iterator[None]:
+    """Run the block on one core, as the dissertation's single-core timings (Section 3.2.4.2):
+    OpenCV, numba and the BLAS/OpenMP pools limited to one thread, restored afterwards."""
+    import cv2
+    import numba
+    from threadpoolctl import threadpool_limits
+
+    cv_threads, numba_threads = cv2.getNumThreads(), numba.get_num_threads()
+    cv2.setNumThreads(1)
+    numba.set_num_threads(1)
+    try:
+        with threadpool_limits(1):
+            yield
+    finally:
+        cv2.setNumThreads(cv_threads)
+        numba.set_num_threads(numba_threads)
 
 
 def time_call(fn: Callable[[], object], repeats: int = 7, warmup: int = 1) -> TimingStats:
