@@ -162,7 +162,9 @@ def test_day_and_night_differ_strongly(renderer: Renderer) -> None:
     roles = np.where(faces >= 0, renderer.scene.face_role[np.maximum(faces, 0)], -1)
     pane, lamp = roles == ROLE_ID["pane"], roles == ROLE_ID["lamp"]
     assert pane.sum() > 100 and lamp.sum() > 10
-    assert day.image[pane].mean() > 240 and night.image[pane].mean() < 0.5 * day.image[pane].mean()
+    # (the median: frame and mullions, up to 10 cm wide, are part of the pane's faces)
+    assert np.median(day.image[pane]) > 240
+    assert night.image[pane].mean() < 0.5 * day.image[pane].mean()
     assert night.image[lamp].mean() > 250
 
 
@@ -368,3 +370,34 @@ def test_pixel_samples_area_sample_the_pixels(renderer: Renderer) -> None:
     )
     with pytest.raises(InputError, match="pixel_samples"):
         RenderParams(pixel_samples=0)
+
+
+def test_interreflection_ambient_follows_the_radiosity_estimate(renderer: Renderer) -> None:
+    from floorbot.camera.lighting import LightingParams, enclosure, scene_lighting
+
+    scene = renderer.scene
+    rho, area = enclosure(scene)
+    # two rooms 8 x 3.5 m: shell = 2 floors + perimeter x height, plus the furniture's faces
+    world = scene.world
+    shell = 2 * 28.0 + 23.0 * world.ceiling_height_m
+    assert shell < area < shell + 40.0
+    assert 0.3 < rho < 0.9
+    night = scene_lighting(scene, "night", LightingParams())
+    # two ceiling lamps of intensity 1, Lambertian with the diffuser's sideways fraction s
+    s = LightingParams().lamp_side_emission
+    flux = 2 * (s * 2 * np.pi + (1 - s) * np.pi) * (0.5 + 0.5 * 1.0)
+    assert night.lights.flux == pytest.approx(flux, rel=1e-6)
+    assert night.ambient_irradiance == pytest.approx(rho**2 / (1 - rho) * flux / area, rel=1e-6)
+    none = scene_lighting(scene, "night", LightingParams(ambient_scale=0.0))
+    assert none.ambient_irradiance == 0.0
+    # the ambient brightens shadowed texels: lightmap minimum rises by exactly E_amb
+    lit = night.lightmap.irradiance
+    dark = none.lightmap.irradiance
+    assert np.allclose(lit - dark, night.ambient_irradiance, atol=1e-5)
+
+
+def test_bad_ambient_scale_is_refused() -> None:
+    from floorbot.camera.lighting import LightingParams
+
+    with pytest.raises(InputError, match="ambient_scale"):
+        LightingParams(ambient_scale=-1.0)

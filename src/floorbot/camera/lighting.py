@@ -13,7 +13,19 @@ space. Our renderer is a fast approximation of that (our choices, the dissertati
   spatially blurred visibility ``V_blur`` and the distance ``r_b`` to the light's "bounce
   centroid" (below a lamp at a quarter of the ceiling height, 1.5 m into the room for a
   window), so that shadowed sides, ceilings and the rooms next to a lit room receive some light;
-  plus a small global floor.
+  plus a uniform **interreflection ambient** for the second and later bounces (below).
+* **Interreflection ambient.** A room with walls, floor and ceiling of mean albedo ``rho``
+  returns much of its light: with flux ``Phi`` entering an enclosure of area ``A``, the first
+  bounce leaves ``rho Phi`` and the sum of all further bounces the geometric series
+  ``rho^2 Phi / (1 - rho)``, which the ambient term of progressive radiosity (Cohen, Chen,
+  Wallace and Greenberg 1988) spreads evenly: ``E_amb = rho^2 Phi / ((1 - rho) A)``. We take
+  ``A`` as the shell of the floor plan (floor, ceiling, perimeter x ceiling height) plus the
+  furniture's faces, ``rho`` as the area-weighted mean albedo of all opaque faces, ``Phi`` from
+  the lobes of the lights (:attr:`LightArrays.flux`). The first bounce stays the local indirect
+  term above. Rooms of an apartment share one ambient value (light passing doors is not
+  modelled). Without this term (it was a floor ten times weaker) shading edges dominated the
+  images, and the day and night renders of a place differed far more than real photographs:
+  min-warping across day and night failed (``docs/renderer.md``).
 * **Visibility.** In the default quality we look ``V`` up in a precomputed light-visibility grid
   (cells of 6 cm over the floor plan at five heights; one Embree shadow query per cell and light,
   computed once per world and lighting set), trilinearly interpolated at the shaded point moved
@@ -34,7 +46,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -61,7 +73,7 @@ class LightingParams:
     indirect_radius_m: float = 1.5  # r_i
     bounce_height_fraction: float = 0.25  # indirect light comes from mid-height below a lamp
     window_bounce_depth_m: float = 1.5  # ... and from this far inside the room for a window
-    ambient_floor: float = 0.004  # global floor, times the set's total intensity per m^2
+    ambient_scale: float = 1.0  # multiple of the interreflection ambient E_amb (0 = none)
     lamp_softening_m: float = 0.12
     lamp_side_emission: float = 0.3  # isotropic fraction of a ceiling lamp's lobe (diffuser)
     window_tilt_down_rad: float = 0.35  # daylight lobe axis below the horizontal
@@ -69,6 +81,14 @@ class LightingParams:
     window_samples: int = 3  # per side; area samples for exact window shadows (high quality)
     lightmaps: bool = True  # default quality: interpolate precomputed lightmaps (else per pixel)
     lightmap_cell_m: float = 0.04  # texel size of the lightmaps (our choice)
+
+    def __post_init__(self) -> None:
+        if not (self.ambient_scale >= 0.0 and math.isfinite(self.ambient_scale)):
+            raise InputError(
+                "LightingParams",
+                f"must be finite and >= 0, got {self.ambient_scale}",
+                "ambient_scale",
+            )
 
 
 @dataclass(frozen=True)
@@ -99,6 +119,17 @@ class LightArrays:
     def count(self) -> int:
         """Number of lights."""
         return len(self.indices)
+
+    @property
+    def flux(self) -> float:
+        """Total emitted flux ``sum I * integral of the lobe over the sphere`` (W for I in W/sr).
+
+        Isotropic: ``4 pi I``. Lambertian with sideways fraction ``s``: ``(s 2 pi + (1 - s) pi) I``
+        over the front hemisphere, the half above the light scaled by ``up``.
+        """
+        i = self.intensity.astype(np.float64)
+        lam = (self.side * 2.0 * math.pi + (1.0 - self.side) * math.pi) * (0.5 + 0.5 * self.up)
+        return float(np.sum(i * np.where(self.lobe == LOBE_ISOTROPIC, 4.0 * math.pi, lam)))
 
 
 def _match_pane(light: Light, panes: tuple[PaneGeometry, ...]) -> PaneGeometry | None:
@@ -401,10 +432,11 @@ class SceneLighting:
         return float(self.lights.intensity.sum())
 
     @cached_property
-    def ambient_floor(self) -> float:
-        """The global irradiance floor."""
-        area = max(float(self.scene.world.floor_polygon.area), 1.0)
-        return self.params.ambient_floor * self.total_intensity / area * 10.0
+    def ambient_irradiance(self) -> float:
+        """The interreflection ambient ``rho^2 Phi / ((1 - rho) A)`` (module docstring), times
+        :attr:`LightingParams.ambient_scale`."""
+        rho, area = enclosure(self.scene)
+        return self.params.ambient_scale * rho**2 / (1.0 - rho) * self.lights.flux / area
 
     @cached_property
     def grid(self) -> VisibilityGrid:
@@ -477,7 +509,7 @@ class SceneLighting:
             p.normal_offset_m,
             p.indirect_fraction,
             p.indirect_radius_m**2,
-            self.ambient_floor,
+            self.ambient_irradiance,
             irradiance,
         )
         return Lightmap(
@@ -489,6 +521,34 @@ class SceneLighting:
             cell_m=layout.cell_m,
             irradiance=irradiance,
         )
+
+
+def enclosure(scene: Scene) -> tuple[float, float]:
+    """Mean albedo ``rho`` and area ``A`` (m^2) of the interreflection ambient.
+
+    ``A`` = floor and ceiling of the floor plan, its perimeter times the ceiling height, and the
+    faces of the furniture; ``rho`` = the area-weighted mean albedo of all faces except window
+    panes and lamps, clipped to 0.9. Cached on the scene.
+    """
+    cached = scene.__dict__.get("_enclosure")
+    if cached is None:
+        from floorbot.camera.scene import ROLES
+
+        world = scene.world
+        areas = np.asarray(scene.mesh.area_faces, np.float64)
+        role = np.asarray(ROLES)[scene.face_role]
+        opaque = ~np.isin(role, ("pane", "lamp"))
+        albedo = scene.material_albedo[scene.face_material].astype(np.float64)
+        rho = float(np.sum(areas[opaque] * albedo[opaque]) / max(np.sum(areas[opaque]), 1e-9))
+        floor = world.floor_polygon
+        area = (
+            2.0 * floor.area
+            + floor.length * world.ceiling_height_m
+            + float(np.sum(areas[role == "furniture"]))
+        )
+        cached = (min(rho, 0.9), max(float(area), 1.0))
+        scene.__dict__["_enclosure"] = cached
+    return cast(tuple[float, float], cached)
 
 
 def scene_lighting(scene: Scene, lighting_set: str, params: LightingParams) -> SceneLighting:

@@ -361,7 +361,7 @@ class Renderer:
             lp.normal_offset_m,
             lp.indirect_fraction,
             lp.indirect_radius_m**2,
-            light.ambient_floor,
+            light.ambient_irradiance,
             lightmap.offset,
             lightmap.width,
             lightmap.height,
@@ -464,7 +464,7 @@ class Renderer:
     def _lid_radiance(self, light: SceneLighting, origin: NDArray[np.float64]) -> float:
         lights = light.lights
         p = origin - np.array([0.0, 0.0, 0.01])
-        e = light.ambient_floor
+        e = light.ambient_irradiance
         lp = self.params.lighting
         for i in range(lights.count):
             d = lights.position[i].astype(np.float64) - p

@@ -406,12 +406,15 @@ def window_textures(
     The emission texture is the view out of the window (bright sky above a darker band of
     buildings and trees), zero on the frame; the albedo texture is the frame's albedo (0.8) and
     the glass's small reflectance (0.04). Both are ``height_m x width_m``; rows run along z.
+    Profile widths as seen from inside (our choice, typical of casement windows): 7 cm for the
+    outer frame, 10 cm for the mullions and the transom, where two sashes meet (with thinner
+    bars the bright panes washed the bars out of the day images entirely).
     """
     h = max(4, round(height_m / texel_m))
     w = max(4, round(width_m / texel_m))
     rows, cols = np.mgrid[0:h, 0:w]
-    frame_px = max(1, round(0.05 / texel_m))
-    bar_px = max(1, round(0.035 / texel_m))
+    frame_px = max(1, round(0.07 / texel_m))
+    bar_px = max(1, round(0.10 / texel_m))
     frame = (rows < frame_px) | (rows >= h - frame_px) | (cols < frame_px) | (cols >= w - frame_px)
     n_vert = int(width_m // 0.7)
     for k in range(1, n_vert + 1):
