@@ -259,3 +259,55 @@ def test_uniform_sample_is_uniform():
     # chi-square with 19 dof: 99.9th percentile is ~43.8
     chi2 = float(((counts - expected) ** 2 / expected).sum())
     assert chi2 < 43.8
+
+
+class BatchLineModel(LineModel):
+    """LineModel with the optional batch hook (the same arithmetic, B samples at once)."""
+
+    calls = 0
+
+    @classmethod
+    def batch_residuals(cls, samples, data):
+        cls.calls += 1
+        (pts,) = samples
+        (all_pts,) = data
+        ok = np.ptp(pts[:, :, 0], axis=1) >= 1e-12
+        res = np.full((len(pts), len(all_pts)), np.inf)
+        for b in np.flatnonzero(ok):
+            res[b] = cls.from_estimate((pts[b],)).residuals(data)
+        return ok, res
+
+
+@pytest.mark.parametrize("inlier_ratio", [0.9, 0.4, 0.05])
+def test_batch_hook_gives_the_one_by_one_result(inlier_ratio):
+    # the batch path (default sampler) and the one-by-one loop (explicit uniform_sample) see the
+    # same samples in the same order, so every output agrees exactly
+    pts, _ = line_data(np.random.default_rng(2), n=150, inlier_ratio=inlier_ratio)
+    pts[:3, 0] = pts[3, 0]  # some degenerate samples
+    BatchLineModel.calls = 0
+    a = ransac(pts, BatchLineModel, 2, 0.05, rng=np.random.default_rng(9), max_trials=300)
+    assert BatchLineModel.calls >= 1
+    b = ransac(
+        pts,
+        BatchLineModel,
+        2,
+        0.05,
+        rng=np.random.default_rng(9),
+        max_trials=300,
+        sample_selector=uniform_sample,
+    )
+    assert (a.n_trials, a.n_degenerate) == (b.n_trials, b.n_degenerate)
+    assert np.array_equal(a.inliers, b.inliers)
+    assert (a.model.a, a.model.b) == (b.model.a, b.model.b)
+    if inlier_ratio == 0.05:
+        assert a.n_trials == 300
+
+
+def test_batch_rows_are_the_consecutive_uniform_samples():
+    from floorbot.vision.ransac import BATCH, _uniform_rows
+
+    rows = _uniform_rows(np.random.default_rng(4), 12, 3)
+    rng = np.random.default_rng(4)
+    seq = np.array([uniform_sample(rng, 12, 3) for _ in range(len(rows))])
+    assert BATCH // 2 < len(rows) <= BATCH  # 3 of 12 indices distinct: ~76 % of the rows
+    assert np.array_equal(seq, rows)

@@ -494,3 +494,42 @@ def test_vectorized_error_kernel_equals_the_row_loop():
     expected = _errors_kernel(rots, trans, f1, f2)
     assert np.array_equal(_errors(rots, trans, f1, f2), expected)
     assert np.isfinite(expected).all()
+
+
+@pytest.mark.parametrize("model", [PlanarTwoPointModel, FivePointModel])
+@pytest.mark.parametrize("outliers", [0.3, 0.97])
+def test_batch_residuals_reproduce_the_one_by_one_ransac(model, outliers):
+    # ransac() evaluates these models in blocks through batch_residuals; forcing the
+    # one-by-one loop (explicit sampler) must give bit-identical estimates and counts
+    from floorbot.vision.ransac import ransac, uniform_sample
+
+    rng = np.random.default_rng(11)
+    pts = rng.normal(size=(200, 3)) * 2 + np.array([0.0, 0.0, 1.0])
+    rot = np.array(
+        [[math.cos(0.4), -math.sin(0.4), 0], [math.sin(0.4), math.cos(0.4), 0], [0, 0, 1]]
+    )
+    t = np.array([0.3, -0.2, 0.0])
+    f1 = pts / np.linalg.norm(pts, axis=1, keepdims=True)
+    pc = (pts - t) @ rot
+    f2 = pc / np.linalg.norm(pc, axis=1, keepdims=True)
+    k = int(outliers * len(f2))
+    f2[:k] = rng.normal(size=(k, 3))
+    f2[:k] /= np.linalg.norm(f2[:k], axis=1, keepdims=True)
+    runs = [
+        ransac(
+            (f1, f2),
+            model,
+            model.min_samples,
+            3e-5,
+            rng=np.random.default_rng(3),
+            sample_selector=sel,
+        )
+        for sel in (None, uniform_sample)
+    ]
+    a, b = runs
+    assert (a.n_trials, a.n_degenerate) == (b.n_trials, b.n_degenerate)
+    assert np.array_equal(a.inliers, b.inliers)
+    assert np.array_equal(a.model.rotation, b.model.rotation)
+    assert np.array_equal(a.model.translation, b.model.translation)
+    if outliers < 0.5:
+        assert abs(a.model.orientation_rad - 0.4) < 1e-6

@@ -18,6 +18,19 @@ The interface is the one of ``skimage.measure.ransac``: a *model class* provides
     Residual of every datum with respect to the model; the absolute value is compared with the
     threshold. Non-finite residuals count as outliers.
 
+A model class may also provide, for speed, the optional classmethod
+
+``batch_residuals(samples, data) -> (ok (B,) bool, residuals (B, N) float)``
+    The residuals of the models of B samples at once (``samples`` is ``data`` indexed by a
+    (B, s) index array, so each array gains a leading axis B); ``ok[b]`` is ``False`` where
+    ``from_estimate`` would return ``None``. It must give exactly the residuals that
+    ``from_estimate(sample).residuals(data)`` gives. :func:`ransac` then evaluates the trials in
+    blocks of :data:`BATCH` but compares and stops trial by trial as before, so the result is
+    the same as the one-by-one loop (only the generator's state after the call differs: a block's
+    unused samples are drawn); the winning model is rebuilt once with ``from_estimate``. Without
+    it every trial costs a Python round trip (~0.1 ms for the two-point model), which dominates
+    pairs that run all 1 000 trials.
+
 Two hooks make the estimator serve all four floorbot users without subclassing:
 
 ``sample_selector(rng, n_data, min_samples) -> (min_samples,) intp``
@@ -42,7 +55,7 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol, TypeVar, runtime_checkable
 
@@ -64,6 +77,9 @@ __all__ = [
 ]
 
 _EPS = np.finfo(np.float64).eps
+
+BATCH = 32
+"""Trials evaluated per block by a model class with ``batch_residuals``."""
 
 ModelT = TypeVar("ModelT", bound="RansacModel")
 
@@ -274,6 +290,53 @@ def uniform_sample(rng: np.random.Generator, n_data: int, min_samples: int) -> N
     return rng.choice(n_data, size=min_samples, replace=False).astype(np.intp, copy=False)
 
 
+def _uniform_rows(rng: np.random.Generator, n_data: int, min_samples: int) -> NDArray[np.intp]:
+    """:data:`BATCH` draws of :func:`uniform_sample`'s i.i.d. scheme at once, the rows with a
+    repeated index removed: the samples that consecutive :func:`uniform_sample` calls return,
+    in the same order (requires ``4 * min_samples <= n_data``)."""
+    idx = (rng.random((BATCH, min_samples)) * n_data).astype(np.intp)
+    srt = np.sort(idx, axis=1)
+    distinct = np.all(srt[:, 1:] != srt[:, :-1], axis=1)
+    return idx[distinct]
+
+
+def _trials(
+    arrays: Data,
+    model_class: type[Any],
+    min_samples: int,
+    rng: np.random.Generator,
+    select: SampleSelector | None,
+    threshold: float,
+) -> Iterator[tuple[NDArray[np.intp], Any, NDArray[np.float64] | None, int]]:
+    """Endless ``(sample indices, model or None, |residuals| or None, consensus size)`` of
+    successive trials.
+
+    ``model`` is ``None`` with residuals given when the batch path evaluated the trial (the
+    caller rebuilds the winner); both are ``None`` (and the size 0) for a degenerate sample.
+    """
+    n = int(arrays[0].shape[0])
+    batch = getattr(model_class, "batch_residuals", None)
+    if batch is not None and select is None and 4 * min_samples <= n:
+        while True:
+            rows = _uniform_rows(rng, n, min_samples)
+            if not len(rows):
+                continue
+            ok, res = batch(tuple(a[rows] for a in arrays), arrays)
+            res = np.abs(np.asarray(res, dtype=np.float64))
+            counts = np.count_nonzero(res < threshold, axis=1)  # NaN compares False: outlier
+            for b in range(len(rows)):
+                yield rows[b], None, (res[b] if ok[b] else None), int(counts[b])
+    choose = select if select is not None else uniform_sample
+    while True:
+        idx = np.asarray(choose(rng, n, min_samples), dtype=np.intp)
+        model = model_class.from_estimate(tuple(a[idx] for a in arrays))
+        if model is None:
+            yield idx, None, None, 0
+        else:
+            res = np.abs(np.asarray(model.residuals(arrays), dtype=np.float64))
+            yield idx, model, res, int(np.count_nonzero(res < threshold))
+
+
 def _as_data(data: NDArray[Any] | Sequence[NDArray[Any]]) -> Data:
     if isinstance(data, np.ndarray):
         arrays: Data = (data,)
@@ -350,41 +413,39 @@ def ransac(
     if int(max_trials) != max_trials or max_trials < 1:
         raise InputError("max_trials", f"must be a positive integer, got {max_trials!r}")
     stop = stopping_rule if stopping_rule is not None else adaptive_stopping(stop_probability)
-    select = sample_selector if sample_selector is not None else uniform_sample
 
     no_inliers = np.zeros(n, dtype=bool)
     if n < min_samples:
         return RansacResult(None, no_inliers, 0, failure=RansacFailure.TOO_FEW_DATA)
 
     best_model: Any = None
+    best_sample: NDArray[np.intp] | None = None
     best_inliers = no_inliers
     best_count = 0
     best_sum = math.inf
     n_trials = 0
     n_degenerate = 0
-    while n_trials < max_trials:
+    trials = _trials(arrays, model_class, min_samples, rng, sample_selector, residual_threshold)
+    for idx, model, res, count in trials:
         n_trials += 1
-        idx = np.asarray(select(rng, n, min_samples), dtype=np.intp)
-        model = model_class.from_estimate(tuple(a[idx] for a in arrays))
-        if model is None:
+        if res is None:
             n_degenerate += 1
-        else:
-            res = np.abs(np.asarray(model.residuals(arrays), dtype=np.float64))
+        elif count > best_count or count == best_count:
             inl = res < residual_threshold  # NaN compares False: an outlier
-            count = int(np.count_nonzero(inl))
-            if count > best_count or (count == best_count and best_model is None):
-                better = True
-            elif count == best_count:
-                better = float(res[inl].sum()) < best_sum
-            else:
-                better = False
-            if better:
-                best_model, best_inliers, best_count = model, inl, count
-                best_sum = float(res[inl].sum())
+            res_sum = float(res[inl].sum())
+            if count > best_count or best_sample is None or res_sum < best_sum:
+                best_model, best_sample, best_inliers, best_count = model, idx, inl, count
+                best_sum = res_sum
         progress = RansacProgress(n_trials, n, min_samples, best_count, best_sum)
-        if best_model is not None and stop(progress):
+        if n_trials >= max_trials or (best_sample is not None and stop(progress)):
             break
 
+    if best_sample is not None and best_model is None:  # evaluated in a batch: rebuild it
+        best_model = model_class.from_estimate(tuple(a[best_sample] for a in arrays))
+        if best_model is None:
+            raise RuntimeError(
+                f"{model_class.__name__}.batch_residuals disagrees with from_estimate"
+            )
     if best_model is None:
         return RansacResult(
             None, no_inliers, n_trials, n_degenerate, failure=RansacFailure.NO_VALID_MODEL

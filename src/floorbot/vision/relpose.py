@@ -371,6 +371,37 @@ class PlanarTwoPointModel(_CentralRelativePose):
         )
         return cls(psi, alpha) if ok else None
 
+    @classmethod
+    def batch_residuals(
+        cls, samples: tuple[NDArray[Any], ...], data: tuple[NDArray[Any], ...]
+    ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+        """Residuals (B, N) of the minimal models of B samples (``ransac``'s batch hook)."""
+        p, q = (np.ascontiguousarray(a, dtype=np.float64) for a in samples)
+        result: tuple[NDArray[np.bool_], NDArray[np.float64]] = _two_point_batch(
+            p, q, _by_coordinate(data[0]), _by_coordinate(data[1])
+        )
+        return result
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _two_point_batch(
+    p: NDArray[np.float64],
+    q: NDArray[np.float64],
+    f1t: NDArray[np.float64],
+    f2t: NDArray[np.float64],
+) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:  # pragma: no cover - compiled
+    """Minimal two-point models of B samples (B, 3, 3) and their errors (B, N) on all data."""
+    n_b = p.shape[0]
+    ok = np.zeros(n_b, np.bool_)
+    out = np.full((n_b, f1t.shape[1]), np.inf)
+    for b in range(n_b):
+        good, psi, alpha = _two_point_minimal(p[b], q[b])
+        if good:
+            rot, t = _planar_rt(_wrap(psi), _wrap(alpha))
+            _errors_one(rot, t, f1t, f2t, out[b])
+            ok[b] = True
+    return ok, out
+
 
 @njit(cache=True, nogil=True)
 def _wrap(angle: float) -> float:  # pragma: no cover - compiled
@@ -579,6 +610,26 @@ class FivePointModel(_CentralRelativePose):
             return None
         ok, rot, tr = _five_point_finish(np.array(essentials, dtype=np.float64), p, q)
         return cls(rot, tr) if ok else None
+
+    @classmethod
+    def batch_residuals(
+        cls, samples: tuple[NDArray[Any], ...], data: tuple[NDArray[Any], ...]
+    ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+        """Residuals (B, N) of the models of B samples (``ransac``'s batch hook): the solver
+        runs per sample, the errors of all valid models in one compiled call."""
+        ps, qs = samples
+        ok = np.zeros(ps.shape[0], dtype=bool)
+        rots, trans = [], []
+        for b in range(ps.shape[0]):
+            model = cls.from_estimate((ps[b], qs[b]))
+            if model is not None:
+                ok[b] = True
+                rots.append(model.rotation)
+                trans.append(model.translation)
+        out = np.full((ps.shape[0], data[0].shape[0]), np.inf)
+        if rots:
+            out[ok] = _errors(np.array(rots), np.array(trans), data[0], data[1])
+        return ok, out
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
