@@ -427,11 +427,6 @@ class SceneLighting:
         self.lights = light_arrays(scene, lighting_set, params)
 
     @cached_property
-    def total_intensity(self) -> float:
-        """Sum of the intensities of the set."""
-        return float(self.lights.intensity.sum())
-
-    @cached_property
     def ambient_irradiance(self) -> float:
         """The interreflection ambient ``rho^2 Phi / ((1 - rho) A)`` (module docstring), times
         :attr:`LightingParams.ambient_scale`."""

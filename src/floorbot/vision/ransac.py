@@ -430,7 +430,7 @@ def ransac(
         n_trials += 1
         if res is None:
             n_degenerate += 1
-        elif count > best_count or count == best_count:
+        elif count >= best_count:
             inl = res < residual_threshold  # NaN compares False: an outlier
             res_sum = float(res[inl].sum())
             if count > best_count or best_sample is None or res_sum < best_sum:
