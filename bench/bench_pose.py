@@ -13,7 +13,9 @@ stored snapshot whose preprocessing is cached. Per method and image pair we time
 * min-warping: unfolding + :meth:`MinWarping.prepare` of the current image, then
   :meth:`MinWarping.scale_plane_stack` and :meth:`MinWarping.search` against the prepared
   snapshot (Table 3.9's three phases). Like the dissertation, min-warping always works on the
-  half-resolution images, so its row is the same in both tables.
+  half-resolution images, so its row is the same in both tables. A second row searches all
+  orientations (compass acceleration off): the evaluation shows what the compass costs in
+  quality on the rendered rooms, this row what it saves in time.
 
 Images: the built-in ``lab`` world rendered in day light through the simulator's true lens, at
 seeded poses on the image grid of Section 3.2.1 (15 cm lattice, one of four headings plus the
@@ -66,7 +68,7 @@ from floorbot.vision.features import (
     get_feature_method,
     match_features,
 )
-from floorbot.vision.minwarp import MinWarping
+from floorbot.vision.minwarp import MinWarping, MinWarpingParams
 from floorbot.vision.relpose import bearings_in_robot, estimate_relative_pose_from_bearings
 
 WORLD = "lab"
@@ -237,12 +239,15 @@ def _feature_rows(
 
 
 def _minwarp_record(
-    images: list[np.ndarray], pairs: list[tuple[int, int]], repeats: int
+    images: list[np.ndarray],
+    pairs: list[tuple[int, int]],
+    repeats: int,
+    params: MinWarpingParams | None = None,
 ) -> dict[str, Any]:
     """Min-warping homing on half-resolution images: unfold + prepare current, stack, search."""
     cam = calibrated_robot_camera("half")
     unfolder = Unfolder(cam, UnfoldParams(interpolation="nearest"))
-    mw = MinWarping()
+    mw = MinWarping(params)
     prepared = {k: mw.prepare(unfolder.unfold(images[k])) for k in {s for s, _ in pairs}}
     rec: dict[str, Any] = {"wall": [], "cpu": [], "failures": 0}
     for s, c in pairs:
@@ -317,6 +322,9 @@ def _main(repeats: int) -> None:
         }
         dists = [math.hypot(poses[s].x - poses[c].x, poses[s].y - poses[c].y) for s, c in pairs]
         mw = _minwarp_record(images["half"], pairs, repeats)
+        mw_full = _minwarp_record(
+            images["half"], pairs, repeats, MinWarpingParams(compass_search_fraction=1.0)
+        )
         for res in ("full", "half"):
             cam = calibrated_robot_camera("full" if res == "full" else "half")
             mask = FeatureMask.from_camera(cam)
@@ -326,6 +334,7 @@ def _main(repeats: int) -> None:
 
             records = _feature_rows(res, images[res], pairs, repeats, extractor, methods)
             records["Min-warping"] = mw
+            records["Min-warping, full search (no compass; evidence)"] = mw_full
             reference = thesis_table(TABLES[res])
             h, w = images[res][0].shape
             table = "3.10" if res == "full" else "3.11"

@@ -20,6 +20,7 @@ from floorbot.camera.model import pixel_grid, rays_in_robot
 from floorbot.experiments.imagedb import PoseGridParams
 from floorbot.experiments.pose_eval import (
     MINWARP,
+    MINWARP_FULL,
     UNAVAILABLE_NOTE,
     PairTable,
     PoseEvalParams,
@@ -173,6 +174,32 @@ def test_pairs_csv_round_trips_and_counts(evaluated):
     # bearing excluded below 5 cm
     near = res.pairs["distance_m"] < 0.05
     assert np.isnan(res.pairs["bearing_err_deg"][near]).all()
+
+
+def test_full_search_row_is_the_compass_free_search_on_main_pairs_only(evaluated):
+    dbs, res, out, _ = evaluated
+    from floorbot.camera.unfold import Unfolder, UnfoldParams
+    from floorbot.vision.minwarp import MinWarping, MinWarpingParams
+
+    comp = res.pairs.select(experiment="main", method=MINWARP)
+    full = res.pairs.select(experiment="main", method=MINWARP_FULL)
+    assert len(full) == len(comp) == 6 * 6
+    np.testing.assert_array_equal(full["snap_idx"], comp["snap_idx"])
+    for exp in ("tilt", "field"):
+        assert len(res.pairs.select(experiment=exp, method=MINWARP_FULL)) == 0
+    # every row is what MinWarping with compass_search_fraction = 1 estimates for that pair
+    unf = Unfolder(_camera("half"), UnfoldParams())
+    mw = MinWarping(MinWarpingParams(compass_search_fraction=1.0))
+    half = dbs["half"]
+    for k in range(0, len(full), 7):
+        snap = half[str(full["snap_db"][k])].image(int(full["snap_idx"][k]))
+        cur = half[str(full["cur_db"][k])].image(int(full["cur_idx"][k]))
+        r = mw.estimate(mw.prepare(unf.unfold(cur)), mw.prepare(unf.unfold(snap)))
+        assert full["est_orient_rad"][k] == pytest.approx(r.orientation_rad, abs=1e-12)
+        assert full["est_bearing_rad"][k] == pytest.approx(r.bearing_rad, abs=1e-12)
+    assert MINWARP_FULL in error_stats(res, "same_db", "half")
+    assert "full search (no compass)" in (out / "table_3_9.md").read_text()
+    assert f"| {MINWARP_FULL} |" in (out / "table_3_2.md").read_text()
 
 
 def test_tables_print_thesis_values_beside_ours(evaluated):

@@ -69,6 +69,8 @@ from floorbot.experiments.report import side_by_side
 from floorbot.experiments.thesis import ThesisTable
 
 MINWARP = "Min-warping"
+MINWARP_FULL = "Min-warping, full search"  # compass acceleration off (evidence row, our addition)
+MINWARP_METHODS: tuple[str, ...] = (MINWARP, MINWARP_FULL)
 ESTIMATORS: tuple[str, ...] = ("two-point", "five-point")
 FEATURE_METHODS: tuple[str, ...] = ("ORB-500", "ORB-1500", "SIFT", "SURF", "BRISK")
 UNAVAILABLE_NOTE = "unavailable (non-free, not in pip OpenCV)"
@@ -88,6 +90,11 @@ def _default_tilts() -> tuple[float, ...]:
 class PoseEvalParams:
     """Settings of the Chapter 3 evaluation (defaults: the dissertation's protocol).
 
+    ``min_warping_full_search`` adds the row ``Min-warping, full search``: the same scale-plane
+    stacks searched over all ``n_psi`` orientations instead of the compass-selected 30 % (our
+    addition, evidence for what compass acceleration costs on the rendered rooms; main pairs
+    only, not the tilt and vector-field experiments).
+
     ``five_point_pairs`` limits the five-point estimators to the first pairs of every pair set
     (``None``: all); ``tilt_pairs`` pairs per database enter the tilt experiment (the dissertation
     used all 10 000; our default of 500 keeps the 60 tilts affordable). ``min_bin_count`` is the
@@ -100,6 +107,7 @@ class PoseEvalParams:
     estimators: tuple[str, ...] = ESTIMATORS
     min_warping: bool = True
     min_warping_resolution: str = "half"  # Section 3.2.4.2
+    min_warping_full_search: bool = True  # also search every orientation (no compass)
     max_trials: int = 1000  # RANSAC iteration limit (Section 3.2.3.2)
     residual_threshold: float = 3e-5  # ε (Section 3.2.3.2)
     five_point_pairs: int | None = None
@@ -308,12 +316,13 @@ def _cell(v: Any) -> str:
 
 
 # ------------------------------------------------------------------------------------ workers
-@lru_cache(maxsize=1)
-def _minwarping() -> Any:
-    """One min-warping estimator per process (building its search template takes ~1 s)."""
-    from floorbot.vision.minwarp import MinWarping
+@lru_cache(maxsize=2)
+def _minwarping(full_search: bool = False) -> Any:
+    """One min-warping estimator per process and variant (building its search template takes
+    ~1 s); ``full_search`` turns compass acceleration off."""
+    from floorbot.vision.minwarp import MinWarping, MinWarpingParams
 
-    return MinWarping()
+    return MinWarping(MinWarpingParams(compass_search_fraction=1.0) if full_search else None)
 
 
 _WARM: dict[str, bool] = {}  # per process: which compiled kernels have been warmed up
@@ -536,11 +545,13 @@ def _minwarp_chunk(
     db_paths: dict[str, str],
     camera: Any,
     resolution: str,
+    full_search: bool = False,
 ) -> list[dict[str, Any]]:
     from floorbot.camera.unfold import Unfolder, UnfoldParams
 
     _single_thread("minwarp")
     mw = _minwarping()
+    mw_full = _minwarping(True) if full_search else None
     cache: dict[tuple[str, int], Any] = {}
     bilinear: Unfolder | None = None
     dbs: dict[str, ImageDatabase] = {}
@@ -592,24 +603,18 @@ def _minwarp_chunk(
                 continue
             t1 = time.perf_counter()
             stack = mw.scale_plane_stack(cur, snap)
-            t2 = time.perf_counter()
-            res = mw.search(stack)
-            t3 = time.perf_counter()
-            rows.append(
-                _row(
-                    t,
-                    resolution,
-                    MINWARP,
-                    tilt,
-                    (res.orientation_rad, res.bearing_rad),
-                    "ok",
-                    0,
-                    0,
-                    prep_ms,
-                    (t2 - t1) * 1e3,
-                    (t3 - t2) * 1e3,
+            stack_ms = (time.perf_counter() - t1) * 1e3
+            variants = [(MINWARP, mw)]
+            if mw_full is not None and t.experiment == "main":
+                variants.append((MINWARP_FULL, mw_full))
+            for name, estimator in variants:
+                t2 = time.perf_counter()
+                res = estimator.search(stack)
+                search_ms = (time.perf_counter() - t2) * 1e3
+                est = (res.orientation_rad, res.bearing_rad)
+                rows.append(
+                    _row(t, resolution, name, tilt, est, "ok", 0, 0, prep_ms, stack_ms, search_ms)
                 )
-            )
     return rows
 
 
@@ -914,7 +919,12 @@ def run_pose_eval(
             chunks = _chunks(tasks, params.chunk_size)
             results = par(
                 delayed(_minwarp_chunk)(
-                    c, {k: unf[k] for t in c for k in (t.snap, t.cur)}, paths, cam, res
+                    c,
+                    {k: unf[k] for t in c for k in (t.snap, t.cur)},
+                    paths,
+                    cam,
+                    res,
+                    params.min_warping_full_search,
                 )
                 for c in chunks
             )
@@ -1069,7 +1079,9 @@ THESIS_EXTRA: dict[str, ThesisTable] = {
 def method_rows(params: PoseEvalParams) -> list[str]:
     """Row names in Table 3.1 order (every feature method and estimator, then min-warping)."""
     rows = [method_label(f, e) for f in params.feature_methods for e in params.estimators]
-    return rows + ([MINWARP] if params.min_warping else [])
+    if params.min_warping:
+        rows += [MINWARP, MINWARP_FULL] if params.min_warping_full_search else [MINWARP]
+    return rows
 
 
 def _stats(v: NDArray[np.float64]) -> tuple[float, float, float]:
@@ -1087,7 +1099,7 @@ def _p(v: NDArray[np.float64]) -> tuple[float, float]:
 
 
 def _rows_for(res: PoseEvalResult, method: str, resolution: str, **where: Any) -> PairTable:
-    r = res.params.min_warping_resolution if method == MINWARP else resolution
+    r = res.params.min_warping_resolution if method in MINWARP_METHODS else resolution
     return res.pairs.select(method=method, resolution=r, **where)
 
 
@@ -1119,7 +1131,9 @@ def error_stats(
             "n_failed": failed,
             "homing_ms_median": _p(t["homing_ms"])[0],
             "homing_ms_mean": float(np.nanmean(t["homing_ms"])),
-            "resolution": res.params.min_warping_resolution if m == MINWARP else resolution,
+            "resolution": (
+                res.params.min_warping_resolution if m in MINWARP_METHODS else resolution
+            ),
         }
     return out
 
@@ -1246,7 +1260,7 @@ def report_tables(res: PoseEvalResult) -> dict[str, str]:
         ours = {}
         for m in method_rows(p):
             t = _rows_for(res, m, "full", condition="same_db", experiment="refine")
-            if m != MINWARP and len(t):
+            if m not in MINWARP_METHODS and len(t):
                 med, p95 = _p(t["homing_ms"])
                 ours[m] = {"desktop_median": med, "desktop_p95": p95}
         out["table_3_12"] = side_by_side(
@@ -1260,7 +1274,7 @@ def report_tables(res: PoseEvalResult) -> dict[str, str]:
     r15 = "full" if "full" in p.resolutions else "half"
     ours15 = {}
     for m in method_rows(p):
-        if m == MINWARP or m.split(" ")[0] in res.unavailable:
+        if m in MINWARP_METHODS or m.split(" ")[0] in res.unavailable:
             continue
         vals: dict[str, float] = {}
         for cond in CONDITIONS:
@@ -1283,7 +1297,7 @@ def report_tables(res: PoseEvalResult) -> dict[str, str]:
 def _phase_times(res: PoseEvalResult, r: str) -> dict[str, dict[str, Any]]:
     ours: dict[str, dict[str, Any]] = {}
     for m in method_rows(res.params):
-        if m == MINWARP:
+        if m in MINWARP_METHODS:
             continue
         feat = m.split(" ")[0]
         if feat in res.unavailable:
@@ -1322,6 +1336,19 @@ def _minwarp_times(res: PoseEvalResult) -> str:
         },
         "embedded": {},
     }
+    if res.params.min_warping_full_search:
+        tf = res.pairs.select(
+            method=MINWARP_FULL, resolution=r, condition="same_db", experiment="main"
+        )
+        fm, f95 = _p(tf["est_ms"])
+        ours["desktop, full search (no compass)"] = {
+            "unfold_median": um,
+            "unfold_p95": u95,
+            "distances_median": dm,
+            "distances_p95": d95,
+            "search_median": fm,
+            "search_p95": f95,
+        }
     return side_by_side(
         "Table 3.9: min-warping times (ms); ours in the desktop row",
         ours,
@@ -1382,7 +1409,7 @@ def _features_table(res: PoseEvalResult) -> str:
 def _lm_table(res: PoseEvalResult) -> str:
     ours: dict[str, dict[str, Any]] = {}
     for m in method_rows(res.params):
-        if m == MINWARP:
+        if m in MINWARP_METHODS:
             continue
         t = _rows_for(res, m, "full", condition="same_db", experiment="refine")
         if len(t) == 0:

@@ -221,7 +221,13 @@ def write_figures(
     res: PoseEvalResult, out: Path, poses: dict[str, NDArray[np.float64]] | None = None
 ) -> list[str]:
     """Write every figure the result supports into ``out``; returns the file names."""
-    from floorbot.experiments.pose_eval import MINWARP, error_stats, method_label
+    from floorbot.experiments.pose_eval import (
+        MINWARP,
+        MINWARP_FULL,
+        MINWARP_METHODS,
+        error_stats,
+        method_label,
+    )
 
     p = res.params
     written: list[str] = []
@@ -238,7 +244,8 @@ def write_figures(
                 if f not in res.unavailable:
                     combos.append((r, f, [method_label(f, e) for e in p.estimators]))
         if p.min_warping:
-            combos.append((p.min_warping_resolution, MINWARP, [MINWARP]))
+            mw = [MINWARP, MINWARP_FULL] if p.min_warping_full_search else [MINWARP]
+            combos.append((p.min_warping_resolution, MINWARP, mw))
         for r, f, methods in combos:
             t = main.select(condition=cond, resolution=r)
             if len(t.select(method=tuple(methods))) == 0:
@@ -259,7 +266,7 @@ def write_figures(
         pts = []
         for r in p.resolutions:
             for m, s in error_stats(res, cond, r).items():
-                if s.get("unavailable") or (m == MINWARP and r != p.min_warping_resolution):
+                if s.get("unavailable") or (m in MINWARP_METHODS and r != p.min_warping_resolution):
                     continue
                 pts.append(
                     {
@@ -309,11 +316,10 @@ def _at_resolution(
     table: PairTable, methods: list[str], resolution: str, minwarp_resolution: str
 ) -> PairTable:
     """Rows of ``methods`` at ``resolution`` (min-warping rows at ``minwarp_resolution``)."""
-    from floorbot.experiments.pose_eval import MINWARP, PairTable
+    from floorbot.experiments.pose_eval import MINWARP_METHODS, PairTable
 
     m = table["method"]
     r = table["resolution"]
-    ok = np.isin(m, methods) & (
-        ((m != MINWARP) & (r == resolution)) | ((m == MINWARP) & (r == minwarp_resolution))
-    )
+    mw = np.isin(m, MINWARP_METHODS)
+    ok = np.isin(m, methods) & ((~mw & (r == resolution)) | (mw & (r == minwarp_resolution)))
     return PairTable({k: c[ok] for k, c in table.columns.items()})
