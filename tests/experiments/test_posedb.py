@@ -111,7 +111,11 @@ def test_build_with_the_renderer(tmp_path):
     assert img.dtype == np.uint8 and img.std() > 5
     assert db.meta["grid_origin_xy_m"] == [0.8, 0.75]
     assert db.meta["pixel_samples"] == 2
+    assert db.meta["gi_bounces"] == 0
     assert len(build_database(tmp_path, "OfficeN", "half", grid=grid)) == 2  # reused
+    # asked for gathered interreflection: the local-model database is refused, not reused
+    with pytest.raises(InputError, match="gi_bounces=0, asked for 3"):
+        build_database(tmp_path, "OfficeN", "half", grid=grid, gi_bounces=3)
     # a database rendered another way (an older version's point sampling) is not reused
     meta_path = tmp_path / "OfficeN-half" / "meta.json"
     meta = json.loads(meta_path.read_text())

@@ -81,8 +81,14 @@ class LightingParams:
     window_samples: int = 3  # per side; area samples for exact window shadows (high quality)
     lightmaps: bool = True  # default quality: interpolate precomputed lightmaps (else per pixel)
     lightmap_cell_m: float = 0.04  # texel size of the lightmaps (our choice)
+    # gathered interreflection (floorbot.camera.radiosity); 0 = the local indirect term + ambient
+    gi_bounces: int = 0
+    gi_probe_stride: int = 4  # probes every 4 texels (16 cm)
+    gi_rays: int = 144  # per probe, a square number (12 x 12 strata)
 
     def __post_init__(self) -> None:
+        if self.gi_bounces < 0:
+            raise InputError("LightingParams", f"must be >= 0, got {self.gi_bounces}", "gi_bounces")
         if not (self.ambient_scale >= 0.0 and math.isfinite(self.ambient_scale)):
             raise InputError(
                 "LightingParams",
@@ -495,6 +501,7 @@ class SceneLighting:
 
         layout, points, normals = _lightmap_layout(self.scene, self.params.lightmap_cell_m)
         p = self.params
+        gi = p.gi_bounces > 0
         irradiance = np.zeros(layout.n_texels, np.float32)
         kernel: Any = irradiance_at  # a numba dispatcher, called with the arrays unpacked
         kernel(
@@ -502,11 +509,27 @@ class SceneLighting:
             normals,
             *self.kernel_arrays,
             p.normal_offset_m,
-            p.indirect_fraction,
+            0.0 if gi else p.indirect_fraction,
             p.indirect_radius_m**2,
-            self.ambient_irradiance,
+            0.0 if gi else self.ambient_irradiance,
             irradiance,
         )
+        if gi:
+            from floorbot.camera.radiosity import gather_bounces
+
+            bounced = gather_bounces(
+                self.scene,
+                layout,
+                points,
+                normals,
+                irradiance,
+                p.gi_bounces,
+                p.gi_probe_stride,
+                p.gi_rays,
+            )
+            rho, area = enclosure(self.scene)
+            tail = p.ambient_scale * rho ** (p.gi_bounces + 1) / (1 - rho) * self.lights.flux / area
+            irradiance = (irradiance + bounced + np.float32(tail)).astype(np.float32)
         return Lightmap(
             offset=layout.offset,
             width=layout.width,

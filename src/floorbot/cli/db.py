@@ -1,9 +1,11 @@
 """``floorbot db``: the image databases of Section 3.2.1.
 
 * ``floorbot db build [--db-dir DIR] [--quick] [--resolution full|half|both]
-  [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]`` — render the
-  pose-grid databases (``LabD-half``, ...; ``--quick``: the coarse 48-image ``-quick`` variants)
-  into ``DIR`` (default ``out/db``). Existing databases are kept unless ``--overwrite``.
+  [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]
+  [--gi-bounces N]`` — render the pose-grid databases (``LabD-half``, ...; ``--quick``: the
+  coarse 48-image ``-quick`` variants) into ``DIR`` (default ``out/db``). Existing databases are
+  kept unless ``--overwrite``. ``--gi-bounces N`` renders with N gathered interreflections
+  (:mod:`floorbot.camera.radiosity`, opt-in) instead of the default local model.
 """
 
 from __future__ import annotations
@@ -31,6 +33,8 @@ def _build(args: argparse.Namespace) -> int:
         if b not in BASES:
             raise InputError("--databases", f"unknown database {b!r}; known: {', '.join(BASES)}")
     res = ("full", "half") if args.resolution == "both" else (args.resolution,)
+    if args.gi_bounces < 0:
+        raise InputError("--gi-bounces", f"must be >= 0, got {args.gi_bounces}")
     t0 = time.perf_counter()
     dbs = build_databases(
         args.db_dir,
@@ -41,6 +45,7 @@ def _build(args: argparse.Namespace) -> int:
         workers=workers,
         overwrite=args.overwrite,
         progress=print,
+        gi_bounces=args.gi_bounces,
     )
     print(f"{len(dbs)} databases in {args.db_dir} ({time.perf_counter() - t0:.0f} s)")
     return 0
@@ -68,4 +73,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     b.add_argument("--workers", type=int, default=1, help="parallel render jobs (default 1)")
     b.add_argument("--seed", type=int, default=0, help="placement/noise seed (default 0)")
     b.add_argument("--overwrite", action="store_true", help="re-render existing databases")
+    b.add_argument(
+        "--gi-bounces",
+        type=int,
+        default=0,
+        help="gathered interreflections of the renderer (default 0: the local model)",
+    )
     b.set_defaults(func=_build)

@@ -315,15 +315,19 @@ def build_pose_database(
 
 
 @lru_cache(maxsize=4)
-def world_renderer(world_name: str, resolution: str, pixel_samples: int = 1) -> Renderer:
+def world_renderer(
+    world_name: str, resolution: str, pixel_samples: int = 1, gi_bounces: int = 0
+) -> Renderer:
     """A renderer of a world (any ``resolve_world`` spec) through the robot's true lens.
 
     Cached per process, so joblib workers that render many images of one database build the
     world's model and light grids once. ``resolution`` is ``"half"`` or ``"full"``;
     ``pixel_samples`` rays per pixel and axis (:attr:`~floorbot.camera.render.RenderParams.
-    pixel_samples`, area sampling).
+    pixel_samples`, area sampling); ``gi_bounces`` gathered interreflections
+    (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`, 0 = the local model).
     """
     from floorbot.camera.calibration import robot_lens
+    from floorbot.camera.lighting import LightingParams
     from floorbot.camera.render import Renderer, RenderParams
     from floorbot.world.resolve import resolve_world
 
@@ -332,5 +336,5 @@ def world_renderer(world_name: str, resolution: str, pixel_samples: int = 1) -> 
     return Renderer(
         resolve_world(world_name),
         robot_lens("half" if resolution == "half" else "full"),
-        RenderParams(pixel_samples=pixel_samples),
+        RenderParams(pixel_samples=pixel_samples, lighting=LightingParams(gi_bounces=gi_bounces)),
     )

@@ -100,12 +100,13 @@ def _render_chunk(
     resolution: str,
     poses: list[tuple[float, float, float, int]],
     pixel_samples: int = 1,
+    gi_bounces: int = 0,
 ) -> list[np.ndarray]:
     """Render ``(x, y, theta, noise_seed)`` poses in one worker (single-threaded OpenCV)."""
     import cv2
 
     cv2.setNumThreads(1)
-    r = world_renderer(world_name, resolution, pixel_samples)
+    r = world_renderer(world_name, resolution, pixel_samples, gi_bounces)
     return [r.render(Pose2D(x, y, th), lighting=lighting, seed=s).image for x, y, th, s in poses]
 
 
@@ -130,6 +131,7 @@ def build_database(
     overwrite: bool = False,
     render_chunk: Callable[..., list[np.ndarray]] | None = None,
     origin_xy: tuple[float, float] | None = None,
+    gi_bounces: int = 0,
 ) -> ImageDatabase:
     """Render and write one database (Section 3.2.1).
 
@@ -151,6 +153,10 @@ def build_database(
     render_chunk, origin_xy : optional
         Replace the renderer (``render_chunk(world, lighting, resolution, poses) -> images``)
         and the grid origin; for tests with synthetic images.
+    gi_bounces : int
+        Gathered interreflections of the renderer
+        (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`; 0 = the default local
+        model). Recorded in ``meta.json``; an existing database built otherwise is refused.
     """
     name = database_name(base, resolution, quick=quick)
     target = Path(db_dir) / name
@@ -165,6 +171,14 @@ def build_database(
                 "(floorbot db build --overwrite)",
                 "pixel_samples",
             )
+        built_gi = db.meta.get("gi_bounces", 0)
+        if render_chunk is None and built_gi != gi_bounces:
+            raise InputError(
+                str(target),
+                f"rendered with gi_bounces={built_gi!r}, asked for {gi_bounces}; use another "
+                "--db-dir or rebuild it (floorbot db build --overwrite)",
+                "gi_bounces",
+            )
         return db
     grid = PoseGridParams() if grid is None else grid
     world_name, lighting = BASES[base]
@@ -177,7 +191,9 @@ def build_database(
     ]
     n_chunks = max(1, min(len(jobs), 4 * max(1, workers)))
     chunks = [list(c) for c in np.array_split(np.arange(len(jobs)), n_chunks) if len(c)]
-    fn = render_chunk or functools.partial(_render_chunk, pixel_samples=PIXEL_SAMPLES[resolution])
+    fn = render_chunk or functools.partial(
+        _render_chunk, pixel_samples=PIXEL_SAMPLES[resolution], gi_bounces=gi_bounces
+    )
     parts = Parallel(n_jobs=workers)(
         delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
     )
@@ -190,6 +206,7 @@ def build_database(
         "lighting": lighting,
         "resolution": resolution,
         "pixel_samples": PIXEL_SAMPLES[resolution] if render_chunk is None else None,
+        "gi_bounces": gi_bounces if render_chunk is None else None,
         "seed": db_seed,
         "grid": asdict(grid),
         "grid_origin_xy_m": list(origin),
@@ -210,8 +227,10 @@ def build_databases(
     workers: int = 1,
     overwrite: bool = False,
     progress: Callable[[str], None] | None = None,
+    gi_bounces: int = 0,
 ) -> list[ImageDatabase]:
-    """Build (or reuse existing) databases for every base name and resolution."""
+    """Build (or reuse existing) databases for every base name and resolution
+    (``gi_bounces``: see :func:`build_database`)."""
     grid = QUICK_GRID if quick else PoseGridParams()
     out = []
     for res in resolutions:
@@ -225,6 +244,7 @@ def build_databases(
                 seed=seed,
                 workers=workers,
                 overwrite=overwrite,
+                gi_bounces=gi_bounces,
             )
             if progress is not None:
                 progress(f"{db.path}: {len(db)} images {db.shape[1]}x{db.shape[0]}")
