@@ -26,6 +26,10 @@ space. Our renderer is a fast approximation of that (our choices, the dissertati
   modelled). Without this term (it was a floor ten times weaker) shading edges dominated the
   images, and the day and night renders of a place differed far more than real photographs:
   min-warping across day and night failed (``docs/renderer.md``).
+* **Gathered interreflection (opt-in).** With ``gi_bounces = N > 0`` the lightmaps replace the
+  local indirect term and the ambient by N bounces gathered by ray casting from probes on the
+  lightmap texels plus the ambient of the bounces after the N-th
+  (:mod:`floorbot.camera.radiosity`).
 * **Visibility.** In the default quality we look ``V`` up in a precomputed light-visibility grid
   (cells of 6 cm over the floor plan at five heights; one Embree shadow query per cell and light,
   computed once per world and lighting set), trilinearly interpolated at the shaded point moved
@@ -81,7 +85,9 @@ class LightingParams:
     window_samples: int = 3  # per side; area samples for exact window shadows (high quality)
     lightmaps: bool = True  # default quality: interpolate precomputed lightmaps (else per pixel)
     lightmap_cell_m: float = 0.04  # texel size of the lightmaps (our choice)
-    # gathered interreflection (floorbot.camera.radiosity); 0 = the local indirect term + ambient
+    # gathered interreflection (floorbot.camera.radiosity) in the lightmaps, with the ambient
+    # (times ambient_scale) only for the bounces after the last; 0 = the local indirect term +
+    # ambient. Per-pixel shading (high quality, lightmaps=False, back faces) keeps the local model.
     gi_bounces: int = 0
     gi_probe_stride: int = 4  # probes every 4 texels (16 cm)
     gi_rays: int = 144  # per probe, a square number (12 x 12 strata)
