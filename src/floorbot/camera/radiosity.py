@@ -66,9 +66,10 @@ def _tangent_frames(
 class ProbeLattice:
     """Probes on the lightmap lattices and the bilinear map from probes back to texels.
 
-    ``texel_face``, ``texel_row``, ``texel_col`` locate every texel; a face ``f`` of
-    ``width x height`` texels has ``ceil((height - 1) / stride) + 1`` probe rows at texel rows
-    ``min(k stride, height - 1)`` (columns likewise).
+    The texels are laid out as in :class:`~floorbot.camera.lighting.Lightmap` (face by face from
+    ``offset``, row-major). A face of ``width x height`` texels has
+    ``ceil((height - 1) / stride) + 1`` probe rows at texel rows ``min(k stride, height - 1)``
+    (columns likewise); ``probe_texel`` holds the texel index of every probe.
     """
 
     def __init__(
