@@ -533,8 +533,9 @@ class SceneLighting:
                 p.gi_probe_stride,
                 p.gi_rays,
             )
-            rho, area = enclosure(self.scene)
-            tail = p.ambient_scale * rho ** (p.gi_bounces + 1) / (1 - rho) * self.lights.flux / area
+            # the bounces after the last: the ambient (bounces 2, 3, ...) times rho^(N - 1)
+            rho, _ = enclosure(self.scene)
+            tail = self.ambient_irradiance * rho ** (p.gi_bounces - 1)
             irradiance = (irradiance + bounced + np.float32(tail)).astype(np.float32)
         return Lightmap(
             offset=layout.offset,

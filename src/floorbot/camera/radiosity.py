@@ -69,7 +69,8 @@ class ProbeLattice:
     The texels are laid out as in :class:`~floorbot.camera.lighting.Lightmap` (face by face from
     ``offset``, row-major). A face of ``width x height`` texels has
     ``ceil((height - 1) / stride) + 1`` probe rows at texel rows ``min(k stride, height - 1)``
-    (columns likewise); ``probe_texel`` holds the texel index of every probe.
+    (columns likewise); ``probe_texel`` holds the texel index of every probe, ``texel_face``
+    the face of every texel.
     """
 
     def __init__(
@@ -102,6 +103,7 @@ class ProbeLattice:
         p_row = np.minimum((p_local // pc[p_face]) * stride, h[p_face] - 1)
         p_col = np.minimum((p_local % pc[p_face]) * stride, w[p_face] - 1)
         self.stride = stride
+        self.texel_face = face
         self.probe_texel = (offset[p_face] + p_row * w[p_face] + p_col).astype(np.int64)
         # bilinear weights of every texel between its four surrounding probes
         k0r = np.minimum(row // stride, pr[face] - 1)
@@ -171,9 +173,7 @@ def gather_bounces(
     s0, t0, cell = layout.s0, layout.t0, layout.cell_m
     lattice = ProbeLattice(offset, width, height, stride)
     local = stratified_cosine_directions(rays)
-    face_of_texel = np.repeat(
-        np.arange(len(offset)), np.where(offset >= 0, width.astype(np.int64) * height, 0)
-    )
+    face_of_texel = lattice.texel_face
     role = np.asarray(ROLES)[scene.face_role]
     albedo = scene.material_albedo[scene.face_material].astype(np.float64)
     albedo = np.where(np.isin(role, ("pane", "lamp")), 0.0, albedo)

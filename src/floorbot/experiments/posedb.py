@@ -162,23 +162,17 @@ def build_database(
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
         db = ImageDatabase(target)
-        built = db.meta.get("pixel_samples")
-        if render_chunk is None and built != PIXEL_SAMPLES[resolution]:
-            raise InputError(
-                str(target),
-                f"rendered with pixel_samples={built!r}, this version renders "
-                f"{PIXEL_SAMPLES[resolution]} rays per pixel and axis; rebuild it "
-                "(floorbot db build --overwrite)",
-                "pixel_samples",
-            )
-        built_gi = db.meta.get("gi_bounces", 0)
-        if render_chunk is None and built_gi != gi_bounces:
-            raise InputError(
-                str(target),
-                f"rendered with gi_bounces={built_gi!r}, asked for {gi_bounces}; use another "
-                "--db-dir or rebuild it (floorbot db build --overwrite)",
-                "gi_bounces",
-            )
+        # the render settings this call asks for; older databases lack gi_bounces (it was 0)
+        wanted = {"pixel_samples": PIXEL_SAMPLES[resolution], "gi_bounces": gi_bounces}
+        for key, want in wanted.items():
+            built = db.meta.get(key, 0 if key == "gi_bounces" else None)
+            if render_chunk is None and built != want:
+                raise InputError(
+                    str(target),
+                    f"rendered with {key}={built!r}, asked for {want}; use another --db-dir "
+                    "or rebuild it (floorbot db build --overwrite)",
+                    key,
+                )
         return db
     grid = PoseGridParams() if grid is None else grid
     world_name, lighting = BASES[base]
