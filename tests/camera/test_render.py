@@ -401,3 +401,50 @@ def test_bad_ambient_scale_is_refused() -> None:
 
     with pytest.raises(InputError, match="ambient_scale"):
         LightingParams(ambient_scale=-1.0)
+
+
+def _role_masks(r: Renderer) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Pane and lamp pixels, and pixels at least 6 px from either (outside the lens blur)."""
+    faces = r.face_image(POSE)
+    roles = np.where(faces >= 0, r.scene.face_role[np.maximum(faces, 0)], -1)
+    pane, lamp = roles == ROLE_ID["pane"], roles == ROLE_ID["lamp"]
+    near = cv2.dilate((pane | lamp).astype(np.uint8), np.ones((13, 13), np.uint8)) > 0
+    return pane, lamp, (faces >= 0) & ~near
+
+
+def test_emission_set_draws_another_sets_sources(renderer: Renderer) -> None:
+    night, _ = renderer.render_radiance(POSE, lighting="night")
+    swapped = Renderer(renderer.world, renderer.camera, RenderParams(emission_set="day"))
+    night_day_sources, _ = swapped.render_radiance(POSE, lighting="night")
+    dark = Renderer(renderer.world, renderer.camera, RenderParams(emission_set="none"))
+    night_none, _ = dark.render_radiance(POSE, lighting="night")
+    pane, lamp, away = _role_masks(renderer)
+    # bright windows and switched-off lamps under the night's irradiance
+    assert np.median(night_day_sources[pane]) > 10.0 * np.median(night[pane])
+    assert night_day_sources[lamp].mean() < 0.2 * night[lamp].mean()
+    assert night_none[lamp].mean() < 0.2 * night[lamp].mean()
+    assert (night_none[pane] <= night[pane] + 1e-6).all()
+    # every other surface keeps its night radiance
+    np.testing.assert_allclose(night_day_sources[away], night[away], rtol=1e-5, atol=1e-7)
+    np.testing.assert_allclose(night_none[away], night[away], rtol=1e-5, atol=1e-7)
+
+
+def test_without_direct_shadows_every_point_sees_every_light(renderer: Renderer) -> None:
+    from floorbot.camera.lighting import LightingParams
+
+    flat = Renderer(
+        renderer.world, renderer.camera, RenderParams(lighting=LightingParams(direct_shadows=False))
+    )
+    assert (flat.lighting("night").grid.values[..., 0] == 255).all()
+    assert (renderer.lighting("night").grid.values[..., 0] < 255).any()
+    lit, _ = renderer.render_radiance(POSE, lighting="night")
+    unshadowed, _ = flat.render_radiance(POSE, lighting="night")
+    disc = _disc(renderer)
+    # removing occlusion only adds light; the shadows of the table and shelf disappear
+    assert (unshadowed[disc] >= lit[disc] * (1 - 1e-5) - 1e-7).all()
+    assert (unshadowed[disc] > 1.05 * lit[disc]).mean() > 0.01
+
+
+def test_bad_emission_set_names_the_field() -> None:
+    with pytest.raises(InputError, match="emission_set"):
+        RenderParams(emission_set="dusk")

@@ -89,3 +89,14 @@ def test_eval_tilt_refuses_a_point_sampled_database(tmp_path, capsys):
     argv = ["eval", "tilt", "--quick", "--no-build", "--db-dir", str(tmp_path)]
     line = _one_line_error(capsys, [*argv, "--out", str(tmp_path / "out")])
     assert "pixel_samples=1" in line and "tilt-half" in line
+
+
+def test_eval_daynight_bad_input_is_one_line(tmp_path, capsys):
+    out = str(tmp_path / "out")
+    line = _one_line_error(capsys, ["eval", "daynight", "--variants", "base,bogus", "--out", out])
+    assert "bogus" in line and "sources-day" in line
+    line = _one_line_error(capsys, ["eval", "daynight", "--pairs", "0", "--out", out])
+    assert "n_pairs" in line
+    line = _one_line_error(capsys, ["eval", "daynight", "--world", "no-such-world", "--out", out])
+    assert "no-such-world" in line
+    assert not (tmp_path / "out").exists()

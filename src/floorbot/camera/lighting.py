@@ -89,6 +89,9 @@ class LightingParams:
     # (times ambient_scale) only for the bounces after the last; 0 = the local indirect term +
     # ambient. Per-pixel shading (high quality, lightmaps=False, back faces) keeps the local model.
     gi_bounces: int = 0
+    # False: every light reaches every point (no cast shadows in the visibility grid or the exact
+    # shadow rays); an ablation switch of ours (``floorbot eval daynight``), not a model option
+    direct_shadows: bool = True
     gi_probe_stride: int = 4  # probes every 4 texels (16 cm)
     gi_rays: int = 144  # per probe, a square number (12 x 12 strata)
 
@@ -465,7 +468,10 @@ class SceneLighting:
         values = np.zeros((n_l, len(heights), ny, nx, 2), np.uint8)
         sigma = p.indirect_blur_m / cell
         for i in range(n_l):
-            vis = ~self.scene.occluded(pts, self.lights.position[i].astype(np.float64))
+            if p.direct_shadows:
+                vis = ~self.scene.occluded(pts, self.lights.position[i].astype(np.float64))
+            else:
+                vis = np.ones(len(pts), bool)
             v = vis.reshape(len(heights), ny, nx).astype(np.float32)
             values[i, ..., 0] = np.rint(255.0 * v).astype(np.uint8)
             blurred = gaussian_filter(v, sigma=(0.0, sigma, sigma), mode="nearest", truncate=3.0)

@@ -81,6 +81,12 @@ class RenderParams:
         sharp edge errs by ~9 deg RMS (``docs/experiments-tilt.md``). The image databases use 4.
     exposure : ExposureParams
         Exposure control and sensor noise (:mod:`floorbot.camera.exposure`).
+    emission_set : str or None
+        Whose emitted radiance the window panes and lamp discs show: ``None`` (default) the
+        rendered lighting set's, ``"day"`` / ``"night"`` that set's, ``"none"`` no emission at all.
+        An ablation switch of ours for illumination studies (``floorbot eval daynight``): a night
+        image with ``emission_set="day"`` keeps the night irradiance on every surface but draws
+        bright windows and switched-off lamps, so the light sources look as in the day.
     metering : str
         ``"mask"`` meters the pixels between 0 and 75 deg elevation (fast, the default);
         ``"unfolded"`` meters the unfolded image as Section 5.3.1 describes (slower: one unfolding
@@ -97,6 +103,7 @@ class RenderParams:
     pixel_samples: int = 1
     exposure: ExposureParams = field(default_factory=ExposureParams)
     metering: str = "mask"
+    emission_set: str | None = None
 
     def __post_init__(self) -> None:
         for name in ("supersampling_high", "pixel_samples"):
@@ -105,6 +112,13 @@ class RenderParams:
                 raise InputError("RenderParams", f"must be an integer >= 1, got {value!r}", name)
         if self.metering not in ("mask", "unfolded"):
             raise InputError("RenderParams", f"unknown metering {self.metering!r}", "metering")
+        if self.emission_set not in (None, "none", *LIGHTING_SETS):
+            raise InputError(
+                "RenderParams",
+                f"unknown emission set {self.emission_set!r}; expected None, 'none' or one of "
+                f"{LIGHTING_SETS}",
+                "emission_set",
+            )
 
 
 @dataclass(frozen=True)
@@ -248,6 +262,14 @@ class Renderer:
             )
         return scene_lighting(self.scene, lighting, self.params.lighting)
 
+    def _emission(self, lighting: str) -> NDArray[np.float32]:
+        """(M,) emitted radiance per material drawn in an image of ``lighting`` (see
+        :attr:`RenderParams.emission_set`)."""
+        chosen = self.params.emission_set
+        if chosen == "none":
+            return np.zeros_like(self.scene.material_emission[lighting])
+        return self.scene.material_emission[chosen or lighting]
+
     def check_pose(self, pose: Pose2D) -> None:
         """Raise :class:`InvalidPoseError` if the pose is off the floor or inside an obstacle."""
         text = f"({pose.x:g}, {pose.y:g}, {pose.theta:g})"
@@ -324,7 +346,8 @@ class Renderer:
         )
         t2 = time.perf_counter()
         lights = light.lights
-        if quality == "high" and lights.count:
+        exact = quality == "high" and lights.count > 0 and self.params.lighting.direct_shadows
+        if exact:
             vis_exact = self._exact_visibility(scene, light, origin, dirs, prim, dist)
         else:
             vis_exact = np.zeros((1, 1), np.float32)
@@ -347,7 +370,7 @@ class Renderer:
             scene.material_albedo,
             scene.material_tex_albedo,
             scene.material_tex_emission,
-            scene.material_emission[lighting],
+            self._emission(lighting),
             scene.atlas.texels,
             scene.atlas.level_start,
             scene.atlas.level_count,
@@ -357,7 +380,7 @@ class Renderer:
             scene.atlas.level_inv_texel,
             *light.kernel_arrays,
             vis_exact,
-            quality == "high" and lights.count > 0,
+            exact,
             lp.normal_offset_m,
             lp.indirect_fraction,
             lp.indirect_radius_m**2,

@@ -7,6 +7,10 @@
   one-line error telling to run ``floorbot db build``), and writes ``pairs.csv``, ``images.csv``,
   the tables (Markdown, the dissertation's values beside ours), the figures (PNG) and
   ``summary.json`` into ``OUT``. ``--quick``: coarse half-resolution databases, 50 pairs per set.
+* ``floorbot eval daynight [--world lab] [--variants a,b] [--pairs N] [--quick] [--workers N]
+  [--seed S] --out OUT`` — our day-night ablation of min-warping
+  (:mod:`floorbot.experiments.daynight`): renders a grid under renderer variants that remove one
+  day-night difference each and writes ``daynight.md`` and ``daynight.json``.
 """
 
 from __future__ import annotations
@@ -83,6 +87,26 @@ def _pose(args: argparse.Namespace) -> int:
     return 0
 
 
+def _daynight(args: argparse.Namespace) -> int:
+    from floorbot.experiments.daynight import DayNightParams, run_daynight, write_outputs
+    from floorbot.world.resolve import resolve_world
+
+    workers = parse_workers(args.workers)
+    resolve_world(args.world)  # an unknown world is a one-line error before any work
+    params = DayNightParams.quick(args.world) if args.quick else DayNightParams(world=args.world)
+    changes: dict[str, Any] = {"seed": args.seed}
+    if args.pairs is not None:
+        changes["n_pairs"] = args.pairs
+    if args.variants is not None:
+        changes["variants"] = tuple(v.strip() for v in args.variants.split(",") if v.strip())
+    params = dataclasses.replace(params, **changes)
+    t0 = time.perf_counter()
+    result = run_daynight(params, workers=workers, progress=print)
+    write_outputs(result, args.out)
+    print(f"{args.out}: {len(result.rows)} rows ({time.perf_counter() - t0:.0f} s)")
+    return 0
+
+
 def _f(v: float | None) -> str:
     return "-" if v is None else f"{float(v):.2f}"
 
@@ -107,6 +131,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     e.add_argument("--seed", type=int, default=0, help="pair/RANSAC seed (default 0)")
     e.add_argument("--out", required=True, help="output directory")
     e.set_defaults(func=_pose)
+
+    d = esub.add_parser(
+        "daynight", help="our day-night ablation of min-warping (renderer variants)"
+    )
+    d.add_argument("--world", default="lab", help="built-in world or world file (default lab)")
+    d.add_argument("--variants", default=None, help="comma-separated (default: all)")
+    d.add_argument("--pairs", type=int, default=None, help="pairs per condition (default 500)")
+    d.add_argument("--quick", action="store_true", help="smoke run: tiny grid, two variants")
+    d.add_argument("--workers", type=int, default=1, help="joblib jobs (default 1)")
+    d.add_argument("--seed", type=int, default=0, help="grid/pair/noise seed (default 0)")
+    d.add_argument("--out", required=True, help="output directory")
+    d.set_defaults(func=_daynight)
 
     from floorbot.cli.eval_tilt import register_eval_tilt
 

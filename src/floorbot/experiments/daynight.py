@@ -1,0 +1,332 @@
+"""Day-night ablation: which part of the illumination change breaks min-warping (our experiment).
+
+Section 3.3.3 pairs day and night images. On our renders min-warping's day-night error stays far
+above Table 3.14's, while the feature methods behave as in the dissertation
+(``docs/experiments-pose.md``). To find what in the images causes it, this experiment renders one
+pose grid of a world in the day and the night lighting set under renderer variants that each
+remove one difference between the two sets, and evaluates min-warping (Table A.2 settings, compass
+acceleration) on day-day, night-night and day-night pairs of the same grid:
+
+* ``base``: the renderer's defaults (what the pose databases use);
+* ``sources-day`` / ``sources-night``: both images draw the day's (night's) light sources, i.e.
+  the night image keeps the night irradiance on every surface but shows bright window panes and
+  switched-off lamps (:attr:`~floorbot.camera.render.RenderParams.emission_set`);
+* ``no-sources``: neither image draws emitted radiance (black panes and lamps);
+* ``no-shadows``: no cast shadows in either set
+  (:attr:`~floorbot.camera.lighting.LightingParams.direct_shadows`);
+* ``gi3``: three gathered interreflection bounces (:mod:`floorbot.camera.radiosity`);
+* ``gi3-sources-day``: both of the above.
+
+What a ``sources-*`` variant leaves of the day-night error comes from the change of irradiance
+over the surfaces alone. The day and night images of a grid share their poses and noise seeds.
+The dissertation has no such experiment; the design (grid, variants, pair count) is ours.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from floorbot.errors import InputError
+from floorbot.experiments.imagedb import PoseGridParams, pose_grid
+from floorbot.experiments.pose_metrics import (
+    MIN_BEARING_DISTANCE_M,
+    ErrorStats,
+    angular_error,
+    relative_pose_truth,
+    sample_pairs,
+)
+
+
+@dataclass(frozen=True)
+class Variant:
+    """Renderer settings of one ablation variant (applied to the day and the night images)."""
+
+    description: str
+    emission_set: str | None = None  # RenderParams.emission_set
+    direct_shadows: bool = True  # LightingParams.direct_shadows
+    gi_bounces: int = 0  # LightingParams.gi_bounces
+
+
+VARIANTS: dict[str, Variant] = {
+    "base": Variant("renderer defaults"),
+    "sources-day": Variant("both draw the day's windows and lamps", emission_set="day"),
+    "sources-night": Variant("both draw the night's windows and lamps", emission_set="night"),
+    "no-sources": Variant("no emitted radiance in either", emission_set="none"),
+    "no-shadows": Variant("no cast shadows in either", direct_shadows=False),
+    "gi3": Variant("three gathered interreflection bounces", gi_bounces=3),
+    "gi3-sources-day": Variant("gi3 and sources-day", emission_set="day", gi_bounces=3),
+}
+"""The ablation variants by name (see the module docstring)."""
+
+CONDITIONS: tuple[tuple[str, str], ...] = (("day", "day"), ("night", "night"), ("day", "night"))
+"""(snapshot set, current-view set) of the evaluated pair sets."""
+
+
+def _ablation_grid() -> PoseGridParams:
+    return PoseGridParams(n_x=8, n_y=6, spacing_m=0.30)
+
+
+@dataclass(frozen=True)
+class DayNightParams:
+    """Settings of the ablation (our choices).
+
+    The default grid, 8 x 6 locations 30 cm apart with four headings (192 images per lighting
+    set), spans about the area of the 16 x 12 grid at 15 cm of Section 3.2.1 at a quarter of the
+    rendering cost; ``n_pairs`` random pairs per condition are drawn once (seeded) and used for
+    every variant.
+    """
+
+    world: str = "lab"
+    grid: PoseGridParams = field(default_factory=_ablation_grid)
+    n_pairs: int = 500
+    pixel_samples: int = 2  # the half-resolution databases' setting (posedb.PIXEL_SAMPLES)
+    variants: tuple[str, ...] = tuple(VARIANTS)
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        src = "DayNightParams"
+        if self.n_pairs < 1:
+            raise InputError(src, f"must be >= 1, got {self.n_pairs}", "n_pairs")
+        if not self.variants:
+            raise InputError(src, "needs at least one variant", "variants")
+        for v in self.variants:
+            if v not in VARIANTS:
+                raise InputError(
+                    src, f"unknown variant {v!r}; known: {', '.join(VARIANTS)}", "variants"
+                )
+        if len(set(self.variants)) != len(self.variants):
+            raise InputError(src, f"repeated variant in {self.variants}", "variants")
+        n = self.grid.n_x * self.grid.n_y * len(self.grid.headings_deg)
+        if n < 2 or self.n_pairs > n * (n - 1):
+            raise InputError(
+                src, f"{self.n_pairs} pairs do not fit a grid of {n} images", "n_pairs"
+            )
+
+    @classmethod
+    def quick(cls, world: str = "lab") -> DayNightParams:
+        """A smoke run: 3 x 2 locations, two headings, 30 pairs, base and sources-day."""
+        return cls(
+            world=world,
+            grid=PoseGridParams(n_x=3, n_y=2, spacing_m=0.3, headings_deg=(0.0, 180.0)),
+            n_pairs=30,
+            pixel_samples=1,
+            variants=("base", "sources-day"),
+        )
+
+
+def _render_unfolded(
+    world_name: str,
+    variant: str,
+    lighting: str,
+    poses_xyt: NDArray[np.float64],
+    noise_seeds: Sequence[int],
+    pixel_samples: int,
+) -> NDArray[np.uint8]:
+    """(N, H, W) unfolded, histogram-equalized images of one variant and lighting set."""
+    import cv2
+
+    from floorbot.camera.calibration import calibrated_robot_camera, robot_lens
+    from floorbot.camera.lighting import LightingParams
+    from floorbot.camera.render import Renderer, RenderParams
+    from floorbot.camera.unfold import Unfolder
+    from floorbot.geometry import Pose2D
+    from floorbot.world.resolve import resolve_world
+
+    cv2.setNumThreads(1)
+    v = VARIANTS[variant]
+    renderer = Renderer(
+        resolve_world(world_name),
+        robot_lens("half"),
+        RenderParams(
+            pixel_samples=pixel_samples,
+            lighting=LightingParams(gi_bounces=v.gi_bounces, direct_shadows=v.direct_shadows),
+            emission_set=v.emission_set,
+        ),
+    )
+    unfolder = Unfolder(calibrated_robot_camera("half"))
+    return np.stack(
+        [
+            unfolder.unfold(
+                renderer.render(Pose2D(*map(float, p)), lighting=lighting, seed=s).image
+            )
+            for p, s in zip(poses_xyt, noise_seeds, strict=True)
+        ]
+    )
+
+
+@dataclass(frozen=True)
+class DayNightRow:
+    """Min-warping errors of one variant and condition (degrees)."""
+
+    variant: str
+    snapshot_set: str
+    current_set: str
+    orientation: ErrorStats
+    bearing: ErrorStats
+
+    @property
+    def condition(self) -> str:
+        """``"day-day"``, ``"night-night"`` or ``"day-night"``."""
+        return f"{self.snapshot_set}-{self.current_set}"
+
+
+@dataclass(frozen=True)
+class DayNightResult:
+    """The ablation's rows, its settings and the grid's poses ``(N, 3)`` (x, y, theta)."""
+
+    params: DayNightParams
+    poses_xyt: NDArray[np.float64]
+    rows: tuple[DayNightRow, ...]
+
+    def row(self, variant: str, condition: str) -> DayNightRow:
+        """The row of a variant and condition (``"day-night"`` etc.)."""
+        for r in self.rows:
+            if r.variant == variant and r.condition == condition:
+                return r
+        raise KeyError((variant, condition))
+
+
+def run_daynight(
+    params: DayNightParams,
+    *,
+    workers: int = 1,
+    progress: Callable[[str], None] | None = None,
+) -> DayNightResult:
+    """Render the grid under every variant in both sets and evaluate min-warping on it.
+
+    Rendering runs one joblib task per variant and lighting set; the pairs are evaluated in the
+    calling process.
+    """
+    from joblib import Parallel, delayed
+
+    from floorbot.experiments.posedb import grid_origin
+    from floorbot.vision.minwarp import MinWarping
+
+    rng = np.random.default_rng(params.seed)
+    grid = pose_grid(grid_origin(params.world), params.grid, rng)
+    poses = np.array([[g["x"], g["y"], g["theta"]] for g in grid], np.float64)
+    n = len(poses)
+    seeds = [int(params.seed) * 1_000_003 + k for k in range(n)]
+    pairs = {
+        c: sample_pairs(n, params.n_pairs, rng, None if c[0] == c[1] else n) for c in CONDITIONS
+    }
+    jobs = [(v, light) for v in params.variants for light in ("day", "night")]
+    if progress:
+        progress(f"rendering {len(jobs)} x {n} images of {params.world!r} ({workers} workers)")
+    stacks = Parallel(n_jobs=workers)(
+        delayed(_render_unfolded)(params.world, v, light, poses, seeds, params.pixel_samples)
+        for v, light in jobs
+    )
+    images = dict(zip(jobs, stacks, strict=True))
+    mw = MinWarping()
+    rows: list[DayNightRow] = []
+    for v in params.variants:
+        prepared = {
+            light: [mw.prepare(u) for u in images[(v, light)]] for light in ("day", "night")
+        }
+        for snap_set, cur_set in CONDITIONS:
+            ij = pairs[(snap_set, cur_set)]
+            est = np.empty((len(ij), 2))
+            for k, (i, j) in enumerate(ij):
+                r = mw.estimate(prepared[cur_set][j], prepared[snap_set][i])
+                est[k] = (r.orientation_rad, r.bearing_rad)
+            o, b, d = relative_pose_truth(poses[ij[:, 0]], poses[ij[:, 1]])
+            far = d > MIN_BEARING_DISTANCE_M
+            rows.append(
+                DayNightRow(
+                    v,
+                    snap_set,
+                    cur_set,
+                    ErrorStats.from_errors(angular_error(est[:, 0], o)),
+                    ErrorStats.from_errors(angular_error(est[far, 1], b[far])),
+                )
+            )
+            if progress:
+                last = rows[-1]
+                progress(
+                    f"  {v:16s} {last.condition:12s} orient {last.orientation.median:6.2f} / "
+                    f"{last.orientation.p95:6.1f}  bearing {last.bearing.median:6.2f} / "
+                    f"{last.bearing.p95:6.1f} deg"
+                )
+    return DayNightResult(params, poses, tuple(rows))
+
+
+def summary(result: DayNightResult) -> dict[str, Any]:
+    """JSON-ready summary: settings and, per variant and condition, the median / p95 errors."""
+    p = result.params
+    out: dict[str, Any] = {
+        "experiment": "day-night ablation (floorbot; no dissertation counterpart)",
+        "world": p.world,
+        "grid": {
+            "n_x": p.grid.n_x,
+            "n_y": p.grid.n_y,
+            "spacing_m": p.grid.spacing_m,
+            "headings_deg": list(p.grid.headings_deg),
+        },
+        "n_pairs": p.n_pairs,
+        "pixel_samples": p.pixel_samples,
+        "seed": p.seed,
+        "variants": {},
+    }
+    for r in result.rows:
+        entry = out["variants"].setdefault(
+            r.variant, {"description": VARIANTS[r.variant].description}
+        )
+        entry[r.condition] = {
+            "orient_median": r.orientation.median,
+            "orient_p95": r.orientation.p95,
+            "bearing_median": r.bearing.median,
+            "bearing_p95": r.bearing.p95,
+            "n": r.orientation.n,
+        }
+    return out
+
+
+def report_markdown(summ: dict[str, Any]) -> str:
+    """The summary as a Markdown table (orientation / bearing, median and p95, degrees)."""
+    g = summ["grid"]
+    lines = [
+        f"### Day-night ablation, world {summ['world']!r}: min-warping errors (deg)",
+        "",
+        f"{g['n_x']} x {g['n_y']} locations {g['spacing_m']:g} m apart, "
+        f"{len(g['headings_deg'])} headings; {summ['n_pairs']} pairs per condition; "
+        f"seed {summ['seed']}. Table 3.14 (real databases, 15 cm grid): day-night "
+        "1.23 / 4.02 median.",
+        "",
+        "| variant | description | condition | orient median | orient p95 | bearing median "
+        "| bearing p95 |",
+        "|---|---|---|---|---|---|---|",
+    ]
+
+    def f(x: float) -> str:
+        return "-" if not math.isfinite(x) else f"{x:.2f}"
+
+    for name, entry in summ["variants"].items():
+        for cond in ("day-day", "night-night", "day-night"):
+            if cond not in entry:
+                continue
+            e = entry[cond]
+            lines.append(
+                f"| {name} | {entry['description']} | {cond} | {f(e['orient_median'])} | "
+                f"{f(e['orient_p95'])} | {f(e['bearing_median'])} | {f(e['bearing_p95'])} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def write_outputs(result: DayNightResult, out_dir: str | os.PathLike[str]) -> dict[str, Any]:
+    """Write ``daynight.json`` and ``daynight.md`` into ``out_dir`` (atomically); returns the
+    summary."""
+    from floorbot.atomic import atomic_write_json, atomic_write_text
+
+    os.makedirs(out_dir, exist_ok=True)
+    summ = summary(result)
+    atomic_write_json(os.path.join(out_dir, "daynight.json"), summ)
+    atomic_write_text(os.path.join(out_dir, "daynight.md"), report_markdown(summ))
+    return summ
