@@ -89,11 +89,12 @@ class LightingParams:
     # (times ambient_scale) only for the bounces after the last; 0 = the local indirect term +
     # ambient. Per-pixel shading (high quality, lightmaps=False, back faces) keeps the local model.
     gi_bounces: int = 0
-    # False: every light reaches every point (no cast shadows in the visibility grid or the exact
-    # shadow rays); an ablation switch of ours (``floorbot eval daynight``), not a model option
-    direct_shadows: bool = True
     gi_probe_stride: int = 4  # probes every 4 texels (16 cm)
     gi_rays: int = 144  # per probe, a square number (12 x 12 strata)
+    # False: every light reaches every point (the visibility grid's direct and blurred channels
+    # are 1, the high quality casts no shadow rays); an ablation switch of ours (``floorbot eval
+    # daynight``), not a model option
+    direct_shadows: bool = True
 
     def __post_init__(self) -> None:
         if self.gi_bounces < 0:
