@@ -86,6 +86,7 @@ def test_write_outputs(quick, tmp_path):
         ({"variants": ("base", "base")}, "variants"),
         ({"grid": PoseGridParams(n_x=1, n_y=1, headings_deg=(0.0,))}, "n_pairs"),
         ({"grid": PoseGridParams(n_x=2, n_y=1, headings_deg=(0.0,)), "n_pairs": 3}, "n_pairs"),
+        ({"grid": PoseGridParams(n_x=9, n_y=6, spacing_m=0.3)}, "grid"),
     ],
 )
 def test_bad_parameters_name_the_field(changes, field):

@@ -103,6 +103,16 @@ class DayNightParams:
                 )
         if len(set(self.variants)) != len(self.variants):
             raise InputError(src, f"repeated variant in {self.variants}", "variants")
+        from floorbot.world.catalog import image_grid_extent_m
+
+        (w, h), (w_max, h_max) = self.grid.extent_m, image_grid_extent_m()
+        if w > w_max + 1e-9 or h > h_max + 1e-9:
+            raise InputError(
+                src,
+                f"extent {w:g} m x {h:g} m exceeds the free image-grid area {w_max:g} m x "
+                f"{h_max:g} m of Section 3.2.1",
+                "grid",
+            )
         n = self.grid.n_x * self.grid.n_y * len(self.grid.headings_deg)
         if n < 2 or self.n_pairs > n * (n - 1):
             raise InputError(
