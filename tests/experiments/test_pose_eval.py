@@ -17,6 +17,7 @@ import pytest
 
 from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.camera.model import pixel_grid, rays_in_robot
+from floorbot.errors import InputError
 from floorbot.experiments.imagedb import PoseGridParams
 from floorbot.experiments.pose_eval import (
     MINWARP,
@@ -396,8 +397,6 @@ def test_method_labels_match_table_3_1():
 
 
 def test_params_reject_bad_values():
-    from floorbot.errors import InputError
-
     with pytest.raises(InputError, match="resolution"):
         PoseEvalParams(resolutions=("quarter",))
     with pytest.raises(InputError, match="estimator"):
@@ -459,3 +458,15 @@ def test_results_do_not_depend_on_workers(evaluated):
     b = _without_times(run_pose_eval(dbs, p, workers=2, camera_for=_camera).pairs)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_missing_thesis_tables_fail_before_any_work(monkeypatch):
+    import floorbot.experiments.thesis as thesis
+
+    def not_found():
+        raise InputError("thesis-tables.yaml", "not found (test)")
+
+    monkeypatch.setattr(thesis, "thesis_tables_path", not_found)
+    # no databases given: without the up-front check this would fail on them instead
+    with pytest.raises(InputError, match=r"thesis-tables\.yaml"):
+        run_pose_eval({}, PARAMS)

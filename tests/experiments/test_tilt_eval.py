@@ -183,3 +183,16 @@ def test_pose_vs_tilt_experiment_smoke() -> None:
     assert summ["min-warping"]["0"] == summ["min-warping, true tilt"]["0"]
     corrected = [r for r in rows if r["method"] == POSE_METHODS[1] and r["tilt_deg"] == 3.0]
     assert 0.0 < corrected[0]["applied_alpha_deg"] < 7.0
+
+
+def test_missing_thesis_tables_fail_before_any_work(monkeypatch):
+    import floorbot.experiments.tilt_eval as tilt_eval
+    from floorbot.errors import InputError
+
+    def not_found():
+        raise InputError("thesis-tables.yaml", "not found (test)")
+
+    monkeypatch.setattr(tilt_eval, "thesis_tables_path", not_found)
+    # no database at all: without the up-front check this would fail on it instead
+    with pytest.raises(InputError, match=r"thesis-tables\.yaml"):
+        tilt_eval.evaluate_tilt(None, None)  # type: ignore[arg-type]

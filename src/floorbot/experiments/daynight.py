@@ -213,8 +213,17 @@ def run_daynight(
 
     Rendering runs one joblib task per variant and lighting set; the pairs are evaluated in the
     calling process.
+
+    Raises
+    ------
+    InputError
+        Before any work, if ``thesis-tables.yaml`` (Table 3.14 for the report) is not found.
     """
     from joblib import Parallel, delayed
+
+    from floorbot.experiments.thesis import thesis_tables_path
+
+    thesis_tables_path()
 
     from floorbot.experiments.posedb import grid_origin
     from floorbot.vision.minwarp import MinWarping
@@ -271,8 +280,15 @@ def run_daynight(
 def summary(result: DayNightResult) -> dict[str, Any]:
     """JSON-ready summary: settings and, per variant and condition, the median / p95 errors."""
     p = result.params
+    from floorbot.experiments.thesis import thesis_table
+
+    t314 = thesis_table("table_3_14_day_night_half_res")
     out: dict[str, Any] = {
         "experiment": "day-night ablation (floorbot; no dissertation counterpart)",
+        "thesis_table_3_14_min_warping": {
+            "orient_median": t314.value("Min-warping", "orient_median"),
+            "bearing_median": t314.value("Min-warping", "bearing_median"),
+        },
         "world": p.world,
         "grid": {
             "n_x": p.grid.n_x,
@@ -301,14 +317,14 @@ def summary(result: DayNightResult) -> dict[str, Any]:
 
 def report_markdown(summ: dict[str, Any]) -> str:
     """The summary as a Markdown table (orientation / bearing, median and p95, degrees)."""
-    g = summ["grid"]
+    g, t = summ["grid"], summ["thesis_table_3_14_min_warping"]
     lines = [
         f"### Day-night ablation, world {summ['world']!r}: min-warping errors (deg)",
         "",
         f"{g['n_x']} x {g['n_y']} locations {g['spacing_m']:g} m apart, "
         f"{len(g['headings_deg'])} headings; {summ['n_pairs']} pairs per condition; "
         f"seed {summ['seed']}. Table 3.14 (real databases, 15 cm grid): day-night "
-        "1.23 / 4.02 median.",
+        f"{t['orient_median']:.2f} / {t['bearing_median']:.2f} median.",
         "",
         "| variant | description | condition | orient median | orient p95 | bearing median "
         "| bearing p95 |",

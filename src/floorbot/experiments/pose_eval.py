@@ -817,8 +817,17 @@ def run_pose_eval(
     camera_for : callable, optional
         ``resolution -> camera`` (default :func:`~floorbot.camera.calibration.
         calibrated_robot_camera`); tests pass the model of their synthetic images.
+
+    Raises
+    ------
+    InputError
+        Before any work, if ``thesis-tables.yaml`` cannot be found: the report needs the
+        dissertation's values (:func:`~floorbot.experiments.thesis.thesis_tables_path`).
     """
+    from floorbot.experiments.thesis import thesis_tables_path
     from floorbot.vision.features import FeatureMask, get_feature_method
+
+    thesis_tables_path()  # fail now, not after hours of estimates when the report is written
 
     if camera_for is None:
         from floorbot.camera.calibration import calibrated_robot_camera

@@ -54,7 +54,7 @@ from floorbot.camera.model import CameraModel
 from floorbot.camera.tilt import normal_in_tilted
 from floorbot.errors import InputError
 from floorbot.experiments.imagedb import ImageDatabase
-from floorbot.experiments.thesis import thesis_table
+from floorbot.experiments.thesis import thesis_table, thesis_tables_path
 from floorbot.experiments.tiltdb import TiltDbParams, renderer_fn
 from floorbot.vision.tilt import (
     TiltEstimate,
@@ -507,7 +507,15 @@ def evaluate_tilt(
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
 ) -> TiltEvalResult:
-    """Run the whole experiment of Section 4.2.4 on a tilt database."""
+    """Run the whole experiment of Section 4.2.4 on a tilt database.
+
+    Raises
+    ------
+    InputError
+        Before any work, if ``thesis-tables.yaml`` cannot be found (the summary needs it), or
+        if the images do not fit ``camera``.
+    """
+    thesis_tables_path()  # fail now, not when the summary is written after the long run
     truth = Truth.from_database(db)
     images = [db.image(i) for i in range(len(db))]
     if images and images[0].shape != (camera.height, camera.width):
