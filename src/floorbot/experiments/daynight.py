@@ -142,23 +142,20 @@ def _render_unfolded(
     """(N, H, W) unfolded, histogram-equalized images of one variant and lighting set."""
     import cv2
 
-    from floorbot.camera.calibration import calibrated_robot_camera, robot_lens
-    from floorbot.camera.lighting import LightingParams
-    from floorbot.camera.render import Renderer, RenderParams
+    from floorbot.camera.calibration import calibrated_robot_camera
     from floorbot.camera.unfold import Unfolder
+    from floorbot.experiments.imagedb import world_renderer
     from floorbot.geometry import Pose2D
-    from floorbot.world.resolve import resolve_world
 
     cv2.setNumThreads(1)
     v = VARIANTS[variant]
-    renderer = Renderer(
-        resolve_world(world_name),
-        robot_lens("half"),
-        RenderParams(
-            pixel_samples=pixel_samples,
-            lighting=LightingParams(gi_bounces=v.gi_bounces, direct_shadows=v.direct_shadows),
-            emission_set=v.emission_set,
-        ),
+    renderer = world_renderer(
+        world_name,
+        "half",
+        pixel_samples,
+        v.gi_bounces,
+        emission_set=v.emission_set,
+        direct_shadows=v.direct_shadows,
     )
     unfolder = Unfolder(calibrated_robot_camera("half"))
     return np.stack(

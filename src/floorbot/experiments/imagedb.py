@@ -316,7 +316,13 @@ def build_pose_database(
 
 @lru_cache(maxsize=4)
 def world_renderer(
-    world_name: str, resolution: str, pixel_samples: int = 1, gi_bounces: int = 0
+    world_name: str,
+    resolution: str,
+    pixel_samples: int = 1,
+    gi_bounces: int = 0,
+    *,
+    emission_set: str | None = None,
+    direct_shadows: bool = True,
 ) -> Renderer:
     """A renderer of a world (any ``resolve_world`` spec) through the robot's true lens.
 
@@ -324,7 +330,10 @@ def world_renderer(
     world's model and light grids once. ``resolution`` is ``"half"`` or ``"full"``;
     ``pixel_samples`` rays per pixel and axis (:attr:`~floorbot.camera.render.RenderParams.
     pixel_samples`, area sampling); ``gi_bounces`` gathered interreflections
-    (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`, 0 = the local model).
+    (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`, 0 = the local model);
+    ``emission_set`` and ``direct_shadows`` are the renderer's ablation switches
+    (:attr:`~floorbot.camera.render.RenderParams.emission_set`,
+    :attr:`~floorbot.camera.lighting.LightingParams.direct_shadows`).
     """
     from floorbot.camera.calibration import robot_lens
     from floorbot.camera.lighting import LightingParams
@@ -336,5 +345,9 @@ def world_renderer(
     return Renderer(
         resolve_world(world_name),
         robot_lens("half" if resolution == "half" else "full"),
-        RenderParams(pixel_samples=pixel_samples, lighting=LightingParams(gi_bounces=gi_bounces)),
+        RenderParams(
+            pixel_samples=pixel_samples,
+            lighting=LightingParams(gi_bounces=gi_bounces, direct_shadows=direct_shadows),
+            emission_set=emission_set,
+        ),
     )
