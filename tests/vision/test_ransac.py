@@ -311,3 +311,30 @@ def test_batch_rows_are_the_consecutive_uniform_samples():
     seq = np.array([uniform_sample(rng, 12, 3) for _ in range(len(rows))])
     assert BATCH // 2 < len(rows) <= BATCH  # 3 of 12 indices distinct: ~76 % of the rows
     assert np.array_equal(seq, rows)
+
+
+@pytest.mark.parametrize("inlier_ratio", [0.9, 0.4, 0.05])
+@pytest.mark.parametrize("p", [0.0, 0.5, 0.99])
+def test_default_stop_equals_the_explicit_adaptive_rule(inlier_ratio, p):
+    # without a stopping_rule, ransac() evaluates adaptive_stopping's bound only when the best
+    # consensus changes; the explicit rule, called after every trial, must stop at the same trial
+    pts, _ = line_data(np.random.default_rng(5), n=120, inlier_ratio=inlier_ratio)
+    runs = [
+        ransac(
+            pts,
+            LineModel,
+            2,
+            0.05,
+            rng=np.random.default_rng(1),
+            max_trials=400,
+            stop_probability=p,
+            stopping_rule=rule,
+        )
+        for rule in (None, adaptive_stopping(p))
+    ]
+    a, b = runs
+    assert a.n_trials == b.n_trials
+    assert np.array_equal(a.inliers, b.inliers)
+    assert (a.model.a, a.model.b) == (b.model.a, b.model.b)
+    if inlier_ratio == 0.9 and p > 0:
+        assert a.n_trials < 50  # the rule did stop early

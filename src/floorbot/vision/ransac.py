@@ -412,7 +412,8 @@ def ransac(
         raise InputError("residual_threshold", f"must be positive, got {residual_threshold!r}")
     if int(max_trials) != max_trials or max_trials < 1:
         raise InputError("max_trials", f"must be a positive integer, got {max_trials!r}")
-    stop = stopping_rule if stopping_rule is not None else adaptive_stopping(stop_probability)
+    if stopping_rule is None and not 0.0 <= stop_probability < 1.0:
+        raise InputError("stop_probability", f"must be in [0, 1), got {stop_probability!r}")
 
     no_inliers = np.zeros(n, dtype=bool)
     if n < min_samples:
@@ -425,6 +426,7 @@ def ransac(
     best_sum = math.inf
     n_trials = 0
     n_degenerate = 0
+    needed, needed_for = math.inf, -1
     trials = _trials(arrays, model_class, min_samples, rng, sample_selector, residual_threshold)
     for idx, model, res, count in trials:
         n_trials += 1
@@ -436,8 +438,18 @@ def ransac(
             if count > best_count or best_sample is None or res_sum < best_sum:
                 best_model, best_sample, best_inliers, best_count = model, idx, inl, count
                 best_sum = res_sum
-        progress = RansacProgress(n_trials, n, min_samples, best_count, best_sum)
-        if n_trials >= max_trials or (best_sample is not None and stop(progress)):
+        if n_trials >= max_trials:
+            break
+        if best_sample is None:
+            continue
+        if stopping_rule is None:
+            # adaptive_stopping(stop_probability), its bound recomputed only when it can change
+            if best_count != needed_for:
+                needed = required_trials(best_count, n, min_samples, stop_probability)
+                needed_for = best_count
+            if n_trials >= needed:
+                break
+        elif stopping_rule(RansacProgress(n_trials, n, min_samples, best_count, best_sum)):
             break
 
     if best_sample is not None and best_model is None:  # evaluated in a batch: rebuild it

@@ -615,21 +615,77 @@ class FivePointModel(_CentralRelativePose):
     def batch_residuals(
         cls, samples: tuple[NDArray[Any], ...], data: tuple[NDArray[Any], ...]
     ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
-        """Residuals (B, N) of the models of B samples (``ransac``'s batch hook): the solver
-        runs per sample, the errors of all valid models in one compiled call."""
-        ps, qs = samples
-        ok = np.zeros(ps.shape[0], dtype=bool)
-        rots, trans = [], []
-        for b in range(ps.shape[0]):
-            model = cls.from_estimate((ps[b], qs[b]))
-            if model is not None:
-                ok[b] = True
-                rots.append(model.rotation)
-                trans.append(model.translation)
-        out = np.full((ps.shape[0], data[0].shape[0]), np.inf)
-        if rots:
-            out[ok] = _errors(np.array(rots), np.array(trans), data[0], data[1])
+        """Residuals (B, N) of the models of B samples (``ransac``'s batch hook).
+
+        The same arithmetic as ``from_estimate`` per sample, with the Python round trips
+        hoisted out of the loop: one compiled call screens all B samples (finite, no repeated
+        bearing), the solver runs per valid sample, one compiled call decomposes all essential
+        matrices and picks each sample's candidate, and one computes the errors of all models.
+        """
+        k = cls.solver_samples
+        ps = np.ascontiguousarray(samples[0], dtype=np.float64)
+        qs = np.ascontiguousarray(samples[1], dtype=np.float64)
+        n_b = ps.shape[0]
+        counts = np.zeros(n_b, dtype=np.int64)
+        essentials: list[NDArray[np.float64]] = []
+        solver = poselib.essential_matrix_5pt
+        for b in np.flatnonzero(_valid_minimal_samples(ps, qs, k)).tolist():
+            sols = solver(qs[b, :k], ps[b, :k])
+            counts[b] = len(sols)
+            essentials.extend(sols)
+        out = np.full((n_b, data[0].shape[0]), np.inf)
+        if not essentials:
+            return np.zeros(n_b, dtype=bool), out
+        ok, rots, trans = _five_point_finish_batch(
+            np.array(essentials, dtype=np.float64), counts, ps, qs
+        )
+        if ok.any():
+            out[ok] = _errors(rots[ok], trans[ok], data[0], data[1])
         return ok, out
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _valid_minimal_samples(
+    ps: NDArray[np.float64], qs: NDArray[np.float64], k: int
+) -> NDArray[np.bool_]:  # pragma: no cover - compiled
+    """Per sample of (B, s, 3) bearings: the first ``k`` rows are finite in both views and
+    repeat no direction (``FivePointModel.from_estimate``'s screening)."""
+    out = np.zeros(ps.shape[0], dtype=np.bool_)
+    for b in range(ps.shape[0]):
+        finite = True
+        for i in range(k):
+            for c in range(3):
+                if not (math.isfinite(ps[b, i, c]) and math.isfinite(qs[b, i, c])):
+                    finite = False
+        if finite and not _has_repeats(ps[b], k) and not _has_repeats(qs[b], k):
+            out[b] = True
+    return out
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _five_point_finish_batch(
+    essentials: NDArray[np.float64],
+    counts: NDArray[np.int64],
+    ps: NDArray[np.float64],
+    qs: NDArray[np.float64],
+) -> tuple[NDArray[np.bool_], NDArray[np.float64], NDArray[np.float64]]:  # pragma: no cover
+    """``_five_point_finish`` for B samples whose ``counts[b]`` essential matrices lie one after
+    the other in ``essentials``; the translations normalised as the model constructor does."""
+    n_b = ps.shape[0]
+    ok = np.zeros(n_b, dtype=np.bool_)
+    rots = np.empty((n_b, 3, 3))
+    trans = np.empty((n_b, 3))
+    start = 0
+    for b in range(n_b):
+        c = counts[b]
+        if c > 0:
+            good, rot, t = _five_point_finish(essentials[start : start + c], ps[b], qs[b])
+            if good:
+                ok[b] = True
+                rots[b] = rot
+                trans[b] = _unit3(t)
+        start += c
+    return ok, rots, trans
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
