@@ -238,3 +238,56 @@ def test_pendant_lamp_is_a_sphere_with_a_cord() -> None:
     assert s.face_role[tri[0]] == ROLE_ID["lamp"]
     assert dist[0] == pytest.approx(1.8 - 0.09 - 0.09, abs=0.01)  # sphere radius 9 cm
     assert s.material_emission["night"][s.face_material[tri[0]]] > 1.0
+
+
+def _base_level(s, k: int) -> np.ndarray:
+    a = s.atlas
+    lev = int(a.level_start[k])
+    o = int(a.level_offset[lev])
+    return a.texels[o : o + int(a.level_h[lev]) * int(a.level_w[lev])]
+
+
+def test_texture_contrast_scales_material_textures_only() -> None:
+    # the ablation setting scales each material texture's deviation from its mean (mean kept at
+    # 1, so the surface albedo is unchanged) and leaves posters and window panes alone
+    w = two_rooms(name="contrast")
+    plain = build_scene(w)
+    strong = build_scene(w, SceneParams(texture_contrast=2.0))
+    flat = build_scene(w, SceneParams(texture_contrast=0.0))
+    assert plain.atlas.names == strong.atlas.names
+    np.testing.assert_array_equal(plain.material_albedo, strong.material_albedo)
+    n_mat = 0
+    for k, name in enumerate(plain.atlas.names):
+        a, b, c = (_base_level(s, k).astype(np.float64) for s in (plain, strong, flat))
+        if name.startswith(("poster", "window")) or a.std() < 1e-3:
+            np.testing.assert_array_equal(a, b)
+            continue
+        n_mat += 1
+        assert b.mean() == pytest.approx(1.0, abs=1e-4)
+        assert np.allclose(c, 1.0, atol=1e-5)
+        if a.min() > 0.6:  # no clipping at the albedo floor: exactly twice the deviation
+            np.testing.assert_allclose(b - 1.0, 2.0 * (a - 1.0), atol=1e-5)
+        else:
+            assert b.std() > 1.5 * a.std()
+    assert n_mat >= 3
+
+
+@pytest.mark.parametrize(
+    ("field", "value"), [("texture_contrast", -1.0), ("poster_probability", 1.5)]
+)
+def test_scene_params_reject_out_of_range_ablation_settings(field: str, value: float) -> None:
+    from floorbot.errors import InputError
+
+    with pytest.raises(InputError, match=field):
+        SceneParams(**{field: value})
+
+
+def test_poster_probability_one_puts_a_poster_on_more_walls() -> None:
+    w = two_rooms(name="posters")
+    few = int(
+        (build_scene(w, SceneParams(poster_probability=0.0)).face_role == ROLE_ID["poster"]).sum()
+    )
+    many = int(
+        (build_scene(w, SceneParams(poster_probability=1.0)).face_role == ROLE_ID["poster"]).sum()
+    )
+    assert few == 0 and many > 0

@@ -97,9 +97,14 @@ def test_bad_parameters_name_the_field(changes, field):
 def test_every_variant_is_a_valid_renderer_setting():
     from floorbot.camera.lighting import LightingParams
     from floorbot.camera.render import RenderParams
+    from floorbot.camera.scene import SceneParams
 
     for v in VARIANTS.values():
         RenderParams(
             emission_set=v.emission_set,
             lighting=LightingParams(gi_bounces=v.gi_bounces, direct_shadows=v.direct_shadows),
+            scene=v.scene() or SceneParams(),
         )
+    assert VARIANTS["base"].scene() is None
+    assert VARIANTS["posters"].scene() == SceneParams(poster_probability=1.0)
+    assert VARIANTS["texture-x2"].scene() == SceneParams(texture_contrast=2.0)

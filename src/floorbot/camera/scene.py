@@ -52,6 +52,7 @@ from floorbot.camera.textures import (
     stable_seed,
     window_textures,
 )
+from floorbot.errors import InputError
 from floorbot.world.model import Box, Opening, Surface, Wall, World
 
 #: Face roles (``Scene.face_role``), used by tests and diagnostics.
@@ -91,6 +92,19 @@ class SceneParams:
     poster_min_wall_m: float = 0.9
     decal_offset_m: float = 0.004  # posters float this far in front of the wall
     shelf_books: bool = True
+    texture_contrast: float = 1.0  # material textures' deviation from their mean, scaled (ablation)
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.poster_probability) and 0.0 <= self.poster_probability <= 1.0):
+            raise InputError(
+                "SceneParams",
+                f"must be in [0, 1], got {self.poster_probability!r}",
+                "poster_probability",
+            )
+        if not (math.isfinite(self.texture_contrast) and self.texture_contrast >= 0.0):
+            raise InputError(
+                "SceneParams", f"must be >= 0, got {self.texture_contrast!r}", "texture_contrast"
+            )
 
 
 # ----------------------------------------------------------------------------- materials
@@ -104,6 +118,7 @@ class _Materials:
     emission: dict[str, list[float]] = field(default_factory=lambda: {"day": [], "night": []})
     names: list[str] = field(default_factory=list)
     index: dict[tuple[Any, ...], int] = field(default_factory=dict)
+    texture_contrast: float = 1.0  # SceneParams.texture_contrast
 
     def texture(self, key: tuple[Any, ...], make: Any) -> int:
         if key not in self.tex_index:
@@ -137,7 +152,9 @@ class _Materials:
     def surface(self, surface: Surface, variant: int) -> int:
         tex = self.texture(
             ("mat", surface.appearance, variant),
-            lambda: material_texture(surface.appearance, variant),
+            lambda: _with_contrast(
+                material_texture(surface.appearance, variant), self.texture_contrast
+            ),
         )
         return self.add(
             surface.appearance,
@@ -145,6 +162,15 @@ class _Materials:
             tex,
             key=("surface", surface.appearance, round(surface.color, 4), variant),
         )
+
+
+def _with_contrast(tex: Texture, contrast: float) -> Texture:
+    """``tex`` (mean 1) with its deviation from the mean scaled by ``contrast``, clipped at the
+    textures' albedo floor 0.02 and renormalised to mean 1 (``SceneParams.texture_contrast``)."""
+    if contrast == 1.0:
+        return tex
+    data = np.maximum(1.0 + contrast * (tex.data.astype(np.float64) - 1.0), 0.02)
+    return Texture(tex.name, (data / data.mean()).astype(np.float32), tex.texel_m)
 
 
 # ----------------------------------------------------------------------------- mesh builder
@@ -910,7 +936,7 @@ def _window_day_radiance(
 def build_scene(world: World, params: SceneParams | None = None) -> Scene:
     """Build the renderer's 3D model of ``world`` (see the module docstring)."""
     params = params or SceneParams()
-    mats = _Materials()
+    mats = _Materials(texture_contrast=params.texture_contrast)
     bld = _Builder()
     variant = stable_seed("world", world.name) % 4
     ez = np.array([0.0, 0.0, 1.0])

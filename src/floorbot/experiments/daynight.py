@@ -15,7 +15,12 @@ acceleration) on day-day, night-night and day-night pairs of the same grid:
 * ``no-shadows``: no cast shadows in either set
   (:attr:`~floorbot.camera.lighting.LightingParams.direct_shadows`);
 * ``gi3``: three gathered interreflection bounces (:mod:`floorbot.camera.radiosity`);
-* ``gi3-sources-day``: both of the above.
+* ``gi3-sources-day``: both of the above;
+* ``posters``: a poster or picture on every wall face that can carry one (instead of 45 %), and
+  ``texture-x2`` / ``texture-x3``: the material textures' deviation from their mean albedo
+  scaled by 2 / 3 (:class:`~floorbot.camera.scene.SceneParams`): scene variants that add
+  illumination-independent albedo structure, to test whether more of it outweighs the change
+  of light.
 
 What a ``sources-*`` variant leaves of the day-night error comes from the change of irradiance
 over the surfaces alone. The day and night images of a grid share their poses and noise seeds.
@@ -52,6 +57,19 @@ class Variant:
     emission_set: str | None = None  # RenderParams.emission_set
     direct_shadows: bool = True  # LightingParams.direct_shadows
     gi_bounces: int = 0  # LightingParams.gi_bounces
+    poster_probability: float | None = None  # SceneParams.poster_probability (None: default)
+    texture_contrast: float = 1.0  # SceneParams.texture_contrast
+
+    def scene(self) -> Any:
+        """The variant's :class:`~floorbot.camera.scene.SceneParams` (``None``: the default)."""
+        from floorbot.camera.scene import SceneParams
+
+        if self.poster_probability is None and self.texture_contrast == 1.0:
+            return None
+        changes: dict[str, float] = {"texture_contrast": self.texture_contrast}
+        if self.poster_probability is not None:
+            changes["poster_probability"] = self.poster_probability
+        return SceneParams(**changes)
 
 
 VARIANTS: dict[str, Variant] = {
@@ -62,6 +80,9 @@ VARIANTS: dict[str, Variant] = {
     "no-shadows": Variant("no cast shadows in either", direct_shadows=False),
     "gi3": Variant("three gathered interreflection bounces", gi_bounces=3),
     "gi3-sources-day": Variant("gi3 and sources-day", emission_set="day", gi_bounces=3),
+    "posters": Variant("a poster or picture on every wall face", poster_probability=1.0),
+    "texture-x2": Variant("material textures at twice their contrast", texture_contrast=2.0),
+    "texture-x3": Variant("material textures at three times their contrast", texture_contrast=3.0),
 }
 """The ablation variants by name (see the module docstring)."""
 
@@ -156,6 +177,7 @@ def _render_unfolded(
         v.gi_bounces,
         emission_set=v.emission_set,
         direct_shadows=v.direct_shadows,
+        scene=v.scene(),
     )
     unfolder = Unfolder(calibrated_robot_camera("half"))
     return np.stack(

@@ -37,6 +37,7 @@ from floorbot.geometry import Pose2D, wrap_angle
 
 if TYPE_CHECKING:
     from floorbot.camera.render import Renderer
+    from floorbot.camera.scene import SceneParams
 
 FORMAT = "floorbot-image-db"
 VERSION = 1
@@ -323,6 +324,7 @@ def world_renderer(
     *,
     emission_set: str | None = None,
     direct_shadows: bool = True,
+    scene: SceneParams | None = None,
 ) -> Renderer:
     """A renderer of a world (any ``resolve_world`` spec) through the robot's true lens.
 
@@ -333,11 +335,14 @@ def world_renderer(
     (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`, 0 = the local model);
     ``emission_set`` and ``direct_shadows`` are the renderer's ablation switches
     (:attr:`~floorbot.camera.render.RenderParams.emission_set`,
-    :attr:`~floorbot.camera.lighting.LightingParams.direct_shadows`).
+    :attr:`~floorbot.camera.lighting.LightingParams.direct_shadows`); ``scene`` replaces the
+    default :class:`~floorbot.camera.scene.SceneParams` (e.g. its ``poster_probability`` and
+    ``texture_contrast`` ablation settings).
     """
     from floorbot.camera.calibration import robot_lens
     from floorbot.camera.lighting import LightingParams
     from floorbot.camera.render import Renderer, RenderParams
+    from floorbot.camera.scene import SceneParams
     from floorbot.world.resolve import resolve_world
 
     if resolution not in ("half", "full"):
@@ -349,5 +354,6 @@ def world_renderer(
             pixel_samples=pixel_samples,
             lighting=LightingParams(gi_bounces=gi_bounces, direct_shadows=direct_shadows),
             emission_set=emission_set,
+            scene=scene if scene is not None else SceneParams(),
         ),
     )
