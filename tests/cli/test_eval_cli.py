@@ -67,6 +67,10 @@ def test_bad_arguments(tmp_path, capsys):
         capsys, ["eval", "pose", "--resolutions", "quarter", "--out", out]
     )
     assert "--databases" in _one_line_error(capsys, ["db", "build", "--databases", "Attic"])
+    assert "--gi-bounces" in _one_line_error(capsys, ["db", "build", "--gi-bounces", "-1"])
+    assert "--texture-contrast" in _one_line_error(
+        capsys, ["db", "build", "--texture-contrast", "-2"]
+    )
 
 
 def test_help_without_subcommand(capsys):

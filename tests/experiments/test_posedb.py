@@ -116,6 +116,9 @@ def test_build_with_the_renderer(tmp_path):
     # asked for gathered interreflection: the local-model database is refused, not reused
     with pytest.raises(InputError, match="gi_bounces=0, asked for 3"):
         build_database(tmp_path, "OfficeN", "half", grid=grid, gi_bounces=3)
+    assert db.meta["texture_contrast"] == 1.0
+    with pytest.raises(InputError, match=r"texture_contrast=1\.0, asked for 3"):
+        build_database(tmp_path, "OfficeN", "half", grid=grid, texture_contrast=3.0)
     # a database rendered another way (an older version's point sampling) is not reused
     meta_path = tmp_path / "OfficeN-half" / "meta.json"
     meta = json.loads(meta_path.read_text())

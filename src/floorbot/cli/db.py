@@ -2,15 +2,18 @@
 
 * ``floorbot db build [--db-dir DIR] [--quick] [--resolution full|half|both]
   [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]
-  [--gi-bounces N]`` — render the pose-grid databases (``LabD-half``, ...; ``--quick``: the
-  coarse 48-image ``-quick`` variants) into ``DIR`` (default ``out/db``). Existing databases are
-  kept unless ``--overwrite``. ``--gi-bounces N`` renders with N gathered interreflections
-  (:mod:`floorbot.camera.radiosity`, opt-in) instead of the default local model.
+  [--gi-bounces N] [--texture-contrast K]`` — render the pose-grid databases (``LabD-half``,
+  ...; ``--quick``: the coarse 48-image ``-quick`` variants) into ``DIR`` (default
+  ``out/db``). Existing databases are kept unless ``--overwrite``. ``--gi-bounces N`` renders
+  with N gathered interreflections (:mod:`floorbot.camera.radiosity`, opt-in) instead of the
+  default local model; ``--texture-contrast K`` scales the material textures' contrast (an
+  ablation setting, :attr:`floorbot.camera.scene.SceneParams.texture_contrast`).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from typing import Any, cast
 
@@ -35,6 +38,8 @@ def _build(args: argparse.Namespace) -> int:
     res = ("full", "half") if args.resolution == "both" else (args.resolution,)
     if args.gi_bounces < 0:
         raise InputError("--gi-bounces", f"must be >= 0, got {args.gi_bounces}")
+    if not (math.isfinite(args.texture_contrast) and args.texture_contrast >= 0):
+        raise InputError("--texture-contrast", f"must be >= 0, got {args.texture_contrast}")
     t0 = time.perf_counter()
     dbs = build_databases(
         args.db_dir,
@@ -46,6 +51,7 @@ def _build(args: argparse.Namespace) -> int:
         overwrite=args.overwrite,
         progress=print,
         gi_bounces=args.gi_bounces,
+        texture_contrast=args.texture_contrast,
     )
     print(f"{len(dbs)} databases in {args.db_dir} ({time.perf_counter() - t0:.0f} s)")
     return 0
@@ -78,5 +84,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=int,
         default=0,
         help="gathered interreflections of the renderer (default 0: the local model)",
+    )
+    b.add_argument(
+        "--texture-contrast",
+        type=float,
+        default=1.0,
+        help="scale of the material textures' contrast (default 1; an ablation setting)",
     )
     b.set_defaults(func=_build)

@@ -101,12 +101,16 @@ def _render_chunk(
     poses: list[tuple[float, float, float, int]],
     pixel_samples: int = 1,
     gi_bounces: int = 0,
+    texture_contrast: float = 1.0,
 ) -> list[np.ndarray]:
     """Render ``(x, y, theta, noise_seed)`` poses in one worker (single-threaded OpenCV)."""
     import cv2
 
+    from floorbot.camera.scene import SceneParams
+
     cv2.setNumThreads(1)
-    r = world_renderer(world_name, resolution, pixel_samples, gi_bounces)
+    scene = None if texture_contrast == 1.0 else SceneParams(texture_contrast=texture_contrast)
+    r = world_renderer(world_name, resolution, pixel_samples, gi_bounces, scene=scene)
     return [r.render(Pose2D(x, y, th), lighting=lighting, seed=s).image for x, y, th, s in poses]
 
 
@@ -132,6 +136,7 @@ def build_database(
     render_chunk: Callable[..., list[np.ndarray]] | None = None,
     origin_xy: tuple[float, float] | None = None,
     gi_bounces: int = 0,
+    texture_contrast: float = 1.0,
 ) -> ImageDatabase:
     """Render and write one database (Section 3.2.1).
 
@@ -157,15 +162,25 @@ def build_database(
         Gathered interreflections of the renderer
         (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`; 0 = the default local
         model). Recorded in ``meta.json``; an existing database built otherwise is refused.
+    texture_contrast : float
+        :attr:`~floorbot.camera.scene.SceneParams.texture_contrast` of the renderer (1 = the
+        default scene; an ablation setting, ``docs/experiments-pose.md``). Recorded and checked
+        like ``gi_bounces``.
     """
     name = database_name(base, resolution, quick=quick)
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
         db = ImageDatabase(target)
         # the render settings this call asks for; older databases lack gi_bounces (it was 0)
-        wanted = {"pixel_samples": PIXEL_SAMPLES[resolution], "gi_bounces": gi_bounces}
+        # and texture_contrast (1)
+        wanted = {
+            "pixel_samples": PIXEL_SAMPLES[resolution],
+            "gi_bounces": gi_bounces,
+            "texture_contrast": texture_contrast,
+        }
+        defaults = {"pixel_samples": None, "gi_bounces": 0, "texture_contrast": 1.0}
         for key, want in wanted.items():
-            built = db.meta.get(key, 0 if key == "gi_bounces" else None)
+            built = db.meta.get(key, defaults[key])
             if render_chunk is None and built != want:
                 raise InputError(
                     str(target),
@@ -186,7 +201,10 @@ def build_database(
     n_chunks = max(1, min(len(jobs), 4 * max(1, workers)))
     chunks = [list(c) for c in np.array_split(np.arange(len(jobs)), n_chunks) if len(c)]
     fn = render_chunk or functools.partial(
-        _render_chunk, pixel_samples=PIXEL_SAMPLES[resolution], gi_bounces=gi_bounces
+        _render_chunk,
+        pixel_samples=PIXEL_SAMPLES[resolution],
+        gi_bounces=gi_bounces,
+        texture_contrast=texture_contrast,
     )
     parts = Parallel(n_jobs=workers)(
         delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
@@ -201,6 +219,7 @@ def build_database(
         "resolution": resolution,
         "pixel_samples": PIXEL_SAMPLES[resolution] if render_chunk is None else None,
         "gi_bounces": gi_bounces if render_chunk is None else None,
+        "texture_contrast": texture_contrast if render_chunk is None else None,
         "seed": db_seed,
         "grid": asdict(grid),
         "grid_origin_xy_m": list(origin),
@@ -222,9 +241,10 @@ def build_databases(
     overwrite: bool = False,
     progress: Callable[[str], None] | None = None,
     gi_bounces: int = 0,
+    texture_contrast: float = 1.0,
 ) -> list[ImageDatabase]:
     """Build (or reuse existing) databases for every base name and resolution
-    (``gi_bounces``: see :func:`build_database`)."""
+    (``gi_bounces``, ``texture_contrast``: see :func:`build_database`)."""
     grid = QUICK_GRID if quick else PoseGridParams()
     out = []
     for res in resolutions:
@@ -239,6 +259,7 @@ def build_databases(
                 workers=workers,
                 overwrite=overwrite,
                 gi_bounces=gi_bounces,
+                texture_contrast=texture_contrast,
             )
             if progress is not None:
                 progress(f"{db.path}: {len(db)} images {db.shape[1]}x{db.shape[0]}")
