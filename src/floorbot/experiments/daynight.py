@@ -32,8 +32,8 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -48,6 +48,9 @@ from floorbot.experiments.pose_metrics import (
     sample_pairs,
 )
 
+if TYPE_CHECKING:
+    from floorbot.camera.scene import SceneParams
+
 
 @dataclass(frozen=True)
 class Variant:
@@ -60,16 +63,16 @@ class Variant:
     poster_probability: float | None = None  # SceneParams.poster_probability (None: default)
     texture_contrast: float = 1.0  # SceneParams.texture_contrast
 
-    def scene(self) -> Any:
+    def scene(self) -> SceneParams | None:
         """The variant's :class:`~floorbot.camera.scene.SceneParams` (``None``: the default)."""
         from floorbot.camera.scene import SceneParams
 
         if self.poster_probability is None and self.texture_contrast == 1.0:
             return None
-        changes: dict[str, float] = {"texture_contrast": self.texture_contrast}
-        if self.poster_probability is not None:
-            changes["poster_probability"] = self.poster_probability
-        return SceneParams(**changes)
+        scene = SceneParams(texture_contrast=self.texture_contrast)
+        if self.poster_probability is None:
+            return scene
+        return replace(scene, poster_probability=self.poster_probability)
 
 
 VARIANTS: dict[str, Variant] = {
