@@ -46,6 +46,7 @@ from shapely.geometry import Point
 from floorbot.camera.textures import (
     Texture,
     TextureAtlas,
+    _normalise,
     material_texture,
     poster_texture,
     stable_rng,
@@ -169,8 +170,9 @@ def _with_contrast(tex: Texture, contrast: float) -> Texture:
     textures' albedo floor 0.02 and renormalised to mean 1 (``SceneParams.texture_contrast``)."""
     if contrast == 1.0:
         return tex
-    data = np.maximum(1.0 + contrast * (tex.data.astype(np.float64) - 1.0), 0.02)
-    return Texture(tex.name, (data / data.mean()).astype(np.float32), tex.texel_m)
+    return Texture(
+        tex.name, _normalise(1.0 + contrast * (tex.data.astype(np.float64) - 1.0)), tex.texel_m
+    )
 
 
 # ----------------------------------------------------------------------------- mesh builder

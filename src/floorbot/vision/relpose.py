@@ -601,9 +601,7 @@ class FivePointModel(_CentralRelativePose):
         p = np.ascontiguousarray(p, dtype=np.float64)
         q = np.ascontiguousarray(q, dtype=np.float64)
         k = cls.solver_samples
-        if not (np.isfinite(p[:k]).all() and np.isfinite(q[:k]).all()):
-            return None
-        if _has_repeats(p, k) or _has_repeats(q, k):
+        if not _valid_minimal_samples(p[None], q[None], k)[0]:
             return None
         essentials = poselib.essential_matrix_5pt(q[:k], p[:k])
         if not essentials:
