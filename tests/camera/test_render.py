@@ -8,7 +8,7 @@ import pytest
 
 from floorbot.camera.model import EquidistantFisheye
 from floorbot.camera.render import Renderer, RenderParams, render_image
-from floorbot.camera.scene import ROLE_ID
+from floorbot.camera.scene import ROLE_ID, SceneParams
 from floorbot.camera.tilt import normal_in_tilted
 from floorbot.errors import InputError, InvalidPoseError
 from floorbot.geometry import Pose2D
@@ -448,3 +448,29 @@ def test_without_direct_shadows_every_point_sees_every_light(renderer: Renderer)
 def test_bad_emission_set_names_the_field() -> None:
     with pytest.raises(InputError, match="emission_set"):
         RenderParams(emission_set="dusk")
+
+
+@pytest.mark.parametrize("view", ["pane", "distant"])
+def test_distant_window_view_shows_no_parallax(view: str) -> None:
+    # the same viewing direction from two positions 30 cm apart: a view at infinity gives the
+    # same radiance through the glass, a view painted on the pane does not
+    from floorbot.world.resolve import resolve_world
+
+    params = RenderParams(scene=SceneParams(window_view=view), lens_blur_sigma_full_px=0.0)
+    r = Renderer(resolve_world("office"), params=params)
+    a, b = Pose2D(1.5, 1.5, 0.3), Pose2D(1.5, 1.2, 0.3)
+    pane = ROLE_ID["pane"]
+    both = np.ones(r.camera.height * r.camera.width, bool).reshape(r.camera.height, -1)
+    rad = []
+    for pose in (a, b):
+        faces = r.face_image(pose)
+        both &= (faces >= 0) & (r.scene.face_role[np.maximum(faces, 0)] == pane)
+        rad.append(r.render_radiance(pose)[0])
+    la, lb = rad
+    glass = both & (la > 0.5 * la[both].max()) & (lb > 0.5 * lb[both].max())  # not the frame
+    assert glass.sum() > 300
+    rel = float(np.median(np.abs(la[glass] - lb[glass]) / np.maximum(la[glass], lb[glass])))
+    if view == "distant":
+        assert rel < 0.005  # only the glass's small reflectance differs (measured 0.02 %)
+    else:
+        assert rel > 0.03  # measured 8 %

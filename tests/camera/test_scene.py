@@ -273,9 +273,10 @@ def test_texture_contrast_scales_material_textures_only() -> None:
 
 
 @pytest.mark.parametrize(
-    ("field", "value"), [("texture_contrast", -1.0), ("poster_probability", 1.5)]
+    ("field", "value"),
+    [("texture_contrast", -1.0), ("poster_probability", 1.5), ("window_view", "painted")],
 )
-def test_scene_params_reject_out_of_range_ablation_settings(field: str, value: float) -> None:
+def test_scene_params_reject_out_of_range_ablation_settings(field: str, value: object) -> None:
     from floorbot.errors import InputError
 
     with pytest.raises(InputError, match=field):

@@ -10,12 +10,14 @@ import skimage.data
 
 from floorbot.camera.textures import (
     MATERIAL_APPEARANCES,
+    OUTSIDE_TEXEL_RAD,
     POSTER_PHOTOS,
     Texture,
     TextureAtlas,
     canonical_appearance,
     material_texture,
     mip_levels,
+    outside_panorama,
     periodic_noise,
     photo,
     poster_texture,
@@ -106,6 +108,32 @@ def test_window_textures_frame_is_dark_in_emission_and_light_in_albedo() -> None
     assert float(emission.data[glass].mean()) > 0.4
     # the sky (upper rows; rows run along +z) is brighter than the view near the sill
     assert emission.data[100:110][glass[100:110]].mean() > emission.data[8:20][glass[8:20]].mean()
+
+
+def test_distant_view_window_emission_is_the_glass_mask() -> None:
+    albedo, glass = window_textures(np.random.default_rng(0), 1.2, 1.2, distant_view=True)
+    painted_albedo, _ = window_textures(np.random.default_rng(0), 1.2, 1.2)
+    np.testing.assert_array_equal(albedo.data, painted_albedo.data)
+    assert set(np.unique(glass.data)) == {0.0, 1.0}
+    np.testing.assert_array_equal(glass.data == 0.0, albedo.data > 0.5)
+
+
+def test_outside_panorama_spans_the_upper_hemisphere_with_a_skyline() -> None:
+    view = outside_panorama(np.random.default_rng(5))
+    h, w = view.data.shape
+    assert w * view.texel_m == pytest.approx(2 * np.pi) and h * view.texel_m == pytest.approx(
+        np.pi / 2
+    )
+    assert view.texel_m == OUTSIDE_TEXEL_RAD
+    el_deg = np.degrees((np.arange(h) + 0.5) * view.texel_m)
+    low = view.data[el_deg < 3.0].mean()  # trees and facades fill the horizon
+    high = view.data[el_deg > 40.0].mean()  # only sky above the tallest building
+    assert low < 0.5 < 0.75 < high
+    assert view.data.min() >= 0.03
+    # the skyline varies around the horizon (buildings of different heights)
+    sky_from = (view.data > 0.6).argmax(axis=0)
+    assert np.ptp(sky_from) * np.degrees(view.texel_m) > 15.0
+    np.testing.assert_array_equal(view.data, outside_panorama(np.random.default_rng(5)).data)
 
 
 def test_stable_seed_is_not_salted() -> None:

@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from floorbot.camera.scene import SceneParams
 from floorbot.errors import InputError
 from floorbot.experiments.imagedb import ImageDatabase, PoseGridParams
 from floorbot.experiments.posedb import (
@@ -118,7 +119,14 @@ def test_build_with_the_renderer(tmp_path):
         build_database(tmp_path, "OfficeN", "half", grid=grid, gi_bounces=3)
     assert db.meta["texture_contrast"] == 1.0
     with pytest.raises(InputError, match=r"texture_contrast=1\.0, asked for 3"):
-        build_database(tmp_path, "OfficeN", "half", grid=grid, texture_contrast=3.0)
+        build_database(
+            tmp_path, "OfficeN", "half", grid=grid, scene=SceneParams(texture_contrast=3.0)
+        )
+    assert db.meta["window_view"] == "pane"
+    with pytest.raises(InputError, match=r"window_view='pane', asked for distant"):
+        build_database(
+            tmp_path, "OfficeN", "half", grid=grid, scene=SceneParams(window_view="distant")
+        )
     # a database rendered another way (an older version's point sampling) is not reused
     meta_path = tmp_path / "OfficeN-half" / "meta.json"
     meta = json.loads(meta_path.read_text())

@@ -86,6 +86,7 @@ def shade(
     mat_albedo: NDArray[np.float32],
     mat_tex_a: NDArray[np.int32],
     mat_tex_e: NDArray[np.int32],
+    mat_tex_view: NDArray[np.int32],
     mat_emit: NDArray[np.float32],
     texels: NDArray[np.float32],
     level_start: NDArray[np.int32],
@@ -218,6 +219,26 @@ def shade(
                 tt,
                 fp,
             )
+            if mat_tex_view[m] >= 0 and emit > 0.0:
+                # a view at infinity: addressed by the ray's azimuth and elevation (radians)
+                norm = math.sqrt(dx * dx + dy * dy + dz * dz)
+                az = math.atan2(dy, dx)
+                if az < 0.0:
+                    az += 2.0 * math.pi
+                el = math.asin(min(max(dz / norm, 0.0), 1.0))
+                emit *= _texel(
+                    texels,
+                    level_start,
+                    level_count,
+                    level_offset,
+                    level_h,
+                    level_w,
+                    level_inv,
+                    mat_tex_view[m],
+                    az,
+                    el,
+                    pix_angle[j],
+                )
         out[j] = emit
         alb[j] = albedo
         if use_lightmap and not back and lm_offset[f] >= 0:

@@ -370,6 +370,7 @@ class Renderer:
             scene.material_albedo,
             scene.material_tex_albedo,
             scene.material_tex_emission,
+            scene.material_tex_view,
             self._emission(lighting),
             scene.atlas.texels,
             scene.atlas.level_start,

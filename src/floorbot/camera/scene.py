@@ -9,7 +9,9 @@ build such a model from a :class:`~floorbot.world.model.World`:
   triangulated with earcut, at z = 0 and at the ceiling height; raised floor features (carpets,
   thresholds) are drawn at their height;
 * window panes fill the holes between sill and head; they are emissive (the view outside) in the
-  day set and have a painted frame with mullions;
+  day set and have a painted frame with mullions. The view is painted on the glass by default
+  (``SceneParams.window_view="pane"``), or with ``"distant"`` looked up by the ray's direction
+  in one panorama per world, so that it shows no parallax, like a real view tens of metres away;
 * ceiling lamps are emissive discs just below the ceiling (pendants are small spheres);
 * render-only decorations that do not change the 2D obstacles: door casings whose contrast with
   the walls follows :attr:`World.passage_contrast` (Table 5.8), posters and pictures on the walls
@@ -48,6 +50,7 @@ from floorbot.camera.textures import (
     TextureAtlas,
     _normalise,
     material_texture,
+    outside_panorama,
     poster_texture,
     stable_rng,
     stable_seed,
@@ -73,6 +76,9 @@ ROLES: tuple[str, ...] = (
     "floor_feature",
 )
 ROLE_ID = {name: i for i, name in enumerate(ROLES)}
+#: Values of :attr:`SceneParams.window_view`.
+WINDOW_VIEWS: tuple[str, ...] = ("pane", "distant")
+
 _NON_OCCLUDING = frozenset({"pane", "lamp", "poster", "floor", "ceiling"})
 
 #: Minimum albedo difference between door frames and walls per passage contrast (Table 5.8).
@@ -94,8 +100,15 @@ class SceneParams:
     decal_offset_m: float = 0.004  # posters float this far in front of the wall
     shelf_books: bool = True
     texture_contrast: float = 1.0  # material textures' deviation from their mean, scaled (ablation)
+    window_view: str = "pane"  # "pane": the view painted on the glass; "distant": at infinity
 
     def __post_init__(self) -> None:
+        if self.window_view not in WINDOW_VIEWS:
+            raise InputError(
+                "SceneParams",
+                f"unknown window view {self.window_view!r}; expected one of {WINDOW_VIEWS}",
+                "window_view",
+            )
         if not (math.isfinite(self.poster_probability) and 0.0 <= self.poster_probability <= 1.0):
             raise InputError(
                 "SceneParams",
@@ -116,6 +129,7 @@ class _Materials:
     albedo: list[float] = field(default_factory=list)
     tex_albedo: list[int] = field(default_factory=list)
     tex_emission: list[int] = field(default_factory=list)
+    tex_view: list[int] = field(default_factory=list)
     emission: dict[str, list[float]] = field(default_factory=lambda: {"day": [], "night": []})
     names: list[str] = field(default_factory=list)
     index: dict[tuple[Any, ...], int] = field(default_factory=dict)
@@ -136,6 +150,7 @@ class _Materials:
         emission_day: float = 0.0,
         emission_night: float = 0.0,
         key: tuple[Any, ...] | None = None,
+        tex_view: int = -1,
     ) -> int:
         if key is not None and key in self.index:
             return self.index[key]
@@ -143,6 +158,7 @@ class _Materials:
         self.albedo.append(float(albedo))
         self.tex_albedo.append(tex_albedo)
         self.tex_emission.append(tex_emission)
+        self.tex_view.append(tex_view)
         self.emission["day"].append(float(emission_day))
         self.emission["night"].append(float(emission_night))
         self.names.append(name)
@@ -353,6 +369,10 @@ class Scene:
         Whether the face casts shadows.
     material_albedo : (M,) float32; material_tex_albedo, material_tex_emission : (M,) int32
         Mean albedo and texture indices (-1: none) of each material.
+    material_tex_view : (M,) int32
+        Direction-addressed emission texture (-1: none): the window panes' view at infinity
+        (:func:`~floorbot.camera.textures.outside_panorama`) when ``window_view="distant"``; the
+        renderer multiplies the emission by it at the ray's azimuth and elevation.
     material_emission : dict[str, (M,) float32]
         Emitted radiance per lighting set (lamps on at night, windows bright by day).
     atlas : TextureAtlas
@@ -376,6 +396,7 @@ class Scene:
     material_albedo: NDArray[np.float32]
     material_tex_albedo: NDArray[np.int32]
     material_tex_emission: NDArray[np.int32]
+    material_tex_view: NDArray[np.int32]
     material_emission: dict[str, NDArray[np.float32]]
     material_names: tuple[str, ...]
     atlas: TextureAtlas
@@ -986,9 +1007,15 @@ def build_scene(world: World, params: SceneParams | None = None) -> Scene:
         if width < 1e-3 or height < 1e-3:
             continue
         rng = stable_rng(world.name, "window", wi)
-        tex_a, tex_e = window_textures(rng, width, height)
+        distant = params.window_view == "distant"
+        tex_a, tex_e = window_textures(rng, width, height, distant_view=distant)
         ia = mats.texture(("win_a", wi), lambda t=tex_a: t)
         ie = mats.texture(("win_e", wi), lambda t=tex_e: t)
+        iv = -1
+        if distant:
+            iv = mats.texture(
+                ("outside",), lambda: outside_panorama(stable_rng(world.name, "outside"))
+            )
         normal2 = _interior_normal(world, win.start, win.end)
         area = width * height
         center = (
@@ -997,7 +1024,9 @@ def build_scene(world: World, params: SceneParams | None = None) -> Scene:
             win.sill_height_m + height / 2,
         )
         day = _window_day_radiance(world, center, area)
-        mat = mats.add(f"pane{wi}", 1.0, ia, ie, emission_day=day, emission_night=day * 2e-3)
+        mat = mats.add(
+            f"pane{wi}", 1.0, ia, ie, emission_day=day, emission_night=day * 2e-3, tex_view=iv
+        )
         u = np.array(
             [(win.end[0] - win.start[0]) / width, (win.end[1] - win.start[1]) / width, 0.0]
         )
@@ -1090,6 +1119,7 @@ def build_scene(world: World, params: SceneParams | None = None) -> Scene:
         material_albedo=np.asarray(mats.albedo, np.float32),
         material_tex_albedo=np.asarray(mats.tex_albedo, np.int32),
         material_tex_emission=np.asarray(mats.tex_emission, np.int32),
+        material_tex_view=np.asarray(mats.tex_view, np.int32),
         material_emission={k: np.asarray(v, np.float32) for k, v in mats.emission.items()},
         material_names=tuple(mats.names),
         atlas=TextureAtlas.pack(mats.textures),

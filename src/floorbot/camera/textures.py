@@ -399,7 +399,12 @@ def poster_texture(
 
 
 def window_textures(
-    rng: np.random.Generator, width_m: float, height_m: float, texel_m: float = 0.01
+    rng: np.random.Generator,
+    width_m: float,
+    height_m: float,
+    texel_m: float = 0.01,
+    *,
+    distant_view: bool = False,
 ) -> tuple[Texture, Texture]:
     """Albedo and emission textures of a window pane with its frame and mullions.
 
@@ -409,6 +414,10 @@ def window_textures(
     Profile widths as seen from inside (our choice, typical of casement windows): 7 cm for the
     outer frame, 10 cm for the mullions and the transom, where two sashes meet (with thinner
     bars the bright panes washed the bars out of the day images entirely).
+
+    With ``distant_view`` the emission texture is only the glass mask (1 on the glass, 0 on the
+    frame): the renderer multiplies it by the world's :func:`outside_panorama`, looked up by the
+    ray's direction (``SceneParams.window_view = "distant"``).
     """
     h = max(4, round(height_m / texel_m))
     w = max(4, round(width_m / texel_m))
@@ -423,6 +432,10 @@ def window_textures(
     if height_m > 1.0:
         transom = round(h * rng.uniform(0.6, 0.75))
         frame |= np.abs(rows - transom) < bar_px / 2 + 0.5
+    albedo = np.where(frame, 0.8, 0.04).astype(np.float32)
+    if distant_view:
+        glass = np.where(frame, 0.0, 1.0).astype(np.float32)
+        return Texture("window_albedo", albedo, texel_m), Texture("window_glass", glass, texel_m)
     # the view: rows are z upward (row 0 = sill)
     z = rows / max(h - 1, 1)
     skyline = 0.25 + 0.2 * periodic_noise((1, w), rng, 6.0)[0] * 0.5 + 0.1 * rng.uniform()
@@ -431,8 +444,59 @@ def window_textures(
     outside = 0.22 + 0.12 * periodic_noise((h, w), rng, 1.5) + 0.1 * periodic_noise((h, w), rng, 10)
     view = np.where(z > skyline[None, :], sky + clouds, np.clip(outside, 0.03, None))
     emission = np.where(frame, 0.0, view).astype(np.float32)
-    albedo = np.where(frame, 0.8, 0.04).astype(np.float32)
     return Texture("window_albedo", albedo, texel_m), Texture("window_emission", emission, texel_m)
+
+
+OUTSIDE_TEXEL_RAD = float(np.radians(0.25))  # angular texel of :func:`outside_panorama`
+
+
+def outside_panorama(rng: np.random.Generator) -> Texture:
+    """The view out of a world's windows, at infinity: relative radiance by direction.
+
+    An equirectangular texture addressed by direction, not position: column ``c`` is azimuth
+    ``c * texel`` from the world's x axis, row ``r`` is elevation ``r * texel`` above the horizon
+    (0-90 deg; ``texel_m`` here is the angle :data:`OUTSIDE_TEXEL_RAD` in radians). Every window
+    of a world shows the same panorama, so the outside world shows no parallax as the robot
+    moves, like the buildings and trees tens of metres away that real windows frame.
+
+    Our design (the dissertation is silent; typical of a campus or an urban courtyard): a sky
+    brightening towards the zenith (0.75-1.0) with soft clouds (8 %), above a skyline of flat-roofed
+    buildings 4-25 deg wide and 3-32 deg high, their facades (0.18-0.45) with rows of windows
+    every 1.2-3 deg, and tree crowns (0.10-0.22) reaching 4-18 deg between them.
+    """
+    texel = OUTSIDE_TEXEL_RAD
+    w = round(2 * np.pi / texel)
+    h = round(0.5 * np.pi / texel)
+    el = (np.arange(h, dtype=np.float64) + 0.5) * texel  # rows: elevation upward
+    az_deg = (np.arange(w) + 0.5) * np.degrees(texel)
+    sky = 0.75 + 0.25 * np.sin(el)[:, None] + 0.08 * periodic_noise((h, w), rng, (12.0, 40.0))
+    view = np.broadcast_to(sky, (h, w)).astype(np.float64).copy()
+    el_deg = np.degrees(el)
+    # trees: a noisy crown line along the whole horizon, drawn first, buildings in front
+    crown = (
+        4.0
+        + 7.0 * (0.5 + 0.5 * periodic_noise((1, w), rng, 30.0)[0])
+        + 1.5 * periodic_noise((1, w), rng, 3.0)[0]
+    )
+    foliage = 0.16 + 0.04 * periodic_noise((h, w), rng, 2.0)
+    view = np.where(el_deg[:, None] < crown[None, :], foliage, view)
+    start = rng.uniform(0.0, 360.0)
+    a = 0.0
+    while a < 360.0:
+        width = rng.uniform(4.0, 25.0)
+        if rng.uniform() < 0.75:  # a building; else a gap showing trees and sky
+            top = rng.uniform(3.0, 32.0)
+            shade = rng.uniform(0.18, 0.45)
+            period = rng.uniform(1.2, 3.0)  # window rows and columns, degrees
+            cols = ((az_deg - start - a) % 360.0) < width
+            facade = np.full((h, int(cols.sum())), shade)
+            sub_az = ((az_deg[cols] - start - a) % 360.0)[None, :]
+            win = ((el_deg[:, None] % period) > 0.45 * period) & ((sub_az % period) > 0.4 * period)
+            facade = np.where(win & (el_deg[:, None] < top - 0.5 * period), 0.55 * shade, facade)
+            facade = np.where(el_deg[:, None] < top, facade, view[:, cols])
+            view[:, cols] = facade
+        a += width
+    return Texture("outside_view", np.clip(view, 0.03, None).astype(np.float32), texel)
 
 
 # ----------------------------------------------------------------------------- atlas

@@ -2,12 +2,15 @@
 
 * ``floorbot db build [--db-dir DIR] [--quick] [--resolution full|half|both]
   [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]
-  [--gi-bounces N] [--texture-contrast K]`` — render the pose-grid databases (``LabD-half``,
-  ...; ``--quick``: the coarse 48-image ``-quick`` variants) into ``DIR`` (default
-  ``out/db``). Existing databases are kept unless ``--overwrite``. ``--gi-bounces N`` renders
-  with N gathered interreflections (:mod:`floorbot.camera.radiosity`, opt-in) instead of the
-  default local model; ``--texture-contrast K`` scales the material textures' contrast (an
-  ablation setting, :attr:`floorbot.camera.scene.SceneParams.texture_contrast`).
+  [--gi-bounces N] [--texture-contrast K] [--window-view pane|distant]`` — render the
+  pose-grid databases (``LabD-half``, ...; ``--quick``: the coarse 48-image ``-quick``
+  variants) into ``DIR`` (default ``out/db``). Existing databases are kept unless
+  ``--overwrite``. ``--gi-bounces N`` renders with N gathered interreflections
+  (:mod:`floorbot.camera.radiosity`, opt-in) instead of the default local model;
+  ``--texture-contrast K`` scales the material textures' contrast (an ablation setting,
+  :attr:`floorbot.camera.scene.SceneParams.texture_contrast`); ``--window-view distant`` shows
+  the view out of the windows at infinity instead of painted on the glass
+  (:attr:`~floorbot.camera.scene.SceneParams.window_view`).
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ def parse_workers(value: int) -> int:
 
 
 def _build(args: argparse.Namespace) -> int:
+    from floorbot.camera.scene import SceneParams
     from floorbot.experiments.posedb import BASES, build_databases
 
     workers = parse_workers(args.workers)
@@ -51,7 +55,7 @@ def _build(args: argparse.Namespace) -> int:
         overwrite=args.overwrite,
         progress=print,
         gi_bounces=args.gi_bounces,
-        texture_contrast=args.texture_contrast,
+        scene=SceneParams(texture_contrast=args.texture_contrast, window_view=args.window_view),
     )
     print(f"{len(dbs)} databases in {args.db_dir} ({time.perf_counter() - t0:.0f} s)")
     return 0
@@ -90,5 +94,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=float,
         default=1.0,
         help="scale of the material textures' contrast (default 1; an ablation setting)",
+    )
+    b.add_argument(
+        "--window-view",
+        choices=("pane", "distant"),
+        default="pane",
+        help="the view out of the windows: painted on the glass (default) or at infinity",
     )
     b.set_defaults(func=_build)

@@ -34,6 +34,7 @@ from typing import Any, Literal
 import numpy as np
 from joblib import Parallel, delayed
 
+from floorbot.camera.scene import SceneParams
 from floorbot.errors import InputError
 from floorbot.experiments.imagedb import (
     ImageDatabase,
@@ -86,6 +87,10 @@ def database_seed(base: str, seed: int) -> int:
     return seed * 10 + list(BASES).index(base)
 
 
+SCENE_SETTINGS: dict[str, Any] = {"texture_contrast": 1.0, "window_view": "pane"}
+"""The :class:`~floorbot.camera.scene.SceneParams` ablation settings a database records in
+``meta.json``, with their defaults (what a database that lacks the key was built with)."""
+
 PIXEL_SAMPLES: dict[str, int] = {"full": 1, "half": 2}
 """Rays per pixel and axis of the database images: one per sensor pixel, and a half-resolution
 pixel bins 2 x 2 sensor pixels (Section 3.2.2.2). (The tilt database samples 2 x 2 rays per
@@ -101,15 +106,12 @@ def _render_chunk(
     poses: list[tuple[float, float, float, int]],
     pixel_samples: int = 1,
     gi_bounces: int = 0,
-    texture_contrast: float = 1.0,
+    scene: SceneParams | None = None,
 ) -> list[np.ndarray]:
     """Render ``(x, y, theta, noise_seed)`` poses in one worker (single-threaded OpenCV)."""
     import cv2
 
-    from floorbot.camera.scene import SceneParams
-
     cv2.setNumThreads(1)
-    scene = None if texture_contrast == 1.0 else SceneParams(texture_contrast=texture_contrast)
     r = world_renderer(world_name, resolution, pixel_samples, gi_bounces, scene=scene)
     return [r.render(Pose2D(x, y, th), lighting=lighting, seed=s).image for x, y, th, s in poses]
 
@@ -136,7 +138,7 @@ def build_database(
     render_chunk: Callable[..., list[np.ndarray]] | None = None,
     origin_xy: tuple[float, float] | None = None,
     gi_bounces: int = 0,
-    texture_contrast: float = 1.0,
+    scene: SceneParams | None = None,
 ) -> ImageDatabase:
     """Render and write one database (Section 3.2.1).
 
@@ -162,23 +164,24 @@ def build_database(
         Gathered interreflections of the renderer
         (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`; 0 = the default local
         model). Recorded in ``meta.json``; an existing database built otherwise is refused.
-    texture_contrast : float
-        :attr:`~floorbot.camera.scene.SceneParams.texture_contrast` of the renderer (1 = the
-        default scene; an ablation setting, ``docs/experiments-pose.md``). Recorded and checked
-        like ``gi_bounces``.
+    scene : SceneParams, optional
+        The renderer's 3D model (default :class:`~floorbot.camera.scene.SceneParams()`). Its
+        ablation settings :data:`SCENE_SETTINGS` (texture contrast, window view;
+        ``docs/experiments-pose.md``) are recorded and checked like ``gi_bounces``.
     """
+    scene = SceneParams() if scene is None else scene
     name = database_name(base, resolution, quick=quick)
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
         db = ImageDatabase(target)
         # the render settings this call asks for; older databases lack gi_bounces (it was 0)
-        # and texture_contrast (1)
+        # and the scene settings (their defaults)
         wanted = {
             "pixel_samples": PIXEL_SAMPLES[resolution],
             "gi_bounces": gi_bounces,
-            "texture_contrast": texture_contrast,
+            **{key: getattr(scene, key) for key in SCENE_SETTINGS},
         }
-        defaults = {"pixel_samples": None, "gi_bounces": 0, "texture_contrast": 1.0}
+        defaults = {"pixel_samples": None, "gi_bounces": 0, **SCENE_SETTINGS}
         for key, want in wanted.items():
             built = db.meta.get(key, defaults[key])
             if render_chunk is None and built != want:
@@ -204,7 +207,7 @@ def build_database(
         _render_chunk,
         pixel_samples=PIXEL_SAMPLES[resolution],
         gi_bounces=gi_bounces,
-        texture_contrast=texture_contrast,
+        scene=None if scene == SceneParams() else scene,
     )
     parts = Parallel(n_jobs=workers)(
         delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
@@ -219,7 +222,7 @@ def build_database(
         "resolution": resolution,
         "pixel_samples": PIXEL_SAMPLES[resolution] if render_chunk is None else None,
         "gi_bounces": gi_bounces if render_chunk is None else None,
-        "texture_contrast": texture_contrast if render_chunk is None else None,
+        **{key: getattr(scene, key) if render_chunk is None else None for key in SCENE_SETTINGS},
         "seed": db_seed,
         "grid": asdict(grid),
         "grid_origin_xy_m": list(origin),
@@ -241,10 +244,10 @@ def build_databases(
     overwrite: bool = False,
     progress: Callable[[str], None] | None = None,
     gi_bounces: int = 0,
-    texture_contrast: float = 1.0,
+    scene: SceneParams | None = None,
 ) -> list[ImageDatabase]:
     """Build (or reuse existing) databases for every base name and resolution
-    (``gi_bounces``, ``texture_contrast``: see :func:`build_database`)."""
+    (``gi_bounces``, ``scene``: see :func:`build_database`)."""
     grid = QUICK_GRID if quick else PoseGridParams()
     out = []
     for res in resolutions:
@@ -259,7 +262,7 @@ def build_databases(
                 workers=workers,
                 overwrite=overwrite,
                 gi_bounces=gi_bounces,
-                texture_contrast=texture_contrast,
+                scene=scene,
             )
             if progress is not None:
                 progress(f"{db.path}: {len(db)} images {db.shape[1]}x{db.shape[0]}")
