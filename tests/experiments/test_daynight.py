@@ -108,3 +108,6 @@ def test_every_variant_is_a_valid_renderer_setting():
     assert VARIANTS["base"].scene() is None
     assert VARIANTS["posters"].scene() == SceneParams(poster_probability=1.0)
     assert VARIANTS["texture-x2"].scene() == SceneParams(texture_contrast=2.0)
+    assert VARIANTS["window-distant"].scene() == SceneParams(window_view="distant")
+    both = VARIANTS["gi3-texture-x3"]
+    assert both.gi_bounces == 3 and both.scene() == SceneParams(texture_contrast=3.0)

@@ -20,7 +20,9 @@ acceleration) on day-day, night-night and day-night pairs of the same grid:
   ``texture-x2`` / ``texture-x3``: the material textures' deviation from their mean albedo
   scaled by 2 / 3 (:class:`~floorbot.camera.scene.SceneParams`): scene variants that add
   illumination-independent albedo structure, to test whether more of it outweighs the change
-  of light.
+  of light; ``gi3-texture-x3``: interreflection and the tripled texture contrast together;
+* ``window-distant``: the view out of the windows at infinity instead of painted on the glass
+  (:attr:`~floorbot.camera.scene.SceneParams.window_view`).
 
 What a ``sources-*`` variant leaves of the day-night error comes from the change of irradiance
 over the surfaces alone. The day and night images of a grid share their poses and noise seeds.
@@ -62,17 +64,16 @@ class Variant:
     gi_bounces: int = 0  # LightingParams.gi_bounces
     poster_probability: float | None = None  # SceneParams.poster_probability (None: default)
     texture_contrast: float = 1.0  # SceneParams.texture_contrast
+    window_view: str = "pane"  # SceneParams.window_view
 
     def scene(self) -> SceneParams | None:
         """The variant's :class:`~floorbot.camera.scene.SceneParams` (``None``: the default)."""
         from floorbot.camera.scene import SceneParams
 
-        if self.poster_probability is None and self.texture_contrast == 1.0:
-            return None
-        scene = SceneParams(texture_contrast=self.texture_contrast)
-        if self.poster_probability is None:
-            return scene
-        return replace(scene, poster_probability=self.poster_probability)
+        scene = SceneParams(texture_contrast=self.texture_contrast, window_view=self.window_view)
+        if self.poster_probability is not None:
+            scene = replace(scene, poster_probability=self.poster_probability)
+        return None if scene == SceneParams() else scene
 
 
 VARIANTS: dict[str, Variant] = {
@@ -86,6 +87,8 @@ VARIANTS: dict[str, Variant] = {
     "posters": Variant("a poster or picture on every wall face", poster_probability=1.0),
     "texture-x2": Variant("material textures at twice their contrast", texture_contrast=2.0),
     "texture-x3": Variant("material textures at three times their contrast", texture_contrast=3.0),
+    "gi3-texture-x3": Variant("gi3 and texture-x3", gi_bounces=3, texture_contrast=3.0),
+    "window-distant": Variant("the view out of the windows at infinity", window_view="distant"),
 }
 """The ablation variants by name (see the module docstring)."""
 
