@@ -460,9 +460,10 @@ def outside_panorama(rng: np.random.Generator) -> Texture:
     moves, like the buildings and trees tens of metres away that real windows frame.
 
     Our design (the dissertation is silent; typical of a campus or an urban courtyard): a sky
-    brightening towards the zenith (0.75-1.0) with soft clouds (8 %), above a skyline of flat-roofed
-    buildings 4-25 deg wide and 3-32 deg high, their facades (0.18-0.45) with rows of windows
-    every 1.2-3 deg, and tree crowns (0.10-0.22) reaching 4-18 deg between them.
+    brightening towards the zenith (0.75-1.0) with soft clouds (8 %), above a skyline of
+    flat-roofed buildings 4-25 deg wide and 3-32 deg high, their facades (0.18-0.45) with rows of
+    darker windows every 1.2-3 deg, and tree crowns (0.16 +- 0.04) reaching about 4-15 deg
+    between them.
     """
     texel = OUTSIDE_TEXEL_RAD
     w = round(2 * np.pi / texel)
