@@ -98,6 +98,12 @@ def test_each_database_has_its_own_placement():
     assert len(seeds) == 4
 
 
+def test_scene_settings_a_database_cannot_record_are_refused(tmp_path):
+    with pytest.raises(InputError, match=r"poster_probability=1\.0"):
+        build_database(tmp_path, "LabD", "half", scene=SceneParams(poster_probability=1.0))
+    assert not (tmp_path / "LabD-half").exists()
+
+
 def test_open_missing_database_names_the_command(tmp_path):
     with pytest.raises(InputError, match="floorbot db build"):
         open_database(tmp_path, "LabD", "half")

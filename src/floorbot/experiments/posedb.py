@@ -167,9 +167,22 @@ def build_database(
     scene : SceneParams, optional
         The renderer's 3D model (default :class:`~floorbot.camera.scene.SceneParams()`). Its
         ablation settings :data:`SCENE_SETTINGS` (texture contrast, window view;
-        ``docs/experiments-pose.md``) are recorded and checked like ``gi_bounces``.
+        ``docs/experiments-pose.md``) are recorded and checked like ``gi_bounces``; a scene that
+        differs from the default in any other field is refused, as ``meta.json`` could not
+        describe it.
     """
     scene = SceneParams() if scene is None else scene
+    others = {
+        k: v
+        for k, v in asdict(scene).items()
+        if k not in SCENE_SETTINGS and v != getattr(SceneParams(), k)
+    }
+    if others:
+        raise InputError(
+            "scene",
+            f"a database records only {', '.join(SCENE_SETTINGS)}; cannot build one with "
+            + ", ".join(f"{k}={v!r}" for k, v in others.items()),
+        )
     name = database_name(base, resolution, quick=quick)
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
