@@ -172,11 +172,8 @@ def build_database(
         describe it.
     """
     scene = SceneParams() if scene is None else scene
-    others = {
-        k: v
-        for k, v in asdict(scene).items()
-        if k not in SCENE_SETTINGS and v != getattr(SceneParams(), k)
-    }
+    default = asdict(SceneParams())
+    others = {k: v for k, v in asdict(scene).items() if k not in SCENE_SETTINGS and v != default[k]}
     if others:
         raise InputError(
             "scene",
@@ -220,7 +217,7 @@ def build_database(
         _render_chunk,
         pixel_samples=PIXEL_SAMPLES[resolution],
         gi_bounces=gi_bounces,
-        scene=None if scene == SceneParams() else scene,
+        scene=scene,
     )
     parts = Parallel(n_jobs=workers)(
         delayed(fn)(world_name, lighting, resolution, [jobs[i] for i in c]) for c in chunks
