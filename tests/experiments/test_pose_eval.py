@@ -25,9 +25,11 @@ from floorbot.experiments.pose_eval import (
     UNAVAILABLE_NOTE,
     PairTable,
     PoseEvalParams,
+    PoseEvalResult,
     _Feat,
     _feature_chunk,
     _Task,
+    compass_loss,
     error_stats,
     method_label,
     report_tables,
@@ -201,6 +203,43 @@ def test_full_search_row_is_the_compass_free_search_on_main_pairs_only(evaluated
     assert MINWARP_FULL in error_stats(res, "same_db", "half")
     assert "full search (no compass)" in (out / "table_3_9.md").read_text()
     assert f"| {MINWARP_FULL} |" in (out / "table_3_2.md").read_text()
+
+
+def test_compass_loss_counts_pairs_whose_orientation_differs_from_the_full_search(evaluated):
+    _, res, out, _ = evaluated
+    loss = compass_loss(res)
+    assert set(loss) == {"same_db", "day_night"}
+    for cond, v in loss.items():
+        sel = {"experiment": "main", "condition": cond}
+        comp = res.pairs.select(method=MINWARP, **sel)
+        full = res.pairs.select(method=MINWARP_FULL, **sel)
+        np.testing.assert_array_equal(comp["pair"], full["pair"])
+        differ = np.abs(np.angle(np.exp(1j * (comp["est_orient_rad"] - full["est_orient_rad"]))))
+        assert v["n_pairs"] == len(comp)
+        assert v["lost"] == pytest.approx(float(np.mean(differ > 1e-9)))
+        assert sum(b["n_pairs"] for b in v["by_distance"].values()) == len(comp)
+    assert "compass_loss" in json.loads((out / "summary.json").read_text())
+    assert "Min-warping compass acceleration" in (out / "table_compass.md").read_text()
+
+
+def test_compass_loss_sees_an_injected_difference_and_its_distance_band(evaluated):
+    _, res, _, _ = evaluated
+    cols = {k: v.copy() for k, v in res.pairs.columns.items()}
+    rows = np.flatnonzero(
+        (cols["method"] == MINWARP)
+        & (cols["experiment"] == "main")
+        & (cols["condition"] == "same_db")
+    )
+    base = compass_loss(res)["same_db"]
+    # turn every same-database compass estimate 90 degrees away: all of them now differ
+    cols["est_orient_rad"][rows] += np.pi / 2
+    cols["distance_m"][rows] = 1.7  # and in the 1.5-2 m band
+    fake = PoseEvalResult(res.params, PairTable(cols), res.images, res.unavailable, res.n_pairs)
+    v = compass_loss(fake)["same_db"]
+    assert base["lost"] < 1.0
+    assert v["lost"] == 1.0
+    assert v["by_distance"]["1.5-2 m"] == {"n_pairs": len(rows), "lost": 1.0}
+    assert v["by_distance"]["0-1 m"] == {"n_pairs": 0, "lost": None}
 
 
 def test_tables_print_thesis_values_beside_ours(evaluated):

@@ -1175,7 +1175,85 @@ def summary(res: PoseEvalResult) -> dict[str, Any]:
     doc["by_resolution"] = {
         r: {c: pick(error_stats(res, c, r)) for c in CONDITIONS} for r in res.params.resolutions
     }
+    doc["compass_loss"] = compass_loss(res)
     return doc
+
+
+#: Distance bands (m) of :func:`compass_loss`.
+COMPASS_BANDS: tuple[tuple[float, float], ...] = (
+    (0.0, 1.0),
+    (1.0, 1.5),
+    (1.5, 2.0),
+    (2.0, math.inf),
+)
+
+
+def compass_loss(res: PoseEvalResult) -> dict[str, dict[str, Any]]:
+    """How often compass acceleration loses the full search's orientation (our addition).
+
+    Per condition, over the main pairs that have both a ``Min-warping`` and a
+    ``Min-warping, full search`` estimate: the fraction whose orientation estimates differ,
+    overall and per capture-distance band (:data:`COMPASS_BANDS`). Both searches read the same
+    scale-plane stack, so a difference means the compass's 30 % of orientations did not contain
+    the full search's optimum. Empty if the full search was not run.
+    """
+    out: dict[str, dict[str, Any]] = {}
+    if not (res.params.min_warping and res.params.min_warping_full_search):
+        return out
+    r = res.params.min_warping_resolution
+    for cond in CONDITIONS:
+        sel = {"resolution": r, "condition": cond, "experiment": "main"}
+        comp = res.pairs.select(method=MINWARP, **sel)
+        full = res.pairs.select(method=MINWARP_FULL, **sel)
+        keys = {
+            (s, int(i)): j for j, (s, i) in enumerate(zip(full["set"], full["pair"], strict=True))
+        }
+        idx = [
+            (j, keys.get((s, int(i))))
+            for j, (s, i) in enumerate(zip(comp["set"], comp["pair"], strict=True))
+        ]
+        idx = [(j, k) for j, k in idx if k is not None]
+        if not idx:
+            continue
+        jc, jf = (np.array(v, dtype=np.int64) for v in zip(*idx, strict=True))
+        d = np.angle(np.exp(1j * (comp["est_orient_rad"][jc] - full["est_orient_rad"][jf])))
+        lost = np.abs(d) > 1e-9
+        dist = comp["distance_m"][jc]
+        bands: dict[str, Any] = {}
+        for lo, hi in COMPASS_BANDS:
+            b = (dist >= lo) & (dist < hi)
+            name = f"{lo:g}-{hi:g} m" if math.isfinite(hi) else f">= {lo:g} m"
+            bands[name] = {
+                "n_pairs": int(b.sum()),
+                "lost": float(lost[b].mean()) if b.any() else None,
+            }
+        out[cond] = {"n_pairs": int(lost.size), "lost": float(lost.mean()), "by_distance": bands}
+    return out
+
+
+def _compass_table(loss: dict[str, dict[str, Any]]) -> str:
+    head = "### Min-warping compass acceleration (our addition)\n\n"
+    if not loss:
+        return head + "Not measured (needs the full-search row).\n"
+    bands = [
+        f"{lo:g}-{hi:g} m" if math.isfinite(hi) else f">= {lo:g} m" for lo, hi in COMPASS_BANDS
+    ]
+    lines = [
+        head + "Fraction of pairs whose compass-accelerated orientation differs from the full "
+        "search's (the compass's 30 % of orientations missed the optimum), by capture distance; "
+        "pairs in brackets. The dissertation reports no such figure.\n",
+        "| condition | all | " + " | ".join(bands) + " |",
+        "|---|---|" + "---|" * len(bands),
+    ]
+    for cond, v in loss.items():
+        cells = []
+        for b in bands:
+            x = v["by_distance"][b]
+            cells.append("—" if x["lost"] is None else f"{100 * x['lost']:.1f} % ({x['n_pairs']})")
+        lines.append(
+            f"| {cond} | {100 * v['lost']:.1f} % ({v['n_pairs']}) | " + " | ".join(cells) + " |"
+        )
+    return "\n".join(lines) + "\n"
 
 
 def _json_num(v: Any) -> Any:
@@ -1242,6 +1320,7 @@ def report_tables(res: PoseEvalResult) -> dict[str, str]:
         )
     if p.min_warping:
         out["table_3_9"] = _minwarp_times(res)
+        out["table_compass"] = _compass_table(compass_loss(res))
     for num, r, yaml_name in (
         ("3.10", "full", "table_3_10_homing_full_res_ms"),
         ("3.11", "half", "table_3_11_homing_half_res_ms"),
