@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
+from floorbot.camera.scene import SceneParams
 from floorbot.cli.main import main
 from floorbot.experiments.imagedb import write_database
 from floorbot.experiments.posedb import BASES, database_name
@@ -71,6 +73,27 @@ def test_bad_arguments(tmp_path, capsys):
     assert "--texture-contrast" in _one_line_error(
         capsys, ["db", "build", "--texture-contrast", "-2"]
     )
+
+
+def test_db_build_renders_with_the_calibrated_defaults_unless_told(monkeypatch, capsys):
+    from floorbot.experiments import posedb
+
+    calls = []
+    monkeypatch.setattr(posedb, "build_databases", lambda db_dir, **kw: calls.append(kw) or [])
+    assert main(["db", "build", "--db-dir", "x"]) == 0
+    assert calls[-1]["gi_bounces"] == posedb.DB_GI_BOUNCES
+    assert calls[-1]["scene"] == posedb.database_scene()
+    assert calls[-1]["scene"].texture_contrast == posedb.DB_TEXTURE_CONTRAST
+    args = ["--gi-bounces", "0", "--texture-contrast", "1", "--window-view", "distant"]
+    assert main(["db", "build", "--db-dir", "x", *args]) == 0
+    assert calls[-1]["gi_bounces"] == 0
+    assert calls[-1]["scene"] == SceneParams(window_view="distant")
+    capsys.readouterr()
+    with pytest.raises(SystemExit):
+        main(["db", "build", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"default {posedb.DB_GI_BOUNCES}," in text
+    assert f"default {posedb.DB_TEXTURE_CONTRAST:g}," in text
 
 
 def test_help_without_subcommand(capsys):

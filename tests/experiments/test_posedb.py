@@ -12,9 +12,12 @@ from floorbot.errors import InputError
 from floorbot.experiments.imagedb import ImageDatabase, PoseGridParams
 from floorbot.experiments.posedb import (
     BASES,
+    DB_GI_BOUNCES,
+    DB_TEXTURE_CONTRAST,
     QUICK_GRID,
     build_database,
     database_name,
+    database_scene,
     database_seed,
     open_database,
 )
@@ -118,20 +121,23 @@ def test_build_with_the_renderer(tmp_path):
     assert img.dtype == np.uint8 and img.std() > 5
     assert db.meta["grid_origin_xy_m"] == [0.8, 0.75]
     assert db.meta["pixel_samples"] == 2
-    assert db.meta["gi_bounces"] == 0
+    # the calibrated renderer by default (DB_GI_BOUNCES, DB_TEXTURE_CONTRAST)
+    assert db.meta["gi_bounces"] == DB_GI_BOUNCES == 3
     assert len(build_database(tmp_path, "OfficeN", "half", grid=grid)) == 2  # reused
-    # asked for gathered interreflection: the local-model database is refused, not reused
-    with pytest.raises(InputError, match="gi_bounces=0, asked for 3"):
-        build_database(tmp_path, "OfficeN", "half", grid=grid, gi_bounces=3)
-    assert db.meta["texture_contrast"] == 1.0
-    with pytest.raises(InputError, match=r"texture_contrast=1\.0, asked for 3"):
+    # asked for the local lighting model: the gathered-light database is refused, not reused
+    with pytest.raises(InputError, match="gi_bounces=3, asked for 0"):
+        build_database(tmp_path, "OfficeN", "half", grid=grid, gi_bounces=0)
+    assert db.meta["texture_contrast"] == DB_TEXTURE_CONTRAST == 2.0
+    with pytest.raises(InputError, match=r"texture_contrast=2\.0, asked for 3"):
         build_database(
-            tmp_path, "OfficeN", "half", grid=grid, scene=SceneParams(texture_contrast=3.0)
+            tmp_path, "OfficeN", "half", grid=grid, scene=database_scene(texture_contrast=3.0)
         )
+    with pytest.raises(InputError, match=r"texture_contrast=2\.0, asked for 1\.0"):
+        build_database(tmp_path, "OfficeN", "half", grid=grid, scene=SceneParams())
     assert db.meta["window_view"] == "pane"
     with pytest.raises(InputError, match=r"window_view='pane', asked for distant"):
         build_database(
-            tmp_path, "OfficeN", "half", grid=grid, scene=SceneParams(window_view="distant")
+            tmp_path, "OfficeN", "half", grid=grid, scene=database_scene(window_view="distant")
         )
     # a database rendered another way (an older version's point sampling) is not reused
     meta_path = tmp_path / "OfficeN-half" / "meta.json"
@@ -140,3 +146,19 @@ def test_build_with_the_renderer(tmp_path):
     meta_path.write_text(json.dumps(meta))
     with pytest.raises(InputError, match="pixel_samples=1"):
         build_database(tmp_path, "OfficeN", "half", grid=grid)
+    # a database of an older version without the recorded settings was built with the local
+    # model and contrast 1: refused under the calibrated defaults
+    meta["pixel_samples"] = 2
+    for key in ("gi_bounces", "texture_contrast", "window_view"):
+        del meta[key]
+    meta_path.write_text(json.dumps(meta))
+    with pytest.raises(InputError, match="gi_bounces=0, asked for 3"):
+        build_database(tmp_path, "OfficeN", "half", grid=grid)
+    assert (
+        len(
+            build_database(
+                tmp_path, "OfficeN", "half", grid=grid, gi_bounces=0, scene=SceneParams()
+            )
+        )
+        == 2
+    )

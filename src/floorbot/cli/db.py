@@ -31,8 +31,13 @@ def parse_workers(value: int) -> int:
 
 
 def _build(args: argparse.Namespace) -> int:
-    from floorbot.camera.scene import SceneParams
-    from floorbot.experiments.posedb import BASES, build_databases
+    from floorbot.experiments.posedb import (
+        BASES,
+        DB_GI_BOUNCES,
+        DB_TEXTURE_CONTRAST,
+        build_databases,
+        database_scene,
+    )
 
     workers = parse_workers(args.workers)
     bases = [b.strip() for b in args.databases.split(",") if b.strip()]
@@ -40,10 +45,12 @@ def _build(args: argparse.Namespace) -> int:
         if b not in BASES:
             raise InputError("--databases", f"unknown database {b!r}; known: {', '.join(BASES)}")
     res = ("full", "half") if args.resolution == "both" else (args.resolution,)
-    if args.gi_bounces < 0:
-        raise InputError("--gi-bounces", f"must be >= 0, got {args.gi_bounces}")
-    if not (math.isfinite(args.texture_contrast) and args.texture_contrast >= 0):
-        raise InputError("--texture-contrast", f"must be >= 0, got {args.texture_contrast}")
+    gi = DB_GI_BOUNCES if args.gi_bounces is None else args.gi_bounces
+    contrast = DB_TEXTURE_CONTRAST if args.texture_contrast is None else args.texture_contrast
+    if gi < 0:
+        raise InputError("--gi-bounces", f"must be >= 0, got {gi}")
+    if not (math.isfinite(contrast) and contrast >= 0):
+        raise InputError("--texture-contrast", f"must be >= 0, got {contrast}")
     t0 = time.perf_counter()
     dbs = build_databases(
         args.db_dir,
@@ -54,8 +61,8 @@ def _build(args: argparse.Namespace) -> int:
         workers=workers,
         overwrite=args.overwrite,
         progress=print,
-        gi_bounces=args.gi_bounces,
-        scene=SceneParams(texture_contrast=args.texture_contrast, window_view=args.window_view),
+        gi_bounces=gi,
+        scene=database_scene(texture_contrast=contrast, window_view=args.window_view),
     )
     print(f"{len(dbs)} databases in {args.db_dir} ({time.perf_counter() - t0:.0f} s)")
     return 0
@@ -86,14 +93,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     b.add_argument(
         "--gi-bounces",
         type=int,
-        default=0,
-        help="gathered interreflections of the renderer (default 0: the local model)",
+        default=None,
+        help="gathered interreflections of the renderer (default 3, the databases' calibrated "
+        "renderer: posedb.DB_GI_BOUNCES; 0: the renderer's local model)",
     )
     b.add_argument(
         "--texture-contrast",
         type=float,
-        default=1.0,
-        help="scale of the material textures' contrast (default 1; an ablation setting)",
+        default=None,
+        help="scale of the material textures' contrast (default 2, calibrated to Table 3.3's "
+        "SIFT density: posedb.DB_TEXTURE_CONTRAST; 1: the renderer's own)",
     )
     b.add_argument(
         "--window-view",

@@ -89,7 +89,28 @@ def database_seed(base: str, seed: int) -> int:
 
 SCENE_SETTINGS: dict[str, Any] = {"texture_contrast": 1.0, "window_view": "pane"}
 """The :class:`~floorbot.camera.scene.SceneParams` ablation settings a database records in
-``meta.json``, with their defaults (what a database that lacks the key was built with)."""
+``meta.json``, with the values a database that lacks the key was built with (the renderer's
+defaults before the databases were calibrated)."""
+
+DB_GI_BOUNCES = 3
+"""Gathered interreflections of the database renderer (:attr:`~floorbot.camera.lighting.
+LightingParams.gi_bounces`). With :data:`DB_TEXTURE_CONTRAST`, the databases' calibrated renderer:
+these two settings give 804 SIFT features per half-resolution image and 1 408 per full-resolution
+one (means over 48 images), against Table 3.3's 710 and 1 579, where the renderer's defaults
+(local lighting, contrast 1) give 578 and 922 (``docs/results/pose-eval-half-10000-sift-
+calibrated.md``). The SIFT density is a statistic of the real images that no pose error enters;
+our design, since the dissertation cannot describe its rooms' materials."""
+
+DB_TEXTURE_CONTRAST = 2.0
+"""Texture contrast of the database renderer (:attr:`~floorbot.camera.scene.SceneParams.
+texture_contrast`); see :data:`DB_GI_BOUNCES`."""
+
+
+def database_scene(**changes: Any) -> SceneParams:
+    """The databases' 3D model: :class:`~floorbot.camera.scene.SceneParams` with the texture
+    contrast :data:`DB_TEXTURE_CONTRAST`, then ``changes`` (e.g. ``window_view="distant"``)."""
+    return SceneParams(**{"texture_contrast": DB_TEXTURE_CONTRAST, **changes})
+
 
 PIXEL_SAMPLES: dict[str, int] = {"full": 1, "half": 2}
 """Rays per pixel and axis of the database images: one per sensor pixel, and a half-resolution
@@ -137,7 +158,7 @@ def build_database(
     overwrite: bool = False,
     render_chunk: Callable[..., list[np.ndarray]] | None = None,
     origin_xy: tuple[float, float] | None = None,
-    gi_bounces: int = 0,
+    gi_bounces: int = DB_GI_BOUNCES,
     scene: SceneParams | None = None,
 ) -> ImageDatabase:
     """Render and write one database (Section 3.2.1).
@@ -162,16 +183,18 @@ def build_database(
         and the grid origin; for tests with synthetic images.
     gi_bounces : int
         Gathered interreflections of the renderer
-        (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`; 0 = the default local
-        model). Recorded in ``meta.json``; an existing database built otherwise is refused.
+        (:attr:`~floorbot.camera.lighting.LightingParams.gi_bounces`; default
+        :data:`DB_GI_BOUNCES`, 0 = the renderer's local model). Recorded in ``meta.json``; an
+        existing database built otherwise is refused.
     scene : SceneParams, optional
-        The renderer's 3D model (default :class:`~floorbot.camera.scene.SceneParams()`). Its
+        The renderer's 3D model (default :func:`database_scene`, texture contrast
+        :data:`DB_TEXTURE_CONTRAST`). Its
         ablation settings :data:`SCENE_SETTINGS` (texture contrast, window view;
         ``docs/experiments-pose.md``) are recorded and checked like ``gi_bounces``; a scene that
         differs from the default in any other field is refused, as ``meta.json`` could not
         describe it.
     """
-    scene = SceneParams() if scene is None else scene
+    scene = database_scene() if scene is None else scene
     default = asdict(SceneParams())
     others = {k: v for k, v in asdict(scene).items() if k not in SCENE_SETTINGS and v != default[k]}
     if others:
@@ -253,7 +276,7 @@ def build_databases(
     workers: int = 1,
     overwrite: bool = False,
     progress: Callable[[str], None] | None = None,
-    gi_bounces: int = 0,
+    gi_bounces: int = DB_GI_BOUNCES,
     scene: SceneParams | None = None,
 ) -> list[ImageDatabase]:
     """Build (or reuse existing) databases for every base name and resolution
