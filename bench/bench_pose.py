@@ -19,8 +19,10 @@ stored snapshot whose preprocessing is cached. Per method and image pair we time
 
 Images: the built-in ``lab`` world rendered in day light through the simulator's true lens, at
 seeded poses on the image grid of Section 3.2.1 (15 cm lattice, one of four headings plus the
-grid's placement noise), as the ``LabD`` database would hold them; bearings and unfolding use the
-calibrated camera model, as the evaluation does. Random pairs of these images (distances
+grid's placement noise), as the ``LabD`` database would hold them (the databases' renderer:
+``posedb.DB_GI_BOUNCES`` gathered bounces, ``posedb.database_scene()``,
+``posedb.PIXEL_SAMPLES``); bearings and unfolding use the calibrated camera model, as the
+evaluation does. Random pairs of these images (distances
 0.15-2.5 m) stand in for the dissertation's 10 000 random pairs per database.
 
 Each pair is timed ``repeats`` times; the pair's time is the median of its repeats (wall clock,
@@ -56,6 +58,7 @@ from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.camera.unfold import Unfolder, UnfoldParams
 from floorbot.errors import EstimationFailure
 from floorbot.experiments.imagedb import world_renderer
+from floorbot.experiments.posedb import DB_GI_BOUNCES, PIXEL_SAMPLES, database_scene
 from floorbot.experiments.thesis import thesis_table, thesis_tables_path
 from floorbot.geometry import Pose2D
 from floorbot.vision.features import (
@@ -83,11 +86,18 @@ TABLES = {"full": "table_3_10_homing_full_res_ms", "half": "table_3_11_homing_ha
 CAPPED_METHODS = ("BRISK", "SIFT")
 
 
+def _renderer(resolution: str) -> Any:
+    """The pose databases' renderer of ``WORLD`` at one resolution."""
+    return world_renderer(
+        WORLD, resolution, PIXEL_SAMPLES[resolution], DB_GI_BOUNCES, scene=database_scene()
+    )
+
+
 def _poses(rng: np.random.Generator) -> list[Pose2D]:
     """Distinct grid locations, a cardinal heading each, with small placement noise."""
     from floorbot.world.catalog import image_grid_origin
 
-    origin = image_grid_origin(world_renderer(WORLD, "half").world)
+    origin = image_grid_origin(_renderer("half").world)
     cells = rng.choice(GRID_SIZE[0] * GRID_SIZE[1], size=N_IMAGES, replace=False)
     poses = []
     for c in cells:
@@ -315,7 +325,7 @@ def _main(repeats: int) -> None:
     with threadpool_limits(1):
         images = {
             res: [
-                world_renderer(WORLD, res).render(p, lighting=LIGHTING, seed=SEED + k).image
+                _renderer(res).render(p, lighting=LIGHTING, seed=SEED + k).image
                 for k, p in enumerate(poses)
             ]
             for res in ("full", "half")
