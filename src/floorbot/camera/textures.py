@@ -594,11 +594,12 @@ class TextureAtlas:
         fp = np.broadcast_to(np.asarray(footprint_m, np.float64), texture.shape)
         base = self.level_start[texture]
         inv0 = self.level_inv_texel[base]
-        lev = np.floor(np.log2(np.maximum(fp * inv0, 1.0))).astype(np.int64)
-        lev = base + np.minimum(lev, self.level_count[texture] - 1)
+        mip = np.floor(np.log2(np.maximum(fp * inv0, 1.0))).astype(np.int64)
+        lev = (base + np.minimum(mip, self.level_count[texture] - 1)).astype(np.int64)
         inv = self.level_inv_texel[lev].astype(np.float64)
         h = self.level_h[lev].astype(np.int64)
         w = self.level_w[lev].astype(np.int64)
         col = np.mod(np.floor(np.asarray(s_m) * inv).astype(np.int64), w)
         row = np.mod(np.floor(np.asarray(t_m) * inv).astype(np.int64), h)
-        return np.take(self.texels, self.level_offset[lev] + row * w + col)
+        index = (self.level_offset[lev] + row * w + col).astype(np.int64, copy=False)
+        return np.take(self.texels, index)
