@@ -595,7 +595,7 @@ class TextureAtlas:
         base = self.level_start[texture]
         inv0 = self.level_inv_texel[base]
         mip = np.floor(np.log2(np.maximum(fp * inv0, 1.0))).astype(np.int64)
-        lev = (base + np.minimum(mip, self.level_count[texture] - 1)).astype(np.int64)
+        lev = (base + np.minimum(mip, self.level_count[texture] - 1)).astype(np.int64, copy=False)
         inv = self.level_inv_texel[lev].astype(np.float64)
         h = self.level_h[lev].astype(np.int64)
         w = self.level_w[lev].astype(np.int64)
