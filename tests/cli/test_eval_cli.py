@@ -127,3 +127,17 @@ def test_eval_daynight_bad_input_is_one_line(tmp_path, capsys):
     line = _one_line_error(capsys, ["eval", "daynight", "--world", "no-such-world", "--out", out])
     assert "no-such-world" in line
     assert not (tmp_path / "out").exists()
+
+
+def test_eval_density_bad_input_names_the_option(tmp_path, capsys):
+    out = str(tmp_path / "out")
+    for argv, option, text in [
+        (["--lens-blur", "1,-2"], "--lens-blur", ">= 0"),
+        (["--texture-contrast", "two"], "--texture-contrast", "'two'"),
+        (["--intensity-scale", "0"], "--intensity-scale", "> 0"),
+        (["--resolutions", "full,quarter"], "--resolutions", "'quarter'"),
+        (["--poses", "0"], "--poses", ">= 1"),
+    ]:
+        line = _one_line_error(capsys, ["eval", "density", *argv, "--out", out])
+        assert line.startswith(f"floorbot: error: {option}:") and text in line
+    assert not (tmp_path / "out").exists()

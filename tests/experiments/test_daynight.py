@@ -111,3 +111,11 @@ def test_every_variant_is_a_valid_renderer_setting():
     assert VARIANTS["window-distant"].scene() == SceneParams(window_view="distant")
     both = VARIANTS["gi3-texture-x3"]
     assert both.gi_bounces == 3 and both.scene() == SceneParams(texture_contrast=3.0)
+
+
+def test_db_variant_is_the_databases_renderer():
+    from floorbot.experiments.posedb import DB_GI_BOUNCES, database_scene
+
+    db = VARIANTS["db"]
+    assert db.scene() == database_scene() and db.gi_bounces == DB_GI_BOUNCES
+    assert db.emission_set is None and db.direct_shadows

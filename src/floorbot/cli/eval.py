@@ -11,6 +11,10 @@
   [--seed S] --out OUT`` — our day-night ablation of min-warping
   (:mod:`floorbot.experiments.daynight`): renders a grid under renderer variants that remove one
   day-night difference each and writes ``daynight.md`` and ``daynight.json``.
+* ``floorbot eval density [--resolutions full,half] [--texture-contrast 2,3] [--lens-blur 1,2]
+  [--intensity-scale 1,0.5] [--poses N] [--quick] [--workers N] [--seed S] --out OUT`` — features
+  per image of the renders against Table 3.3 (:mod:`floorbot.experiments.density`); writes
+  ``density.md`` and ``density.json``.
 """
 
 from __future__ import annotations
@@ -107,8 +111,71 @@ def _daynight(args: argparse.Namespace) -> int:
     return 0
 
 
+def _floats(option: str, text: str) -> tuple[float, ...]:
+    """Comma-separated numbers of a command-line option; a bad one is an error naming it."""
+    out = []
+    for part in (p.strip() for p in text.split(",")):
+        try:
+            out.append(float(part))
+        except ValueError:
+            raise InputError(option, f"expected comma-separated numbers, got {part!r}") from None
+    return tuple(out)
+
+
+def _density(args: argparse.Namespace) -> int:
+    from floorbot.experiments.density import DensityParams, run_density, write_outputs
+
+    workers = parse_workers(args.workers)
+    params = DensityParams.quick() if args.quick else DensityParams()
+    changes: dict[str, Any] = {"seed": args.seed}
+    if args.resolutions is not None:
+        changes["resolutions"] = tuple(r.strip() for r in args.resolutions.split(",") if r.strip())
+    for option, name in (
+        ("--texture-contrast", "texture_contrasts"),
+        ("--lens-blur", "lens_blurs"),
+        ("--intensity-scale", "intensity_scales"),
+    ):
+        text = getattr(args, name)
+        if text is not None:
+            changes[name] = _floats(option, text)
+    if args.poses is not None:
+        changes["n_poses"] = args.poses
+    try:
+        params = dataclasses.replace(params, **changes)
+    except InputError as e:  # name the command-line option, not the dataclass field
+        option = {
+            "resolutions": "--resolutions",
+            "texture_contrasts": "--texture-contrast",
+            "lens_blurs": "--lens-blur",
+            "intensity_scales": "--intensity-scale",
+            "n_poses": "--poses",
+        }.get(e.field or "", e.source)
+        raise InputError(option, e.reason) from None
+    t0 = time.perf_counter()
+    result = run_density(params, workers=workers, progress=print)
+    summ = write_outputs(result, args.out)
+    print(f"{args.out}: {len(summ['settings'])} settings ({time.perf_counter() - t0:.0f} s)")
+    for s in summ["settings"]:
+        counts = ", ".join(
+            f"{m} {e['mean']:.0f}" + ("" if e["thesis_mean"] is None else f" ({e['thesis_mean']})")
+            for m, e in s["methods"].items()
+        )
+        print(
+            f"  {s['resolution']} contrast {s['texture_contrast']:g} blur {s['lens_blur']:g} "
+            f"intensity {s['intensity_scale']:g}: {counts}"
+        )
+    return 0
+
+
 def _f(v: float | None) -> str:
     return "-" if v is None else f"{float(v):.2f}"
+
+
+def _run_options(parser: argparse.ArgumentParser, seed_help: str) -> None:
+    """``--workers``, ``--seed`` and ``--out`` of an ``eval`` experiment."""
+    parser.add_argument("--workers", type=int, default=1, help="joblib jobs (default 1)")
+    parser.add_argument("--seed", type=int, default=0, help=f"{seed_help} (default 0)")
+    parser.add_argument("--out", required=True, help="output directory")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -139,10 +206,33 @@ def register(sub: argparse._SubParsersAction) -> None:
     d.add_argument("--variants", default=None, help="comma-separated (default: all)")
     d.add_argument("--pairs", type=int, default=None, help="pairs per condition (default 500)")
     d.add_argument("--quick", action="store_true", help="smoke run: tiny grid, two variants")
-    d.add_argument("--workers", type=int, default=1, help="joblib jobs (default 1)")
-    d.add_argument("--seed", type=int, default=0, help="grid/pair/noise seed (default 0)")
-    d.add_argument("--out", required=True, help="output directory")
+    _run_options(d, "grid/pair/noise seed")
     d.set_defaults(func=_daynight)
+
+    f = esub.add_parser("density", help="features per image of the renders vs. Table 3.3")
+    f.add_argument("--resolutions", default=None, help="comma-separated: full,half (default both)")
+    f.add_argument(
+        "--texture-contrast",
+        dest="texture_contrasts",
+        default=None,
+        help="comma-separated texture contrasts (default: the databases')",
+    )
+    f.add_argument(
+        "--lens-blur",
+        dest="lens_blurs",
+        default=None,
+        help="comma-separated lens blurs, full-resolution pixels (default: the renderer's)",
+    )
+    f.add_argument(
+        "--intensity-scale",
+        dest="intensity_scales",
+        default=None,
+        help="comma-separated factors on the 8-bit image (default 1)",
+    )
+    f.add_argument("--poses", type=int, default=None, help="poses per world (default 6)")
+    f.add_argument("--quick", action="store_true", help="smoke run: Lab by day, half, 2 poses")
+    _run_options(f, "pose/noise seed")
+    f.set_defaults(func=_density)
 
     from floorbot.cli.eval_tilt import register_eval_tilt
 

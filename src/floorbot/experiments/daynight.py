@@ -7,7 +7,11 @@ pose grid of a world in the day and the night lighting set under renderer varian
 remove one difference between the two sets, and evaluates min-warping (Table A.2 settings, compass
 acceleration) on day-day, night-night and day-night pairs of the same grid:
 
-* ``base``: the renderer's defaults (what the pose databases use);
+* ``base``: the renderer's defaults (the local lighting model, texture contrast 1; what the
+  pose databases used before session 8);
+* ``db``: the pose databases' calibrated renderer (:data:`~floorbot.experiments.posedb.
+  DB_GI_BOUNCES` gathered bounces, texture contrast :data:`~floorbot.experiments.posedb.
+  DB_TEXTURE_CONTRAST`);
 * ``sources-day`` / ``sources-night``: both images draw the day's (night's) light sources, i.e.
   the night image keeps the night irradiance on every surface but shows bright window panes and
   switched-off lamps (:attr:`~floorbot.camera.render.RenderParams.emission_set`);
@@ -49,6 +53,7 @@ from floorbot.experiments.pose_metrics import (
     relative_pose_truth,
     sample_pairs,
 )
+from floorbot.experiments.posedb import DB_GI_BOUNCES, DB_TEXTURE_CONTRAST
 
 if TYPE_CHECKING:
     from floorbot.camera.scene import SceneParams
@@ -78,6 +83,11 @@ class Variant:
 
 VARIANTS: dict[str, Variant] = {
     "base": Variant("renderer defaults"),
+    "db": Variant(
+        "the pose databases' renderer",
+        gi_bounces=DB_GI_BOUNCES,
+        texture_contrast=DB_TEXTURE_CONTRAST,
+    ),
     "sources-day": Variant("both draw the day's windows and lamps", emission_set="day"),
     "sources-night": Variant("both draw the night's windows and lamps", emission_set="night"),
     "no-sources": Variant("no emitted radiance in either", emission_set="none"),
@@ -374,10 +384,8 @@ def report_markdown(summ: dict[str, Any]) -> str:
 def write_outputs(result: DayNightResult, out_dir: str | os.PathLike[str]) -> dict[str, Any]:
     """Write ``daynight.json`` and ``daynight.md`` into ``out_dir`` (atomically); returns the
     summary."""
-    from floorbot.atomic import atomic_write_json, atomic_write_text
+    from floorbot.experiments.report import write_report
 
-    os.makedirs(out_dir, exist_ok=True)
     summ = summary(result)
-    atomic_write_json(os.path.join(out_dir, "daynight.json"), summ)
-    atomic_write_text(os.path.join(out_dir, "daynight.md"), report_markdown(summ))
+    write_report(out_dir, "daynight", summ, report_markdown(summ))
     return summ

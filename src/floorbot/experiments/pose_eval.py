@@ -1452,8 +1452,27 @@ def _minwarp_times(res: PoseEvalResult) -> str:
     )
 
 
-def _features_table(res: PoseEvalResult) -> str:
+TABLE_3_3_HALF_RES: dict[str, tuple[int, int, int, int]] = {
+    "ORB-500 (half-res)": (494, 498, 266, 262),
+    "ORB-1500 (half-res)": (1382, 1387, 745, 733),
+    "SIFT (half-res)": (710, 711, 422, 415),
+    "SURF (half-res)": (621, 620, 354, 350),
+    "BRISK (half-res)": (299, 289, 166, 159),
+}
+"""The half-resolution rows of Table 3.3 (features mean / median, matches mean / median), which
+``thesis-tables.yaml`` lacks."""
+
+
+def table_3_3_reference() -> ThesisTable:
+    """Table 3.3 with its full-resolution rows (``"SIFT"``) from ``thesis-tables.yaml`` and its
+    half-resolution rows (``"SIFT (half-res)"``) from :data:`TABLE_3_3_HALF_RES`."""
     from floorbot.experiments.thesis import thesis_table
+
+    ref = thesis_table("table_3_3_features_and_matches")
+    return ThesisTable(ref.name, ref.columns, {**ref.rows, **TABLE_3_3_HALF_RES})
+
+
+def _features_table(res: PoseEvalResult) -> str:
 
     ours: dict[str, dict[str, Any]] = {}
     for r in res.params.resolutions:
@@ -1477,19 +1496,10 @@ def _features_table(res: PoseEvalResult) -> str:
                 "matches_mean": float(mt.mean()) if mt.size else math.nan,
                 "matches_median": float(np.median(mt)) if mt.size else math.nan,
             }
-    ref = thesis_table("table_3_3_features_and_matches")
-    half_rows = {  # the half-resolution rows of Table 3.3 (not in thesis-tables.yaml)
-        "ORB-500 (half-res)": (494, 498, 266, 262),
-        "ORB-1500 (half-res)": (1382, 1387, 745, 733),
-        "SIFT (half-res)": (710, 711, 422, 415),
-        "SURF (half-res)": (621, 620, 354, 350),
-        "BRISK (half-res)": (299, 289, 166, 159),
-    }
-    ref = ThesisTable(ref.name, ref.columns, {**ref.rows, **half_rows})
     return side_by_side(
         "Table 3.3: features per image and matches per same-database pair",
         ours,
-        ref,
+        table_3_3_reference(),
         ["features_mean", "features_median", "matches_mean", "matches_median"],
     )
 
