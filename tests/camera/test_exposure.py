@@ -130,3 +130,28 @@ def test_noise_only_inside_the_noise_region(camera: CameraModel) -> None:
     assert np.count_nonzero(noisy[region] != clean[region]) > 0.3 * region.sum()
     with pytest.raises(InputError, match="noise_region"):
         expose(radiance, camera, rng=np.random.default_rng(3), noise_region=region[:-1])
+
+
+def test_binned_pixels_average_the_noise():
+    p = ExposureParams()
+    b = p.binned(4.0)
+    assert b.electrons_per_dn == 4 * p.electrons_per_dn
+    assert b.read_noise_dn == pytest.approx(p.read_noise_dn / 2)
+    assert b.max_value_dn == p.max_value_dn and b.target_fraction == p.target_fraction
+    assert p.binned(1.0) == p
+    for bad in (0.0, -4.0, float("inf")):
+        with pytest.raises(InputError, match="sensor_pixels"):
+            p.binned(bad)
+
+
+def test_binned_noise_is_half_in_dn():
+    # seeded: the same flat radiance exposed with a sensor pixel's noise and with the noise of a
+    # 2 x 2 bin; the noise standard deviation (2.0 DN at mid-grey here) must halve, within 10 %
+    rng = np.random.default_rng(3)
+    radiance = np.full((200, 200), 0.5, np.float32)
+    mask = np.ones((200, 200), bool)
+    p = ExposureParams()
+    one = expose(radiance, mask, p, rng=rng).image.astype(np.float64)
+    four = expose(radiance, mask, p.binned(4.0), rng=rng).image.astype(np.float64)
+    ratio = four.std() / one.std()
+    assert 0.45 < ratio < 0.55

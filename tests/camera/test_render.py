@@ -474,3 +474,17 @@ def test_distant_window_view_shows_no_parallax(view: str) -> None:
         assert rel < 0.005  # only the glass's small reflectance differs (measured 0.02 %)
     else:
         assert rel > 0.03  # measured 8 %
+
+
+def test_half_resolution_pixels_have_binned_noise(renderer: Renderer) -> None:
+    # a half-resolution pixel bins 2 x 2 sensor pixels: its noise is half of a full-resolution
+    # pixel's at the same exposure (seeded; mean seed difference 1.05 DN against 2.10 DN)
+    full = Renderer(renderer.world, EquidistantFisheye(), renderer.params)
+
+    def noise(r: Renderer) -> float:
+        a = r.render(POSE, lighting="night", seed=1).image.astype(np.float64)
+        b = r.render(POSE, lighting="night", seed=2).image.astype(np.float64)
+        return float(np.abs(a - b)[_disc(r)].mean())
+
+    ratio = noise(renderer) / noise(full)
+    assert 0.42 < ratio < 0.62

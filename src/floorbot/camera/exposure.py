@@ -17,13 +17,16 @@ Sensor model (our choice; the dissertation gives none): optional vignetting, pho
 (Gaussian approximation of Poisson statistics with ``electrons_per_dn`` electrons per digital
 number), Gaussian read noise, saturation at 255 and rounding to 8 bits. Metering uses the
 noise-free exposure so the gain is a deterministic function of the radiance; noise is drawn only
-when a Generator is passed.
+when a Generator is passed. The parameters describe one pixel of the full-resolution sensor; a
+binned image's pixels average several of them (:meth:`ExposureParams.binned`, which the renderer
+applies to its half-resolution images).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import cast
 
@@ -56,6 +59,20 @@ class ExposureParams:
             raise InputError("ExposureParams", "need tolerance_dn > 0 and max_iterations >= 1")
         if self.electrons_per_dn <= 0 or self.read_noise_dn < 0:
             raise InputError("ExposureParams", "need electrons_per_dn > 0 and read_noise_dn >= 0")
+
+    def binned(self, sensor_pixels: float) -> ExposureParams:
+        """The noise of an image pixel that averages ``sensor_pixels`` sensor pixels (a binned
+        read-out such as the camera's 2 x 2 half-resolution mode, Section 3.2.2.2): the averaged
+        signal collects ``sensor_pixels`` times the electrons per DN, and the independent read
+        noise of the averaged pixels shrinks by ``sqrt(sensor_pixels)``. Values below 1 describe
+        pixels smaller than the sensor's."""
+        if not math.isfinite(sensor_pixels) or sensor_pixels <= 0:
+            raise InputError("sensor_pixels", f"must be finite and > 0, got {sensor_pixels!r}")
+        return replace(
+            self,
+            electrons_per_dn=self.electrons_per_dn * sensor_pixels,
+            read_noise_dn=self.read_noise_dn / math.sqrt(sensor_pixels),
+        )
 
     @property
     def target_dn(self) -> float:

@@ -53,6 +53,10 @@ from floorbot.geometry import Pose2D
 from floorbot.world.model import LIGHTING_SETS, World
 
 QUALITIES: tuple[str, ...] = ("default", "high")
+SENSOR_WIDTH_PX = 1280
+"""Width of the robot camera's sensor in pixels (full resolution, Section 3.2.1): the unit of
+:attr:`RenderParams.lens_blur_sigma_full_px` and of the sensor noise in
+:attr:`RenderParams.exposure`."""
 
 
 @dataclass(frozen=True)
@@ -80,7 +84,9 @@ class RenderParams:
         sensor pixels (Section 3.2.2.2), so with point sampling the gradient direction at a
         sharp edge errs by ~9 deg RMS (``docs/experiments-tilt.md``). The image databases use 4.
     exposure : ExposureParams
-        Exposure control and sensor noise (:mod:`floorbot.camera.exposure`).
+        Exposure control and sensor noise (:mod:`floorbot.camera.exposure`) of one
+        full-resolution sensor pixel; an image of another width gets the noise of its binned
+        pixels (4 sensor pixels per half-resolution pixel, :meth:`ExposureParams.binned`).
     emission_set : str or None
         Whose emitted radiance the window panes and lamp discs show: ``None`` (default) the
         rendered lighting set's, ``"day"`` / ``"night"`` that set's, ``"none"`` no emission at all.
@@ -408,7 +414,7 @@ class Renderer:
             acc = np.bincount(bundle.pixel, weights=out, minlength=h * w)
             flat = (acc / (samples * samples)).astype(np.float32)
         img: NDArray[np.float32] = flat.reshape(h, w)
-        sigma = self.params.lens_blur_sigma_full_px * w / 1280.0
+        sigma = self.params.lens_blur_sigma_full_px * w / SENSOR_WIDTH_PX
         if sigma > 0.05:
             blurred = cv2.GaussianBlur(
                 img, (0, 0), sigmaX=sigma, sigmaY=sigma, borderType=cv2.BORDER_CONSTANT
@@ -464,7 +470,7 @@ class Renderer:
         exposed = expose(
             radiance,
             self._metering,
-            self.params.exposure,
+            self._sensor_exposure,
             rng=np.random.default_rng(seed),
             noise_region=self._image_circle,
         )
@@ -472,6 +478,13 @@ class Renderer:
         timings["expose"] = (t2 - t1) * 1e3
         timings["total"] = (t2 - t0) * 1e3 - timings["prepare"]
         return RenderResult(exposed.image, radiance, exposed.gain, timings)
+
+    @cached_property
+    def _sensor_exposure(self) -> ExposureParams:
+        """``params.exposure`` for this camera's pixels: an image ``w`` pixels wide bins
+        ``(SENSOR_WIDTH_PX / w)**2`` sensor pixels (4 in the half-resolution mode), which
+        averages their noise (:meth:`~floorbot.camera.exposure.ExposureParams.binned`)."""
+        return self.params.exposure.binned((SENSOR_WIDTH_PX / self.camera.width) ** 2)
 
     @cached_property
     def _image_circle(self) -> NDArray[np.bool_]:
