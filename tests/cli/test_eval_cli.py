@@ -118,6 +118,25 @@ def test_eval_tilt_refuses_a_point_sampled_database(tmp_path, capsys):
     assert "pixel_samples=1" in line and "tilt-half" in line
 
 
+def test_eval_tilt_refuses_a_database_without_binned_noise(tmp_path, capsys):
+    import json
+
+    from floorbot.experiments.tiltdb import TiltLocation, build_tilt_database
+
+    locations = [TiltLocation("e", "w", "open", 0.0, 0.0, 0.0)]
+    db = build_tilt_database(
+        tmp_path / "tilt-half", locations=locations, render=lambda *a: np.zeros((4, 4), np.uint8)
+    )
+    meta_path = db.path / "meta.json"
+    meta = json.loads(meta_path.read_text())
+    assert meta["noise_sensor_pixels"] == 4.0
+    del meta["noise_sensor_pixels"]  # as written before 2026-12-19
+    meta_path.write_text(json.dumps(meta))
+    argv = ["eval", "tilt", "--quick", "--no-build", "--db-dir", str(tmp_path)]
+    line = _one_line_error(capsys, [*argv, "--out", str(tmp_path / "out")])
+    assert "noise_sensor_pixels=1.0" in line and "tilt-half" in line
+
+
 def test_eval_daynight_bad_input_is_one_line(tmp_path, capsys):
     out = str(tmp_path / "out")
     line = _one_line_error(capsys, ["eval", "daynight", "--variants", "base,bogus", "--out", out])

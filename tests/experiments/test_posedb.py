@@ -107,6 +107,32 @@ def test_scene_settings_a_database_cannot_record_are_refused(tmp_path):
     assert not (tmp_path / "LabD-half").exists()
 
 
+@pytest.mark.parametrize(("resolution", "accepted"), [("half", False), ("full", True)])
+def test_database_without_binned_noise_is_refused_at_half_resolution(
+    tmp_path, resolution, accepted
+):
+    # rendered before 2026-12-19 with the calibrated settings but without noise_sensor_pixels:
+    # every pixel carried one sensor pixel's noise, which is still right at full resolution
+    db = build_database(
+        tmp_path, "LabD", resolution, grid=GRID, render_chunk=fake_chunk, origin_xy=(0, 0)
+    )
+    meta_path = db.path / "meta.json"
+    meta = json.loads(meta_path.read_text())
+    meta.update(
+        pixel_samples=2 if resolution == "half" else 1,
+        gi_bounces=DB_GI_BOUNCES,
+        texture_contrast=DB_TEXTURE_CONTRAST,
+        window_view="pane",
+    )
+    del meta["noise_sensor_pixels"]
+    meta_path.write_text(json.dumps(meta))
+    if accepted:
+        assert len(build_database(tmp_path, "LabD", resolution, grid=GRID)) == len(db)
+    else:
+        with pytest.raises(InputError, match=r"noise_sensor_pixels=1\.0, asked for 4\.0"):
+            build_database(tmp_path, "LabD", resolution, grid=GRID)
+
+
 def test_open_missing_database_names_the_command(tmp_path):
     with pytest.raises(InputError, match="floorbot db build"):
         open_database(tmp_path, "LabD", "half")
@@ -123,6 +149,7 @@ def test_build_with_the_renderer(tmp_path):
     assert db.meta["pixel_samples"] == 2
     # the calibrated renderer by default (DB_GI_BOUNCES, DB_TEXTURE_CONTRAST)
     assert db.meta["gi_bounces"] == DB_GI_BOUNCES == 3
+    assert db.meta["noise_sensor_pixels"] == 4.0  # a half-resolution pixel bins 2 x 2
     assert len(build_database(tmp_path, "OfficeN", "half", grid=grid)) == 2  # reused
     # asked for the local lighting model: the gathered-light database is refused, not reused
     with pytest.raises(InputError, match="gi_bounces=3, asked for 0"):

@@ -59,6 +59,15 @@ SENSOR_WIDTH_PX = 1280
 :attr:`RenderParams.exposure`."""
 
 
+def sensor_pixels_per_pixel(width_px: int) -> float:
+    """Sensor pixels that one pixel of an image ``width_px`` wide bins: ``(SENSOR_WIDTH_PX /
+    width_px) ** 2``, 1 at full and 4 at half resolution (its noise:
+    :meth:`~floorbot.camera.exposure.ExposureParams.binned`)."""
+    if width_px < 1:
+        raise InputError("width_px", f"must be >= 1, got {width_px!r}")
+    return float((SENSOR_WIDTH_PX / width_px) ** 2)
+
+
 @dataclass(frozen=True)
 class RenderParams:
     """Parameters of the renderer (our choices where the dissertation is silent).
@@ -484,7 +493,7 @@ class Renderer:
         """``params.exposure`` for this camera's pixels: an image ``w`` pixels wide bins
         ``(SENSOR_WIDTH_PX / w)**2`` sensor pixels (4 in the half-resolution mode), which
         averages their noise (:meth:`~floorbot.camera.exposure.ExposureParams.binned`)."""
-        return self.params.exposure.binned((SENSOR_WIDTH_PX / self.camera.width) ** 2)
+        return self.params.exposure.binned(sensor_pixels_per_pixel(self.camera.width))
 
     @cached_property
     def _image_circle(self) -> NDArray[np.bool_]:

@@ -41,6 +41,7 @@ def _single_thread() -> None:
 def _tilt(args: argparse.Namespace) -> int:
     from floorbot.atomic import atomic_write_text
     from floorbot.camera.calibration import calibrated_robot_camera
+    from floorbot.experiments.imagedb import noise_sensor_pixels
     from floorbot.experiments.tilt_eval import (
         PoseTiltParams,
         TiltGrid,
@@ -78,6 +79,15 @@ def _tilt(args: argparse.Namespace) -> int:
             f"rendered with pixel_samples={built}, this version renders "
             f"{TiltDbParams().pixel_samples} rays per pixel and axis; remove it to rebuild",
             "pixel_samples",
+        )
+    noise = db.meta.get("noise_sensor_pixels", 1.0)  # 1 before 2026-12-19 (renderer.md)
+    if noise != noise_sensor_pixels("half"):
+        raise InputError(
+            str(db_path),
+            f"rendered with noise_sensor_pixels={noise}, this version gives a half-resolution "
+            f"pixel the noise of {noise_sensor_pixels('half'):g} sensor pixels; remove it to "
+            "rebuild",
+            "noise_sensor_pixels",
         )
     grid = TiltGrid.quick() if args.quick else TiltGrid()
     result = evaluate_tilt(

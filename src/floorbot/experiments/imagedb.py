@@ -315,6 +315,19 @@ def build_pose_database(
     return write_database(path, full_meta, columns, items(), overwrite=overwrite)
 
 
+def noise_sensor_pixels(resolution: str) -> float:
+    """Sensor pixels whose noise one pixel of a ``"full"`` or ``"half"`` resolution image from
+    :func:`world_renderer` averages (1 or 4; :func:`floorbot.camera.render.
+    sensor_pixels_per_pixel`). Databases record it in ``meta.json``: images rendered before
+    2026-12-19 carried one sensor pixel's noise at either resolution."""
+    from floorbot.camera.calibration import robot_lens
+    from floorbot.camera.render import sensor_pixels_per_pixel
+
+    if resolution not in ("half", "full"):
+        raise InputError("resolution", f"expected 'half' or 'full', got {resolution!r}")
+    return sensor_pixels_per_pixel(robot_lens("half" if resolution == "half" else "full").width)
+
+
 @lru_cache(maxsize=4)
 def world_renderer(
     world_name: str,

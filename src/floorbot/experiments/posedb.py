@@ -40,6 +40,7 @@ from floorbot.experiments.imagedb import (
     ImageDatabase,
     PoseGridParams,
     Value,
+    noise_sensor_pixels,
     pose_grid,
     world_renderer,
     write_database,
@@ -207,14 +208,21 @@ def build_database(
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
         db = ImageDatabase(target)
-        # the render settings this call asks for; older databases lack gi_bounces (it was 0)
-        # and the scene settings (their defaults)
+        # the render settings this call asks for; older databases lack gi_bounces (it was 0),
+        # the scene settings (their defaults) and noise_sensor_pixels (every pixel had one
+        # sensor pixel's noise until 2026-12-19)
         wanted = {
             "pixel_samples": PIXEL_SAMPLES[resolution],
             "gi_bounces": gi_bounces,
             **{key: getattr(scene, key) for key in SCENE_SETTINGS},
+            "noise_sensor_pixels": noise_sensor_pixels(resolution),
         }
-        defaults = {"pixel_samples": None, "gi_bounces": 0, **SCENE_SETTINGS}
+        defaults = {
+            "pixel_samples": None,
+            "gi_bounces": 0,
+            **SCENE_SETTINGS,
+            "noise_sensor_pixels": 1.0,
+        }
         for key, want in wanted.items():
             built = db.meta.get(key, defaults[key])
             if render_chunk is None and built != want:
@@ -256,6 +264,7 @@ def build_database(
         "pixel_samples": PIXEL_SAMPLES[resolution] if render_chunk is None else None,
         "gi_bounces": gi_bounces if render_chunk is None else None,
         **{key: getattr(scene, key) if render_chunk is None else None for key in SCENE_SETTINGS},
+        "noise_sensor_pixels": noise_sensor_pixels(resolution) if render_chunk is None else None,
         "seed": db_seed,
         "grid": asdict(grid),
         "grid_origin_xy_m": list(origin),

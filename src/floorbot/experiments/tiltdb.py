@@ -64,7 +64,13 @@ import shapely
 from floorbot.body import RobotGeometry
 from floorbot.camera.tilt import tilt_from_wheel_heights
 from floorbot.errors import InputError
-from floorbot.experiments.imagedb import ImageDatabase, Value, world_renderer, write_database
+from floorbot.experiments.imagedb import (
+    ImageDatabase,
+    Value,
+    noise_sensor_pixels,
+    world_renderer,
+    write_database,
+)
 from floorbot.geometry import Pose2D, wrap_angle
 
 WHEELS: tuple[str, ...] = ("left", "right", "caster")
@@ -450,6 +456,7 @@ def build_tilt_database(
         "lighting": params.lighting,
         "resolution": params.resolution,
         "params": asdict(params),
+        "noise_sensor_pixels": noise_sensor_pixels(params.resolution),
         "environments": sorted({loc.environment for loc in locations}),
         "n_locations": len(locations),
         "pose_frame": "true robot pose in the world frame (x east, y north, theta from x), m/rad",
