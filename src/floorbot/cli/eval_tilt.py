@@ -41,7 +41,10 @@ def _single_thread() -> None:
 def _tilt(args: argparse.Namespace) -> int:
     from floorbot.atomic import atomic_write_text
     from floorbot.camera.calibration import calibrated_robot_camera
-    from floorbot.experiments.imagedb import noise_sensor_pixels
+    from floorbot.experiments.imagedb import (
+        NOISE_SENSOR_PIXELS_BEFORE_BINNING,
+        noise_sensor_pixels,
+    )
     from floorbot.experiments.tilt_eval import (
         PoseTiltParams,
         TiltGrid,
@@ -80,7 +83,7 @@ def _tilt(args: argparse.Namespace) -> int:
             f"{TiltDbParams().pixel_samples} rays per pixel and axis; remove it to rebuild",
             "pixel_samples",
         )
-    noise = db.meta.get("noise_sensor_pixels", 1.0)  # 1 before 2026-12-19 (renderer.md)
+    noise = db.meta.get("noise_sensor_pixels", NOISE_SENSOR_PIXELS_BEFORE_BINNING)
     if noise != noise_sensor_pixels("half"):
         raise InputError(
             str(db_path),

@@ -33,34 +33,18 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
+from floorbot.camera.render import RenderParams
 from floorbot.errors import InputError
+from floorbot.experiments.posedb import DB_GI_BOUNCES, DB_TEXTURE_CONTRAST
 
 RESOLUTIONS = ("full", "half")
 WORLDS = ("lab", "office")  # the worlds of LabD / LabN / OfficeD / OfficeN
 LIGHTING_SETS = ("day", "night")
-
-
-def _db_contrast() -> tuple[float, ...]:
-    from floorbot.experiments.posedb import DB_TEXTURE_CONTRAST
-
-    return (DB_TEXTURE_CONTRAST,)
-
-
-def _db_blur() -> tuple[float, ...]:
-    from floorbot.camera.render import RenderParams
-
-    return (RenderParams().lens_blur_sigma_full_px,)
-
-
-def _db_bounces() -> int:
-    from floorbot.experiments.posedb import DB_GI_BOUNCES
-
-    return DB_GI_BOUNCES
 
 
 @dataclass(frozen=True)
@@ -77,49 +61,46 @@ class DensityParams:
     worlds: tuple[str, ...] = WORLDS
     lighting_sets: tuple[str, ...] = LIGHTING_SETS
     n_poses: int = 6
-    texture_contrasts: tuple[float, ...] = field(default_factory=_db_contrast)
-    lens_blurs: tuple[float, ...] = field(default_factory=_db_blur)
+    texture_contrasts: tuple[float, ...] = (DB_TEXTURE_CONTRAST,)
+    lens_blurs: tuple[float, ...] = (RenderParams.lens_blur_sigma_full_px,)
     intensity_scales: tuple[float, ...] = (1.0,)
     methods: tuple[str, ...] = ("SIFT", "BRISK", "ORB-1500")
-    gi_bounces: int = field(default_factory=_db_bounces)
+    gi_bounces: int = DB_GI_BOUNCES
     seed: int = 0
 
     def __post_init__(self) -> None:
         src = "DensityParams"
         from floorbot.vision.features import FEATURE_METHODS
 
-        def check(name: str, values: Sequence[Any], allowed: Sequence[str]) -> None:
+        def check(name: str, values: Sequence[Any], ok: Callable[[Any], bool], want: str) -> None:
             if not values:
                 raise InputError(src, "needs at least one value", name)
-            for v in values:
-                if v not in allowed:
-                    raise InputError(
-                        src, f"unknown value {v!r}; expected one of {', '.join(allowed)}", name
-                    )
             if len(set(values)) != len(values):
                 raise InputError(src, f"repeated value in {tuple(values)}", name)
+            for v in values:
+                if not ok(v):
+                    raise InputError(src, f"expected {want}, got {v!r}", name)
 
-        check("resolutions", self.resolutions, RESOLUTIONS)
-        check("worlds", self.worlds, WORLDS)
-        check("lighting_sets", self.lighting_sets, LIGHTING_SETS)
-        check("methods", self.methods, tuple(FEATURE_METHODS))
+        for name, allowed in (
+            ("resolutions", RESOLUTIONS),
+            ("worlds", WORLDS),
+            ("lighting_sets", LIGHTING_SETS),
+            ("methods", tuple(FEATURE_METHODS)),
+        ):
+            check(name, getattr(self, name), allowed.__contains__, f"one of {', '.join(allowed)}")
+        positive = (lambda v: math.isfinite(v) and v > 0), "a finite value > 0"
+        check("texture_contrasts", self.texture_contrasts, *positive)
+        check(
+            "lens_blurs",
+            self.lens_blurs,
+            lambda v: math.isfinite(v) and v >= 0,
+            "a finite value >= 0 (0: no blur)",
+        )
+        check("intensity_scales", self.intensity_scales, *positive)
         if self.n_poses < 1:
             raise InputError(src, f"must be >= 1, got {self.n_poses}", "n_poses")
         if self.gi_bounces < 0:
             raise InputError(src, f"must be >= 0, got {self.gi_bounces}", "gi_bounces")
-        for name, values, zero_ok in (
-            ("texture_contrasts", self.texture_contrasts, False),
-            ("lens_blurs", self.lens_blurs, True),
-            ("intensity_scales", self.intensity_scales, False),
-        ):
-            if not values:
-                raise InputError(src, "needs at least one value", name)
-            for v in values:
-                if not math.isfinite(v) or v < 0 or (v == 0 and not zero_ok):
-                    bound = ">= 0" if zero_ok else "> 0"
-                    raise InputError(src, f"must be finite and {bound}, got {v!r}", name)
-            if len(set(values)) != len(values):
-                raise InputError(src, f"repeated value in {tuple(values)}", name)
 
     @classmethod
     def quick(cls) -> DensityParams:
@@ -278,8 +259,9 @@ def run_density(
     thesis_tables_path()
     from floorbot.vision.features import available_feature_methods
 
+    available = available_feature_methods()
     for m in params.methods:
-        if m not in available_feature_methods():
+        if m not in available:
             raise InputError("DensityParams", f"{m} is not available in this OpenCV", "methods")
     jobs = [
         (w, r, c)
@@ -303,31 +285,16 @@ def run_density(
     return DensityResult(params, tuple(rows), photo_counts(params.methods))
 
 
-def _thesis_row(method: str, resolution: str) -> str:
-    return method if resolution == "full" else f"{method} (half-res)"
-
-
 def summary(result: DensityResult) -> dict[str, Any]:
     """JSON-ready summary: settings and, per setting, each detector's mean / median count beside
     Table 3.3, and the BRISK / SIFT ratio of the means beside the dissertation's."""
-    from floorbot.experiments.pose_eval import table_3_3_reference
+    from floorbot.experiments.pose_eval import table_3_3_reference, table_3_3_row
 
     ref = table_3_3_reference()
     p = result.params
     out: dict[str, Any] = {
         "experiment": "feature density of the renders (floorbot; compared with Table 3.3)",
-        "params": {
-            "resolutions": list(p.resolutions),
-            "worlds": list(p.worlds),
-            "lighting_sets": list(p.lighting_sets),
-            "n_poses": p.n_poses,
-            "texture_contrasts": list(p.texture_contrasts),
-            "lens_blurs": list(p.lens_blurs),
-            "intensity_scales": list(p.intensity_scales),
-            "methods": list(p.methods),
-            "gi_bounces": p.gi_bounces,
-            "seed": p.seed,
-        },
+        "params": asdict(p),
         "settings": [],
     }
     settings: dict[tuple[str, float, float, float], dict[str, Any]] = {}
@@ -342,7 +309,7 @@ def summary(result: DensityResult) -> dict[str, Any]:
                 "methods": {},
             },
         )
-        name = _thesis_row(row.method, row.resolution)
+        name = table_3_3_row(row.method, row.resolution)
         t_mean = ref.value(name, "features_mean") if name in ref.rows else None
         entry["methods"][row.method] = {
             "mean": row.mean,
@@ -356,8 +323,8 @@ def summary(result: DensityResult) -> dict[str, Any]:
         if "SIFT" in ms and "BRISK" in ms and ms["SIFT"]["mean"] > 0:
             entry["brisk_per_sift"] = ms["BRISK"]["mean"] / ms["SIFT"]["mean"]
             entry["thesis_brisk_per_sift"] = ref.value(
-                _thesis_row("BRISK", res), "features_mean"
-            ) / ref.value(_thesis_row("SIFT", res), "features_mean")
+                table_3_3_row("BRISK", res), "features_mean"
+            ) / ref.value(table_3_3_row("SIFT", res), "features_mean")
         out["settings"].append(entry)
     out["photos"] = {}
     for name, counts in result.photos.items():

@@ -315,6 +315,11 @@ def build_pose_database(
     return write_database(path, full_meta, columns, items(), overwrite=overwrite)
 
 
+NOISE_SENSOR_PIXELS_BEFORE_BINNING = 1.0
+"""``noise_sensor_pixels`` of a database whose ``meta.json`` lacks the key (rendered before
+2026-12-19, when every pixel carried one sensor pixel's noise)."""
+
+
 def noise_sensor_pixels(resolution: str) -> float:
     """Sensor pixels whose noise one pixel of a ``"full"`` or ``"half"`` resolution image from
     :func:`world_renderer` averages (1 or 4; :func:`floorbot.camera.render.

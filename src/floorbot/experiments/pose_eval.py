@@ -1463,6 +1463,12 @@ TABLE_3_3_HALF_RES: dict[str, tuple[int, int, int, int]] = {
 ``thesis-tables.yaml`` lacks."""
 
 
+def table_3_3_row(method: str, resolution: str) -> str:
+    """The row name of a feature method in :func:`table_3_3_reference` (``"SIFT"`` at full,
+    ``"SIFT (half-res)"`` at half resolution)."""
+    return method if resolution == "full" else f"{method} (half-res)"
+
+
 def table_3_3_reference() -> ThesisTable:
     """Table 3.3 with its full-resolution rows (``"SIFT"``) from ``thesis-tables.yaml`` and its
     half-resolution rows (``"SIFT (half-res)"``) from :data:`TABLE_3_3_HALF_RES`."""
@@ -1477,7 +1483,7 @@ def _features_table(res: PoseEvalResult) -> str:
     ours: dict[str, dict[str, Any]] = {}
     for r in res.params.resolutions:
         for f in res.params.feature_methods:
-            name = f if r == "full" else f"{f} (half-res)"
+            name = table_3_3_row(f, r)
             if f in res.unavailable:
                 ours[name] = {"features_mean": UNAVAILABLE_NOTE}
                 continue

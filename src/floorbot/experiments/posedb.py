@@ -37,6 +37,7 @@ from joblib import Parallel, delayed
 from floorbot.camera.scene import SceneParams
 from floorbot.errors import InputError
 from floorbot.experiments.imagedb import (
+    NOISE_SENSOR_PIXELS_BEFORE_BINNING,
     ImageDatabase,
     PoseGridParams,
     Value,
@@ -221,7 +222,7 @@ def build_database(
             "pixel_samples": None,
             "gi_bounces": 0,
             **SCENE_SETTINGS,
-            "noise_sensor_pixels": 1.0,
+            "noise_sensor_pixels": NOISE_SENSOR_PIXELS_BEFORE_BINNING,
         }
         for key, want in wanted.items():
             built = db.meta.get(key, defaults[key])
