@@ -37,8 +37,8 @@ def test_rows_cover_every_setting_and_method(quick):
 
 
 def test_more_blur_and_less_light_give_fewer_features(quick):
-    # seeded renders of the Lab: a 3-pixel lens blur roughly halves both counts (SIFT 860 -> 436,
-    # BRISK 1201 -> 474), and half the intensity roughly halves them again
+    # seeded renders of the Lab: a 3-pixel lens blur roughly halves both counts (SIFT 853 -> 430,
+    # BRISK 1192 -> 472), and half the intensity roughly halves them again
     params, res = quick
     c = params.texture_contrasts[0]
     for m in params.methods:
