@@ -1,0 +1,203 @@
+"""Tests of the BRISK detector emulation (floorbot.experiments.brisk_legacy)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import cv2
+import numpy as np
+import pytest
+
+from floorbot.errors import ImageFormatError, InputError
+from floorbot.experiments.brisk_legacy import (
+    _SCORE_AGAST,
+    _SCORE_FAST_SCALAR,
+    _SCORE_FAST_SSE2,
+    POLICIES,
+    _agast,
+    _score16,
+    _subpixel2d,
+    detect_brisk,
+)
+
+_cv: Any = cv2
+
+
+def _texture(seed: int, shape: tuple[int, int] = (480, 640)) -> np.ndarray:
+    """Gaussian-smoothed uniform noise, stretched to 0..255."""
+    rng = np.random.default_rng(seed)
+    img = cv2.GaussianBlur(rng.random(shape, dtype=np.float32), (0, 0), 2.0)
+    return cv2.normalize(img, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
+
+
+def _checkerboard(seed: int, shape: tuple[int, int] = (480, 640)) -> np.ndarray:
+    """A rotated 23 x 31 px checkerboard with sensor noise, blurred."""
+    rng = np.random.default_rng(seed)
+    yy, xx = np.mgrid[: shape[0], : shape[1]].astype(np.float32)
+    a = rng.uniform(0.2, 0.5)
+    u = (np.cos(a) * xx + np.sin(a) * yy) / 23.0
+    v = (-np.sin(a) * xx + np.cos(a) * yy) / 31.0
+    img = np.where((np.floor(u) + np.floor(v)) % 2 == 0, 200.0, 60.0).astype(np.float32)
+    img += rng.normal(0.0, 4.0, shape).astype(np.float32)
+    return np.clip(cv2.GaussianBlur(img, (0, 0), 1.2), 0, 255).astype(np.uint8)
+
+
+def _disc_mask(shape: tuple[int, int]) -> np.ndarray:
+    yy, xx = np.mgrid[: shape[0], : shape[1]]
+    r = 0.45 * min(shape)
+    return ((yy - shape[0] / 2) ** 2 + (xx - shape[1] / 2) ** 2 <= r * r).astype(np.uint8)
+
+
+def _opencv_brisk(img: np.ndarray, octaves: int, mask: np.ndarray | None) -> np.ndarray:
+    """OpenCV's keypoints as (N, 5) ``x, y, size, response, octave``."""
+    create = getattr(_cv, "BRISK_create", None) or _cv.xfeatures2d.BRISK_create
+    kps = create(30, octaves).detect(img, mask)
+    rows = [(k.pt[0], k.pt[1], k.size, k.response, k.octave) for k in kps]
+    return np.array(rows, np.float64).reshape(-1, 5)
+
+
+IMAGES = {"texture": _texture(1), "checkerboard": _checkerboard(3)}
+
+
+@pytest.mark.parametrize("name", list(IMAGES))
+@pytest.mark.parametrize("octaves", [0, 1, 3])
+@pytest.mark.parametrize("masked", [False, True])
+def test_opencv3_policy_reproduces_opencv_brisk(name, octaves, masked):
+    img = IMAGES[name]
+    mask = _disc_mask(img.shape) if masked else None
+    ref = _opencv_brisk(img, octaves, mask)
+    got = detect_brisk(img, 30, octaves, "opencv3", mask=mask)
+    n_layers = max(1, 2 * octaves)
+    assert ref.shape[0] > 300  # enough keypoints for the comparison to mean something
+    assert np.array_equal(
+        np.bincount(got[:, 5].astype(int), minlength=n_layers),
+        np.bincount(ref[:, 4].astype(int), minlength=n_layers),
+    )
+    # same keypoints in the same order, bit for bit (float32 values converted exactly)
+    np.testing.assert_array_equal(got[:, [0, 1, 2, 4, 5]], ref)
+    assert np.all(got[:, 3] == -1.0)
+
+
+def test_output_shape_and_columns():
+    kps = detect_brisk(IMAGES["texture"])
+    assert kps.dtype == np.float64 and kps.ndim == 2 and kps.shape[1] == 6
+    h, w = IMAGES["texture"].shape
+    assert np.all((kps[:, 0] >= 0) & (kps[:, 0] < w) & (kps[:, 1] >= 0) & (kps[:, 1] < h))
+    assert set(np.unique(kps[:, 5])) <= set(range(6))
+    assert np.all(np.diff(kps[:, 5]) >= 0)  # layer by layer
+    # refined scores exceed the threshold, except on the top layer (OpenCV does not test there)
+    assert np.all(kps[kps[:, 5] < 5, 4] > 30)
+    assert np.any(kps[kps[:, 5] == 5, 4] <= 30)
+
+
+def _strict_maxima(img: np.ndarray) -> np.ndarray:
+    """Pixels whose corner score is above all 8 neighbours' (non-corners scoring 0)."""
+    score = np.zeros(img.shape, np.int64)
+    for k in _agast(30).detect(img, None):
+        score[int(k.pt[1]), int(k.pt[0])] = int(k.response)
+    pad = np.pad(score, 1)
+    h, w = img.shape
+    neighbours = [
+        pad[1 + dy : 1 + dy + h, 1 + dx : 1 + dx + w] for dy in (-1, 0, 1) for dx in (-1, 0, 1)
+    ]
+    del neighbours[4]
+    return (score > 0) & (score > np.max(neighbours, axis=0))
+
+
+def _near(points: np.ndarray, where: np.ndarray) -> np.ndarray:
+    """Whether each (x, y) lies within 1 px (Chebyshev) of a True pixel of ``where``."""
+    out = np.zeros(len(points), bool)
+    for i, (x, y) in enumerate(points):
+        for yy in range(int(np.floor(y)) - 1, int(np.ceil(y)) + 2):
+            for xx in range(int(np.floor(x)) - 1, int(np.ceil(x)) + 2):
+                if abs(xx - x) <= 1 and abs(yy - y) <= 1 and where[yy, xx]:
+                    out[i] = True
+    return out
+
+
+@pytest.mark.parametrize("name", list(IMAGES))
+def test_opencv24_policy_differs_and_starts_from_strict_maxima(name):
+    img = IMAGES[name]
+    new = detect_brisk(img, policy="opencv3")
+    old = detect_brisk(img, policy="opencv2.4")
+    assert 0 < len(old) < 0.5 * len(new)  # the lazily wrapped FAST scores reject most
+    strict = _strict_maxima(img)
+    # 2.4 refines only FAST's strict maxima on layer 0 (and moves them by at most 1 px) ...
+    assert np.all(_near(old[old[:, 5] == 0, :2], strict))
+    # ... where 3+ refines every AGAST corner that passes isMax2D, ties included
+    assert not np.all(_near(new[new[:, 5] == 0, :2], strict))
+
+
+def test_subpixel2d_boundary_branch_has_the_24_bug():
+    # s = 146 + 36 u - 2 u^2 + 8 w - 6 w^2 at (u, w) = (i-1, j-1): the fit is exact, the peak
+    # lies beyond u = 1, so the maximum on that edge is at w = 2/3 with value 182 2/3
+    s = [146 + 36 * u - 2 * u * u + 8 * w - 6 * w * w for u in (-1, 0, 1) for w in (-1, 0, 1)]
+    fixed = _subpixel2d(*s, False)
+    legacy = _subpixel2d(*s, True)
+    np.testing.assert_allclose(fixed, (182 + 2 / 3, 1.0, 2 / 3), rtol=1e-6)
+    np.testing.assert_allclose(legacy, (182 + 2 / 3, 1.0, 1.0), rtol=1e-6)  # delta_y = delta_x
+
+
+def _ring_image(centre: int, ring: list[int]) -> np.ndarray:
+    """9 x 9 image of ``centre`` with the radius-3 FAST circle around (4, 4) set to ``ring``."""
+    img = np.full((9, 9), centre, np.uint8)
+    offsets = [(0, 3), (1, 3), (2, 2), (3, 1), (3, 0), (3, -1), (2, -2), (1, -3)]
+    offsets += [(-dx, -dy) for dx, dy in offsets]
+    for (dx, dy), value in zip(offsets, ring, strict=True):
+        img[4 + dy, 4 + dx] = value
+    return img
+
+
+@pytest.mark.parametrize(
+    ("ring", "agast", "fast_sse2", "fast_scalar"),
+    [
+        ([100] * 16, 0, 255, 255),  # flat: no corner; cornerScore returns -1, cast to uchar
+        ([110, 90] * 8, 0, 245, 255),  # best arc max(min d, -max d) = -10: SSE2 gives -11
+        ([50] * 9 + [100] * 7, 49, 49, 49),  # a corner: all agree on its score
+    ],
+)
+def test_lazy_score_of_each_policy(ring, agast, fast_sse2, fast_scalar):
+    img = _ring_image(100, ring)
+    d = np.empty(32, np.int64)
+    for mode, want in [(_SCORE_AGAST, agast), (_SCORE_FAST_SSE2, fast_sse2)]:
+        scores = np.zeros(81, np.uint8)
+        assert _score16(img.ravel(), scores, 0, 9, 9, 4, 4, 1, mode, d) == want
+        assert scores[4 * 9 + 4] == want  # written into the score map
+    scores = np.zeros(81, np.uint8)
+    assert _score16(img.ravel(), scores, 0, 9, 9, 4, 4, 1, _SCORE_FAST_SCALAR, d) == fast_scalar
+    assert _score16(img.ravel(), scores, 0, 9, 9, 2, 4, 1, _SCORE_AGAST, d) == 0  # border
+
+
+@pytest.mark.parametrize("policy", POLICIES)
+def test_deterministic_and_leaves_input_alone(policy):
+    img = IMAGES["checkerboard"]
+    before = img.copy()
+    a = detect_brisk(img, policy=policy)
+    b = detect_brisk(img.copy(), policy=policy)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(img, before)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "error"),
+    [
+        ({"image": np.zeros((64, 64, 3), np.uint8)}, ImageFormatError),
+        ({"image": np.zeros((64, 64), np.float32)}, ImageFormatError),
+        ({"mask": np.ones((10, 10), np.uint8)}, ImageFormatError),
+        ({"threshold": 0}, InputError),
+        ({"threshold": 256}, InputError),
+        ({"threshold": 30.5}, InputError),
+        ({"octaves": -1}, InputError),
+        ({"octaves": 9}, InputError),  # layer 16 of a 64 x 64 image would be empty
+        ({"policy": "opencv4"}, InputError),
+    ],
+)
+def test_bad_input_raises(kwargs, error):
+    args = {"image": np.zeros((64, 64), np.uint8)} | kwargs
+    with pytest.raises(error):
+        detect_brisk(**args)
+
+
+def test_flat_image_has_no_keypoints():
+    for policy in POLICIES:
+        assert detect_brisk(np.full((64, 64), 128, np.uint8), policy=policy).shape == (0, 6)
