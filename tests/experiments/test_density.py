@@ -65,15 +65,20 @@ def test_write_outputs(quick, tmp_path):
     ref = table_3_3_reference()
     assert first["methods"]["SIFT"]["thesis_mean"] == ref.value("SIFT (half-res)", "features_mean")
     sift, brisk = first["methods"]["SIFT"]["mean"], first["methods"]["BRISK"]["mean"]
-    assert first["brisk_per_sift"] == pytest.approx(brisk / sift)
+    legacy = first["methods"]["BRISK-2.4"]
+    assert legacy["thesis_mean"] == ref.value("BRISK (half-res)", "features_mean")
+    assert first["per_sift"] == pytest.approx(
+        {"BRISK": brisk / sift, "BRISK-2.4": legacy["mean"] / sift}
+    )
     assert first["thesis_brisk_per_sift"] == pytest.approx(299 / 710)
     md = (tmp_path / "d" / "density.md").read_text()
     assert f"{sift:.0f} (710)" in md and "(0.42)" in md
+    assert "| BRISK / SIFT | BRISK-2.4 / SIFT |" in md
     photos = on_disk["photos"]
     assert set(photos) == {"china.jpg", "flower.jpg"}
     for e in photos.values():
         assert set(e["counts"]) == set(params.methods) and min(e["counts"].values()) > 0
-        assert e["brisk_per_sift"] == pytest.approx(e["counts"]["BRISK"] / e["counts"]["SIFT"])
+        assert e["per_sift"]["BRISK"] == pytest.approx(e["counts"]["BRISK"] / e["counts"]["SIFT"])
     assert "| china.jpg |" in md
 
 
@@ -106,3 +111,34 @@ def test_bad_params_name_the_field(changes, field):
 
 def test_zero_blur_is_allowed():
     assert DensityParams(lens_blurs=(0.0, 1.0)).lens_blurs == (0.0, 1.0)
+
+
+def test_legacy_brisk_finds_fewer_keypoints_than_this_opencv(quick):
+    # OpenCV 2.4's wrapped lazy scores reject most refinements (brisk_legacy): on the quick Lab
+    # renders it keeps about a fifth of OpenCV 5's keypoints (0.20 on the database renders)
+    params, res = quick
+    c = params.texture_contrasts[0]
+    for b in params.lens_blurs:
+        ours = res.row("half", c, b, 1.0, "BRISK").mean
+        assert 0 < res.row("half", c, b, 1.0, "BRISK-2.4").mean < 0.5 * ours
+
+
+def test_count_features_detects_legacy_brisk_on_the_features_crop_and_mask(monkeypatch):
+    # with the OpenCV 3+ policy the emulation must count what extract_features counts, which
+    # proves that the legacy count sees the same crop, mask and border removal
+    import cv2
+
+    from floorbot.experiments import density
+    from floorbot.vision.features import FeatureMask, extract_features
+
+    rng = np.random.default_rng(5)
+    img = cv2.GaussianBlur(rng.integers(0, 256, (300, 380), dtype=np.uint8), (0, 0), 1.5)
+    img = cv2.normalize(img, None, 0, 255, cv2.NORM_MINMAX)
+    yy, xx = np.mgrid[:300, :380]
+    mask = FeatureMask.from_array((yy - 160) ** 2 + (xx - 200) ** 2 < 120**2)
+    monkeypatch.setitem(density.LEGACY_METHODS, "BRISK-opencv3", "opencv3")
+    n = density.count_features(img, "BRISK-opencv3", mask)
+    assert n > 50
+    assert n == len(extract_features(img, "BRISK", mask))
+    assert density.count_features(img, "BRISK-opencv3", mask.mask) == n
+    assert density.count_features(img, "BRISK-opencv3") == len(extract_features(img, "BRISK"))

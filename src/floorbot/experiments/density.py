@@ -21,7 +21,12 @@ the mean BRISK count to the mean SIFT count beside the dissertation's ratio (0.3
 half resolution): two detectors of different kinds (AGAST corners against difference-of-Gaussian
 blobs) on the same images. For scale, the same detectors also count the two photographs that
 ship with scikit-learn (:func:`photo_counts`: ``china.jpg``, ``flower.jpg``, 640 x 427 grey,
-whole image): what this OpenCV's BRISK / SIFT ratio is on real photographs. Poses are random
+whole image): what this OpenCV's BRISK / SIFT ratio is on real photographs.
+
+The pseudo-method ``"BRISK-2.4"`` (:data:`LEGACY_METHODS`) counts the keypoints that OpenCV 2.4's
+BRISK detector, the dissertation's (Table A.1), finds on the same crop and mask with the same
+settings (Table A.3b), through the emulation :func:`~floorbot.experiments.brisk_legacy.
+detect_brisk`; its ratio to SIFT is reported beside BRISK's. Poses are random
 grid locations and headings (seeded), rendered in every chosen lighting set with the databases'
 renderer (:data:`~floorbot.experiments.posedb.DB_GI_BOUNCES` gathered bounces,
 :data:`~floorbot.experiments.posedb.PIXEL_SAMPLES`). The dissertation has no such experiment;
@@ -46,6 +51,10 @@ RESOLUTIONS = ("full", "half")
 WORLDS = ("lab", "office")  # the worlds of LabD / LabN / OfficeD / OfficeN
 LIGHTING_SETS = ("day", "night")
 
+LEGACY_METHODS: dict[str, str] = {"BRISK-2.4": "opencv2.4"}
+"""Counted besides the feature methods: name -> :func:`~floorbot.experiments.brisk_legacy.
+detect_brisk` policy (OpenCV 2.4's BRISK detector, emulated; Table 3.3 row ``BRISK``)."""
+
 
 @dataclass(frozen=True)
 class DensityParams:
@@ -64,7 +73,7 @@ class DensityParams:
     texture_contrasts: tuple[float, ...] = (DB_TEXTURE_CONTRAST,)
     lens_blurs: tuple[float, ...] = (RenderParams.lens_blur_sigma_full_px,)
     intensity_scales: tuple[float, ...] = (1.0,)
-    methods: tuple[str, ...] = ("SIFT", "BRISK", "ORB-1500")
+    methods: tuple[str, ...] = ("SIFT", "BRISK", "BRISK-2.4", "ORB-1500")
     gi_bounces: int = DB_GI_BOUNCES
     seed: int = 0
 
@@ -85,7 +94,7 @@ class DensityParams:
             ("resolutions", RESOLUTIONS),
             ("worlds", WORLDS),
             ("lighting_sets", LIGHTING_SETS),
-            ("methods", tuple(FEATURE_METHODS)),
+            ("methods", (*FEATURE_METHODS, *LEGACY_METHODS)),
         ):
             check(name, getattr(self, name), allowed.__contains__, f"one of {', '.join(allowed)}")
         positive = (lambda v: math.isfinite(v) and v > 0), "a finite value > 0"
@@ -112,7 +121,7 @@ class DensityParams:
             lighting_sets=("day",),
             n_poses=2,
             lens_blurs=(1.0, 3.0),
-            methods=("SIFT", "BRISK"),
+            methods=("SIFT", "BRISK", "BRISK-2.4"),
             gi_bounces=0,
         )
 
@@ -189,7 +198,7 @@ def _count_chunk(
     from floorbot.experiments.imagedb import world_renderer
     from floorbot.experiments.posedb import PIXEL_SAMPLES, database_scene
     from floorbot.geometry import Pose2D
-    from floorbot.vision.features import FeatureMask, extract_features
+    from floorbot.vision.features import FeatureMask
 
     cv2.setNumThreads(1)
     base = world_renderer(
@@ -210,9 +219,29 @@ def _count_chunk(
                 for scale in params.intensity_scales:
                     shown = img if scale == 1.0 else _scaled(img, scale)
                     for m in params.methods:
-                        n = len(extract_features(shown, m, mask).keypoints_px)
-                        out.setdefault((blur, scale, m), []).append(n)
+                        out.setdefault((blur, scale, m), []).append(count_features(shown, m, mask))
     return out
+
+
+def count_features(image: np.ndarray, method: str, mask: Any = None) -> int:
+    """Features per image of a feature method (:func:`~floorbot.vision.features.
+    extract_features`) or of a :data:`LEGACY_METHODS` detector on the same crop and mask, with
+    the BRISK settings of Table A.3b (:class:`~floorbot.vision.features.BriskParams`)."""
+    from floorbot.vision.features import BriskParams, FeatureMask, extract_features
+
+    if method not in LEGACY_METHODS:
+        return len(extract_features(image, method, mask).keypoints_px)
+    from floorbot.experiments.brisk_legacy import detect_brisk
+
+    bp = BriskParams()
+    if mask is None:
+        crop, crop_mask = image, None
+    else:
+        fm = mask if isinstance(mask, FeatureMask) else FeatureMask.from_array(mask)
+        crop = np.ascontiguousarray(image[fm.row0 : fm.row1, fm.col0 : fm.col1])
+        crop_mask = fm.crop_u8
+    kps = detect_brisk(crop, bp.threshold, bp.n_octaves, LEGACY_METHODS[method], crop_mask)
+    return int(kps.shape[0])
 
 
 def _scaled(img: np.ndarray, scale: float) -> np.ndarray:
@@ -230,12 +259,10 @@ def photo_counts(methods: Sequence[str]) -> dict[str, dict[str, int]]:
     import cv2
     from sklearn.datasets import load_sample_image
 
-    from floorbot.vision.features import extract_features
-
     out: dict[str, dict[str, int]] = {}
     for name in PHOTOS:
         grey = cv2.cvtColor(load_sample_image(name), cv2.COLOR_RGB2GRAY)
-        out[name] = {m: len(extract_features(grey, m).keypoints_px) for m in methods}
+        out[name] = {m: count_features(grey, m) for m in methods}
     return out
 
 
@@ -261,7 +288,7 @@ def run_density(
 
     available = available_feature_methods()
     for m in params.methods:
-        if m not in available:
+        if m not in available and m not in LEGACY_METHODS:
             raise InputError("DensityParams", f"{m} is not available in this OpenCV", "methods")
     jobs = [
         (w, r, c)
@@ -287,7 +314,8 @@ def run_density(
 
 def summary(result: DensityResult) -> dict[str, Any]:
     """JSON-ready summary: settings and, per setting, each detector's mean / median count beside
-    Table 3.3, and the BRISK / SIFT ratio of the means beside the dissertation's."""
+    Table 3.3, and the ratios of the BRISK means to the SIFT mean (``per_sift``, for
+    :data:`RATIO_METHODS`) beside the dissertation's BRISK / SIFT."""
     from floorbot.experiments.pose_eval import table_3_3_reference, table_3_3_row
 
     ref = table_3_3_reference()
@@ -309,7 +337,9 @@ def summary(result: DensityResult) -> dict[str, Any]:
                 "methods": {},
             },
         )
-        name = table_3_3_row(row.method, row.resolution)
+        # the emulated OpenCV 2.4 BRISK is compared with Table 3.3's BRISK row
+        method = "BRISK" if row.method in LEGACY_METHODS else row.method
+        name = table_3_3_row(method, row.resolution)
         t_mean = ref.value(name, "features_mean") if name in ref.rows else None
         entry["methods"][row.method] = {
             "mean": row.mean,
@@ -320,8 +350,9 @@ def summary(result: DensityResult) -> dict[str, Any]:
         }
     for entry in settings.values():
         ms, res = entry["methods"], entry["resolution"]
-        if "SIFT" in ms and "BRISK" in ms and ms["SIFT"]["mean"] > 0:
-            entry["brisk_per_sift"] = ms["BRISK"]["mean"] / ms["SIFT"]["mean"]
+        ratios = _per_sift({m: e["mean"] for m, e in ms.items()})
+        if ratios:
+            entry["per_sift"] = ratios
             entry["thesis_brisk_per_sift"] = ref.value(
                 table_3_3_row("BRISK", res), "features_mean"
             ) / ref.value(table_3_3_row("SIFT", res), "features_mean")
@@ -329,16 +360,31 @@ def summary(result: DensityResult) -> dict[str, Any]:
     out["photos"] = {}
     for name, counts in result.photos.items():
         entry = {"counts": dict(counts)}
-        if counts.get("SIFT") and "BRISK" in counts:
-            entry["brisk_per_sift"] = counts["BRISK"] / counts["SIFT"]
+        ratios = _per_sift({m: float(n) for m, n in counts.items()})
+        if ratios:
+            entry["per_sift"] = ratios
         out["photos"][name] = entry
     return out
+
+
+RATIO_METHODS = ("BRISK", *LEGACY_METHODS)
+"""Detectors whose mean count is reported relative to SIFT's (Table 3.3: BRISK / SIFT)."""
+
+
+def _per_sift(means: dict[str, float]) -> dict[str, float]:
+    """``{method: mean / SIFT mean}`` for the :data:`RATIO_METHODS` present (empty without a
+    positive SIFT mean)."""
+    sift = means.get("SIFT", 0.0)
+    if sift <= 0:
+        return {}
+    return {m: means[m] / sift for m in RATIO_METHODS if m in means}
 
 
 def report_markdown(summ: dict[str, Any]) -> str:
     """The summary as Markdown: one row per setting, ``ours (thesis)`` mean features per image."""
     p = summ["params"]
-    methods = p["methods"]
+    methods = list(p["methods"])
+    ratio_methods = [m for m in RATIO_METHODS if m in methods] if "SIFT" in methods else []
     lines = [
         "### Features per image of the renders against Table 3.3 (mean, ours (thesis))",
         "",
@@ -346,9 +392,9 @@ def report_markdown(summ: dict[str, Any]) -> str:
         f"{p['n_poses']} poses per world; {p['gi_bounces']} gathered bounces; seed {p['seed']}.",
         "",
         "| resolution | texture contrast | lens blur (px) | intensity | "
-        + " | ".join(methods)
-        + " | BRISK / SIFT |",
-        "|---|---|---|---|" + "---|" * (len(methods) + 1),
+        + " | ".join(methods + [f"{m} / SIFT" for m in ratio_methods])
+        + " |",
+        "|---|---|---|---|" + "---|" * (len(methods) + len(ratio_methods)),
     ]
 
     def cell(e: dict[str, Any]) -> str:
@@ -356,27 +402,27 @@ def report_markdown(summ: dict[str, Any]) -> str:
         return f"{e['mean']:.0f}" + ("" if t is None else f" ({t:.0f})")
 
     for s in summ["settings"]:
-        ratio = "-"
-        if "brisk_per_sift" in s:
-            ratio = f"{s['brisk_per_sift']:.2f} ({s['thesis_brisk_per_sift']:.2f})"
+        ratios = [
+            f"{s['per_sift'][m]:.2f} ({s['thesis_brisk_per_sift']:.2f})" for m in ratio_methods
+        ]
         lines.append(
             f"| {s['resolution']} | {s['texture_contrast']:g} | {s['lens_blur']:g} | "
             f"{s['intensity_scale']:g} | "
-            + " | ".join(cell(s["methods"][m]) for m in methods)
-            + f" | {ratio} |"
+            + " | ".join([cell(s["methods"][m]) for m in methods] + ratios)
+            + " |"
         )
     if summ["photos"]:
         lines += [
             "",
             "Reference, scikit-learn's sample photographs (640 x 427 grey, whole image):",
             "",
-            "| photograph | " + " | ".join(methods) + " | BRISK / SIFT |",
-            "|---|" + "---|" * (len(methods) + 1),
+            "| photograph | " + " | ".join(methods + [f"{m} / SIFT" for m in ratio_methods]) + " |",
+            "|---|" + "---|" * (len(methods) + len(ratio_methods)),
         ]
         for name, e in summ["photos"].items():
-            ratio = f"{e['brisk_per_sift']:.2f}" if "brisk_per_sift" in e else "-"
-            counts = " | ".join(str(e["counts"][m]) for m in methods)
-            lines.append(f"| {name} | {counts} | {ratio} |")
+            cells = [str(e["counts"][m]) for m in methods]
+            cells += [f"{e['per_sift'][m]:.2f}" for m in ratio_methods]
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -5,7 +5,9 @@ most 500 or 1500 features: "ORB-500", "ORB-1500") and BRISK. Their parameters ar
 defaults of Table A.3 (only the ORB feature limit and the SURF threshold differ), recorded here
 as one frozen dataclass per detector. SURF is patented and the OpenCV wheels are built without the
 non-free module; asking for it raises :class:`FeatureMethodUnavailableError` unless the installed
-OpenCV can create it.
+OpenCV can create it. The detectors are this OpenCV's: the dissertation's OpenCV 2.4.9 detected
+BRISK keypoints differently and kept about a quarter as many on the same images
+(:mod:`floorbot.experiments.brisk_legacy` emulates it; ``docs/experiments-pose.md``).
 
 Features are detected on the raw fisheye image (no reprojection): the image is cropped to the
 bounding box of the usable area and the pixels outside it (unexposed by the lens, chassis, below
