@@ -419,7 +419,8 @@ def _main(repeats: int) -> None:
             if capped:
                 title = (
                     f"Evidence: {res} resolution with about the Table 3.3 feature counts (cut to"
-                    " the strongest, or a higher BRISK detection threshold)"
+                    " the strongest, a higher BRISK detection threshold, or OpenCV 2.4's BRISK"
+                    " detector)"
                 )
                 print(_table(title, capped, reference, lambda name: name.split(",")[0]))
                 print()
