@@ -142,3 +142,31 @@ def test_count_features_detects_legacy_brisk_on_the_features_crop_and_mask(monke
     assert n == len(extract_features(img, "BRISK", mask))
     assert density.count_features(img, "BRISK-opencv3", mask.mask) == n
     assert density.count_features(img, "BRISK-opencv3") == len(extract_features(img, "BRISK"))
+
+
+def test_report_without_a_sift_ratio_shows_dashes():
+    from floorbot.experiments.density import report_markdown
+
+    summ = {
+        "params": {
+            "methods": ["SIFT", "BRISK", "BRISK-2.4"],
+            "worlds": ["lab"],
+            "lighting_sets": ["day"],
+            "n_poses": 1,
+            "gi_bounces": 0,
+            "seed": 0,
+        },
+        "settings": [
+            {
+                "resolution": "half",
+                "texture_contrast": 2.0,
+                "lens_blur": 1.0,
+                "intensity_scale": 1.0,
+                "methods": {
+                    m: {"mean": 0.0, "thesis_mean": None} for m in ("SIFT", "BRISK", "BRISK-2.4")
+                },
+            }
+        ],
+        "photos": {},
+    }
+    assert "| half | 2 | 1 | 1 | 0 | 0 | 0 | - | - |" in report_markdown(summ)

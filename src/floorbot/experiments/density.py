@@ -226,7 +226,10 @@ def _count_chunk(
 def count_features(image: np.ndarray, method: str, mask: Any = None) -> int:
     """Features per image of a feature method (:func:`~floorbot.vision.features.
     extract_features`) or of a :data:`LEGACY_METHODS` detector on the same crop and mask, with
-    the BRISK settings of Table A.3b (:class:`~floorbot.vision.features.BriskParams`)."""
+    the BRISK settings of Table A.3b (:class:`~floorbot.vision.features.BriskParams`).
+
+    ``mask`` is a :class:`~floorbot.vision.features.FeatureMask`, an (H, W) bool array or
+    ``None`` (the whole image)."""
     from floorbot.vision.features import BriskParams, FeatureMask, extract_features
 
     if method not in LEGACY_METHODS:
@@ -403,7 +406,10 @@ def report_markdown(summ: dict[str, Any]) -> str:
 
     for s in summ["settings"]:
         ratios = [
-            f"{s['per_sift'][m]:.2f} ({s['thesis_brisk_per_sift']:.2f})" for m in ratio_methods
+            f"{s['per_sift'][m]:.2f} ({s['thesis_brisk_per_sift']:.2f})"
+            if m in s.get("per_sift", {})
+            else "-"
+            for m in ratio_methods
         ]
         lines.append(
             f"| {s['resolution']} | {s['texture_contrast']:g} | {s['lens_blur']:g} | "
@@ -421,7 +427,10 @@ def report_markdown(summ: dict[str, Any]) -> str:
         ]
         for name, e in summ["photos"].items():
             cells = [str(e["counts"][m]) for m in methods]
-            cells += [f"{e['per_sift'][m]:.2f}" for m in ratio_methods]
+            cells += [
+                f"{e['per_sift'][m]:.2f}" if m in e.get("per_sift", {}) else "-"
+                for m in ratio_methods
+            ]
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
