@@ -35,9 +35,10 @@ the real images (Table 3.3), and matching cost grows with the product of the cou
 the BRISK and SIFT homing with both images' features cut to the Table 3.3 mean count (the
 highest detector responses, ties in detection order, before description; detection cost is
 unchanged), and BRISK with the detection threshold raised until the mean count is near Table
-3.3's (so detection does less work too), and BRISK with the detector of OpenCV 2.4, the
-dissertation's (Table A.1), emulated by :mod:`floorbot.experiments.brisk_legacy` in numba, with
-this OpenCV's orientation and descriptor (2.4's wrapped corner scores keep far fewer keypoints).
+3.3's (so detection does less work too), and ``"BRISK-2.4"``: BRISK with the detector of
+OpenCV 2.4, the dissertation's (Table A.1), emulated by :mod:`floorbot.vision.brisk_legacy` in
+numba, with this OpenCV's orientation and descriptor (2.4's wrapped corner scores keep far fewer
+keypoints).
 These are measurement aids only; the detectors keep their Table A.3 parameters everywhere else.
 """
 
@@ -159,31 +160,6 @@ def _capped_extractor(method: str, mask: FeatureMask, n_keep: int) -> Callable[[
         kps = detector.detect(crop, crop_mask)
         order = np.argsort([-kp.response for kp in kps], kind="stable")[:n_keep]
         kps, desc = detector.compute(crop, [kps[int(k)] for k in order])
-        pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
-        pts += (mask.col0, mask.row0)
-        return Features(fm.name, pts, desc, image.shape[:2])
-
-    return extract
-
-
-def _legacy_brisk_extractor(mask: FeatureMask) -> Callable[[Any], Features]:
-    """BRISK with OpenCV 2.4's detector, the dissertation's (emulated:
-    :func:`~floorbot.experiments.brisk_legacy.detect_brisk`, policy ``"opencv2.4"``), and this
-    OpenCV's orientation and descriptor (measurement aid)."""
-    from floorbot.experiments.brisk_legacy import detect_brisk
-
-    fm = get_feature_method("BRISK")
-    bp = fm.params
-    detector = fm.create()
-    crop_mask = mask.crop_u8
-
-    def extract(image: Any) -> Features:
-        crop = np.ascontiguousarray(image[mask.row0 : mask.row1, mask.col0 : mask.col1])
-        rows = detect_brisk(crop, bp.threshold, bp.n_octaves, "opencv2.4", crop_mask)
-        kps = [
-            cv2.KeyPoint(x, y, size, -1.0, resp, int(layer)) for x, y, size, _, resp, layer in rows
-        ]
-        kps, desc = detector.compute(crop, kps)
         pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
         pts += (mask.col0, mask.row0)
         return Features(fm.name, pts, desc, image.shape[:2])
@@ -409,13 +385,11 @@ def _main(repeats: int) -> None:
                 for name, rec in part.items():
                     label = f"threshold {fm.params.threshold} (~{mean_count:.0f} features)"
                     capped[f"{name}, {label}"] = rec
-                legacy = _legacy_brisk_extractor(mask)
-                legacy(images[res][0])  # compile the emulation before timing
-                part = _feature_rows(
-                    res, images[res], pairs, repeats, lambda _m, i, f=legacy: f(i), ["BRISK"]
-                )
+                extract_features(images[res][0], "BRISK-2.4", mask)  # compile before timing
+                part = _feature_rows(res, images[res], pairs, repeats, extractor, ["BRISK-2.4"])
                 for name, rec in part.items():
-                    capped[f"{name}, OpenCV 2.4's detector (emulated)"] = rec
+                    estimator = name.split()[-1]
+                    capped[f"BRISK {estimator}, OpenCV 2.4's detector (emulated)"] = rec
             if capped:
                 title = (
                     f"Evidence: {res} resolution with about the Table 3.3 feature counts (cut to"

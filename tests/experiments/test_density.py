@@ -114,34 +114,14 @@ def test_zero_blur_is_allowed():
 
 
 def test_legacy_brisk_finds_fewer_keypoints_than_this_opencv(quick):
-    # OpenCV 2.4's wrapped lazy scores reject most refinements (brisk_legacy): on the quick Lab
-    # renders it keeps about a fifth of OpenCV 5's keypoints (0.20 on the database renders)
+    # OpenCV 2.4's wrapped lazy scores reject most refinements (vision.brisk_legacy): on the
+    # quick Lab renders it keeps about a fifth of OpenCV 5's keypoints (0.20 on the database
+    # renders)
     params, res = quick
     c = params.texture_contrasts[0]
     for b in params.lens_blurs:
         ours = res.row("half", c, b, 1.0, "BRISK").mean
         assert 0 < res.row("half", c, b, 1.0, "BRISK-2.4").mean < 0.5 * ours
-
-
-def test_count_features_detects_legacy_brisk_on_the_features_crop_and_mask(monkeypatch):
-    # with the OpenCV 3+ policy the emulation must count what extract_features counts, which
-    # proves that the legacy count sees the same crop, mask and border removal
-    import cv2
-
-    from floorbot.experiments import density
-    from floorbot.vision.features import FeatureMask, extract_features
-
-    rng = np.random.default_rng(5)
-    img = cv2.GaussianBlur(rng.integers(0, 256, (300, 380), dtype=np.uint8), (0, 0), 1.5)
-    img = cv2.normalize(img, None, 0, 255, cv2.NORM_MINMAX)
-    yy, xx = np.mgrid[:300, :380]
-    mask = FeatureMask.from_array((yy - 160) ** 2 + (xx - 200) ** 2 < 120**2)
-    monkeypatch.setitem(density.LEGACY_METHODS, "BRISK-opencv3", "opencv3")
-    n = density.count_features(img, "BRISK-opencv3", mask)
-    assert n > 50
-    assert n == len(extract_features(img, "BRISK", mask))
-    assert density.count_features(img, "BRISK-opencv3", mask.mask) == n
-    assert density.count_features(img, "BRISK-opencv3") == len(extract_features(img, "BRISK"))
 
 
 def test_report_without_a_sift_ratio_shows_dashes():

@@ -23,10 +23,11 @@ blobs) on the same images. For scale, the same detectors also count the two phot
 ship with scikit-learn (:func:`photo_counts`: ``china.jpg``, ``flower.jpg``, 640 x 427 grey,
 whole image): what this OpenCV's BRISK / SIFT ratio is on real photographs.
 
-The pseudo-method ``"BRISK-2.4"`` (:data:`LEGACY_METHODS`) counts the keypoints that OpenCV 2.4's
-BRISK detector, the dissertation's (Table A.1), finds on the same crop and mask with the same
-settings (Table A.3b), through the emulation :func:`~floorbot.experiments.brisk_legacy.
-detect_brisk`; its ratio to SIFT is reported beside BRISK's. Poses are random
+The method ``"BRISK-2.4"`` (:data:`~floorbot.vision.features.LEGACY_FEATURE_METHODS`) counts
+the keypoints that OpenCV 2.4's BRISK detector, the dissertation's (Table A.1), finds on the same
+crop and mask with the same settings (Table A.3b), emulated by
+:func:`~floorbot.vision.brisk_legacy.detect_brisk`; its ratio to SIFT is reported beside
+BRISK's. Poses are random
 grid locations and headings (seeded), rendered in every chosen lighting set with the databases'
 renderer (:data:`~floorbot.experiments.posedb.DB_GI_BOUNCES` gathered bounces,
 :data:`~floorbot.experiments.posedb.PIXEL_SAMPLES`). The dissertation has no such experiment;
@@ -50,10 +51,6 @@ from floorbot.experiments.posedb import DB_GI_BOUNCES, DB_TEXTURE_CONTRAST
 RESOLUTIONS = ("full", "half")
 WORLDS = ("lab", "office")  # the worlds of LabD / LabN / OfficeD / OfficeN
 LIGHTING_SETS = ("day", "night")
-
-LEGACY_METHODS: dict[str, str] = {"BRISK-2.4": "opencv2.4"}
-"""Counted besides the feature methods: name -> :func:`~floorbot.experiments.brisk_legacy.
-detect_brisk` policy (OpenCV 2.4's BRISK detector, emulated; Table 3.3 row ``BRISK``)."""
 
 
 @dataclass(frozen=True)
@@ -79,7 +76,7 @@ class DensityParams:
 
     def __post_init__(self) -> None:
         src = "DensityParams"
-        from floorbot.vision.features import FEATURE_METHODS
+        from floorbot.vision.features import FEATURE_METHODS, LEGACY_FEATURE_METHODS
 
         def check(name: str, values: Sequence[Any], ok: Callable[[Any], bool], want: str) -> None:
             if not values:
@@ -94,7 +91,7 @@ class DensityParams:
             ("resolutions", RESOLUTIONS),
             ("worlds", WORLDS),
             ("lighting_sets", LIGHTING_SETS),
-            ("methods", (*FEATURE_METHODS, *LEGACY_METHODS)),
+            ("methods", (*FEATURE_METHODS, *LEGACY_FEATURE_METHODS)),
         ):
             check(name, getattr(self, name), allowed.__contains__, f"one of {', '.join(allowed)}")
         positive = (lambda v: math.isfinite(v) and v > 0), "a finite value > 0"
@@ -198,7 +195,7 @@ def _count_chunk(
     from floorbot.experiments.imagedb import world_renderer
     from floorbot.experiments.posedb import PIXEL_SAMPLES, database_scene
     from floorbot.geometry import Pose2D
-    from floorbot.vision.features import FeatureMask
+    from floorbot.vision.features import FeatureMask, extract_features
 
     cv2.setNumThreads(1)
     base = world_renderer(
@@ -219,32 +216,9 @@ def _count_chunk(
                 for scale in params.intensity_scales:
                     shown = img if scale == 1.0 else _scaled(img, scale)
                     for m in params.methods:
-                        out.setdefault((blur, scale, m), []).append(count_features(shown, m, mask))
+                        n = len(extract_features(shown, m, mask).keypoints_px)
+                        out.setdefault((blur, scale, m), []).append(n)
     return out
-
-
-def count_features(image: np.ndarray, method: str, mask: Any = None) -> int:
-    """Features per image of a feature method (:func:`~floorbot.vision.features.
-    extract_features`) or of a :data:`LEGACY_METHODS` detector on the same crop and mask, with
-    the BRISK settings of Table A.3b (:class:`~floorbot.vision.features.BriskParams`).
-
-    ``mask`` is a :class:`~floorbot.vision.features.FeatureMask`, an (H, W) bool array or
-    ``None`` (the whole image)."""
-    from floorbot.vision.features import BriskParams, FeatureMask, extract_features
-
-    if method not in LEGACY_METHODS:
-        return len(extract_features(image, method, mask).keypoints_px)
-    from floorbot.experiments.brisk_legacy import detect_brisk
-
-    bp = BriskParams()
-    if mask is None:
-        crop, crop_mask = image, None
-    else:
-        fm = mask if isinstance(mask, FeatureMask) else FeatureMask.from_array(mask)
-        crop = np.ascontiguousarray(image[fm.row0 : fm.row1, fm.col0 : fm.col1])
-        crop_mask = fm.crop_u8
-    kps = detect_brisk(crop, bp.threshold, bp.n_octaves, LEGACY_METHODS[method], crop_mask)
-    return int(kps.shape[0])
 
 
 def _scaled(img: np.ndarray, scale: float) -> np.ndarray:
@@ -262,10 +236,12 @@ def photo_counts(methods: Sequence[str]) -> dict[str, dict[str, int]]:
     import cv2
     from sklearn.datasets import load_sample_image
 
+    from floorbot.vision.features import extract_features
+
     out: dict[str, dict[str, int]] = {}
     for name in PHOTOS:
         grey = cv2.cvtColor(load_sample_image(name), cv2.COLOR_RGB2GRAY)
-        out[name] = {m: count_features(grey, m) for m in methods}
+        out[name] = {m: len(extract_features(grey, m).keypoints_px) for m in methods}
     return out
 
 
@@ -287,11 +263,11 @@ def run_density(
     from floorbot.experiments.thesis import thesis_tables_path
 
     thesis_tables_path()
-    from floorbot.vision.features import available_feature_methods
+    from floorbot.vision.features import LEGACY_FEATURE_METHODS, available_feature_methods
 
     available = available_feature_methods()
     for m in params.methods:
-        if m not in available and m not in LEGACY_METHODS:
+        if m not in available and m not in LEGACY_FEATURE_METHODS:
             raise InputError("DensityParams", f"{m} is not available in this OpenCV", "methods")
     jobs = [
         (w, r, c)
@@ -341,7 +317,7 @@ def summary(result: DensityResult) -> dict[str, Any]:
             },
         )
         # the emulated OpenCV 2.4 BRISK is compared with Table 3.3's BRISK row
-        method = "BRISK" if row.method in LEGACY_METHODS else row.method
+        method = "BRISK" if row.method == "BRISK-2.4" else row.method
         name = table_3_3_row(method, row.resolution)
         t_mean = ref.value(name, "features_mean") if name in ref.rows else None
         entry["methods"][row.method] = {
@@ -370,7 +346,7 @@ def summary(result: DensityResult) -> dict[str, Any]:
     return out
 
 
-RATIO_METHODS = ("BRISK", *LEGACY_METHODS)
+RATIO_METHODS = ("BRISK", "BRISK-2.4")
 """Detectors whose mean count is reported relative to SIFT's (Table 3.3: BRISK / SIFT)."""
 
 

@@ -95,6 +95,10 @@ class PoseEvalParams:
     addition, evidence for what compass acceleration costs on the rendered rooms; main pairs
     only, not the tilt and vector-field experiments).
 
+    ``feature_methods`` are Table 3.1's by default; ``"BRISK-2.4"``
+    (:data:`~floorbot.vision.features.LEGACY_FEATURE_METHODS`: BRISK with OpenCV 2.4's detector,
+    emulated) may be added for comparison; its rows have no dissertation values.
+
     ``five_point_pairs`` limits the five-point estimators to the first pairs of every pair set
     (``None``: all); ``tilt_pairs`` pairs per database enter the tilt experiment (the dissertation
     used all 10 000; our default of 500 keeps the 60 tilts affordable). ``min_bin_count`` is the
@@ -135,9 +139,12 @@ class PoseEvalParams:
         for e in (*self.estimators, *self.vector_field_estimators, *self.tilt_estimators):
             if e not in ESTIMATORS:
                 raise InputError(src, f"unknown estimator {e!r}; known: {', '.join(ESTIMATORS)}")
+        from floorbot.vision.features import LEGACY_FEATURE_METHODS
+
         for m in self.feature_methods:
-            if m not in FEATURE_METHODS:
-                raise InputError(src, f"unknown feature method {m!r}")
+            if m not in FEATURE_METHODS and m not in LEGACY_FEATURE_METHODS:
+                known = ", ".join([*FEATURE_METHODS, *LEGACY_FEATURE_METHODS])
+                raise InputError(src, f"unknown feature method {m!r}; known: {known}")
         if self.chunk_size < 1:
             raise InputError(src, "must be >= 1", "chunk_size")
         if self.tilt_deg and self.tilt_resolution not in self.resolutions:

@@ -21,6 +21,7 @@ __all__ = [
 # feature methods and the shared RANSAC (Section 3.2.3)
 from floorbot.vision.features import (
     FEATURE_METHODS,
+    LEGACY_FEATURE_METHODS,
     FeatureMask,
     FeatureMethod,
     FeatureMethodUnavailableError,
@@ -51,6 +52,7 @@ from floorbot.vision.relpose import (
 
 __all__ += [
     "FEATURE_METHODS",
+    "LEGACY_FEATURE_METHODS",
     "FeatureMask",
     "FeatureMethod",
     "FeatureMethodUnavailableError",

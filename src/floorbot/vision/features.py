@@ -7,7 +7,7 @@ as one frozen dataclass per detector. SURF is patented and the OpenCV wheels are
 non-free module; asking for it raises :class:`FeatureMethodUnavailableError` unless the installed
 OpenCV can create it. The detectors are this OpenCV's: the dissertation's OpenCV 2.4.9 detected
 BRISK keypoints differently and kept about a quarter as many on the same images
-(:mod:`floorbot.experiments.brisk_legacy` emulates it; ``docs/experiments-pose.md``).
+(:mod:`floorbot.vision.brisk_legacy` emulates it; ``docs/experiments-pose.md``).
 
 Features are detected on the raw fisheye image (no reprojection): the image is cropped to the
 bounding box of the usable area and the pixels outside it (unexposed by the lens, chassis, below
@@ -52,6 +52,7 @@ from floorbot.errors import ImageFormatError, InputError
 
 __all__ = [
     "FEATURE_METHODS",
+    "LEGACY_FEATURE_METHODS",
     "BriskParams",
     "FeatureMask",
     "FeatureMethod",
@@ -207,6 +208,32 @@ class FeatureMethod:
         return True
 
 
+class _LegacyBrisk:
+    """OpenCV 2.4's BRISK keypoints (:func:`~floorbot.vision.brisk_legacy.detect_brisk`, policy
+    ``"opencv2.4"``) with this OpenCV's BRISK orientation and descriptor; the ``Feature2D``
+    calls :func:`extract_features` makes."""
+
+    def __init__(self, params: BriskParams) -> None:
+        self._params = params
+        self._brisk = _create_brisk(params)
+
+    def detectAndCompute(self, image: Any, mask: Any) -> tuple[Any, Any]:
+        from floorbot.vision.brisk_legacy import detect_brisk
+
+        p = self._params
+        rows = detect_brisk(image, p.threshold, p.n_octaves, "opencv2.4", mask)
+        kps = [
+            cv2.KeyPoint(float(x), float(y), float(size), -1.0, float(resp), int(layer))
+            for x, y, size, _, resp, layer in rows
+        ]
+        if not kps:
+            return (), None
+        return self._brisk.compute(image, kps)
+
+    def descriptorSize(self) -> int:
+        return int(self._brisk.descriptorSize())
+
+
 FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
     {
         "ORB-500": FeatureMethod(
@@ -221,6 +248,19 @@ FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
     }
 )
 """The feature methods of Chapter 3 by name (read-only)."""
+
+LEGACY_FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
+    {
+        "BRISK-2.4": FeatureMethod(
+            "BRISK-2.4", BriskParams(), cv2.NORM_HAMMING, lambda p: _LegacyBrisk(p)
+        ),
+    }
+)
+"""Feature methods as the dissertation's OpenCV 2.4.9 (Table A.1) ran them, where this OpenCV
+differs: ``"BRISK-2.4"`` detects BRISK keypoints as OpenCV 2.4 did
+(:mod:`floorbot.vision.brisk_legacy`, emulated; about a quarter of this OpenCV's keypoints) and
+describes them with this OpenCV's BRISK. For measurements beside Table 3.3; not part of
+:data:`FEATURE_METHODS` or :func:`available_feature_methods`."""
 
 
 _DETECTORS = threading.local()
@@ -257,11 +297,11 @@ def get_feature_method(name: str | FeatureMethod) -> FeatureMethod:
 def _lookup(name: str | FeatureMethod) -> FeatureMethod:
     if isinstance(name, FeatureMethod):
         return name
-    try:
-        return FEATURE_METHODS[name]
-    except KeyError:
-        known = ", ".join(FEATURE_METHODS)
-        raise InputError("method", f"unknown feature method {name!r}; known: {known}") from None
+    method = FEATURE_METHODS.get(name) or LEGACY_FEATURE_METHODS.get(name)
+    if method is None:
+        known = ", ".join([*FEATURE_METHODS, *LEGACY_FEATURE_METHODS])
+        raise InputError("method", f"unknown feature method {name!r}; known: {known}")
+    return method
 
 
 def available_feature_methods() -> list[str]:
@@ -394,7 +434,8 @@ def extract_features(
     image : (H, W) or (H, W, 3) uint8 array_like
         The raw fisheye image; RGB is converted to grey.
     method : str or FeatureMethod
-        "ORB-500", "ORB-1500", "SIFT", "BRISK" (or "SURF" where available).
+        "ORB-500", "ORB-1500", "SIFT", "BRISK" (or "SURF" where available), or one of
+        :data:`LEGACY_FEATURE_METHODS` ("BRISK-2.4").
     mask : FeatureMask, (H, W) bool ndarray, camera, or None
         Usable area. A camera is turned into :meth:`FeatureMask.from_camera` on every call;
         pass a precomputed :class:`FeatureMask` in loops. ``None`` uses the whole image.
@@ -492,7 +533,7 @@ def match_features(first: Features, second: Features) -> Matches:
         raise InputError(
             "features", f"cannot match {first.method!r} features with {second.method!r} features"
         )
-    fm = FEATURE_METHODS.get(first.method)
+    fm = FEATURE_METHODS.get(first.method) or LEGACY_FEATURE_METHODS.get(first.method)
     if fm is None:
         raise InputError("features", f"unknown feature method {first.method!r}")
     if len(first) == 0 or len(second) == 0:
