@@ -211,6 +211,7 @@ def test_brisk_24_feature_method_describes_the_emulated_keypoints():
         FeatureMask,
         available_feature_methods,
         extract_features,
+        known_feature_methods,
         match_features,
     )
 
@@ -227,6 +228,7 @@ def test_brisk_24_feature_method_describes_the_emulated_keypoints():
     assert len(feats) < 0.5 * len(extract_features(img, "BRISK", mask))
     assert len(match_features(feats, feats)) == len(feats)  # every feature matches itself
     assert "BRISK-2.4" in LEGACY_FEATURE_METHODS and "BRISK-2.4" not in available_feature_methods()
+    assert known_feature_methods()[-1] == "BRISK-2.4" and "SURF" in known_feature_methods()
     flat = np.full((64, 64), 128, np.uint8)
     empty = extract_features(flat, "BRISK-2.4")
     assert len(empty) == 0 and empty.descriptors.shape == (0, 64)

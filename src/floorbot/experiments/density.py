@@ -76,7 +76,7 @@ class DensityParams:
 
     def __post_init__(self) -> None:
         src = "DensityParams"
-        from floorbot.vision.features import FEATURE_METHODS, LEGACY_FEATURE_METHODS
+        from floorbot.vision.features import known_feature_methods
 
         def check(name: str, values: Sequence[Any], ok: Callable[[Any], bool], want: str) -> None:
             if not values:
@@ -91,7 +91,7 @@ class DensityParams:
             ("resolutions", RESOLUTIONS),
             ("worlds", WORLDS),
             ("lighting_sets", LIGHTING_SETS),
-            ("methods", (*FEATURE_METHODS, *LEGACY_FEATURE_METHODS)),
+            ("methods", known_feature_methods()),
         ):
             check(name, getattr(self, name), allowed.__contains__, f"one of {', '.join(allowed)}")
         positive = (lambda v: math.isfinite(v) and v > 0), "a finite value > 0"
@@ -359,6 +359,13 @@ def _per_sift(means: dict[str, float]) -> dict[str, float]:
     return {m: means[m] / sift for m in RATIO_METHODS if m in means}
 
 
+def _ratio_cells(entry: dict[str, Any], methods: Sequence[str], suffix: str = "") -> list[str]:
+    """Table cells of ``entry["per_sift"]`` for ``methods`` (``-`` where a ratio is missing),
+    each followed by ``suffix``."""
+    ratios = entry.get("per_sift", {})
+    return [f"{ratios[m]:.2f}{suffix}" if m in ratios else "-" for m in methods]
+
+
 def report_markdown(summ: dict[str, Any]) -> str:
     """The summary as Markdown: one row per setting, ``ours (thesis)`` mean features per image."""
     p = summ["params"]
@@ -381,12 +388,7 @@ def report_markdown(summ: dict[str, Any]) -> str:
         return f"{e['mean']:.0f}" + ("" if t is None else f" ({t:.0f})")
 
     for s in summ["settings"]:
-        ratios = [
-            f"{s['per_sift'][m]:.2f} ({s['thesis_brisk_per_sift']:.2f})"
-            if m in s.get("per_sift", {})
-            else "-"
-            for m in ratio_methods
-        ]
+        ratios = _ratio_cells(s, ratio_methods, f" ({s.get('thesis_brisk_per_sift', 0):.2f})")
         lines.append(
             f"| {s['resolution']} | {s['texture_contrast']:g} | {s['lens_blur']:g} | "
             f"{s['intensity_scale']:g} | "
@@ -402,11 +404,7 @@ def report_markdown(summ: dict[str, Any]) -> str:
             "|---|" + "---|" * (len(methods) + len(ratio_methods)),
         ]
         for name, e in summ["photos"].items():
-            cells = [str(e["counts"][m]) for m in methods]
-            cells += [
-                f"{e['per_sift'][m]:.2f}" if m in e.get("per_sift", {}) else "-"
-                for m in ratio_methods
-            ]
+            cells = [str(e["counts"][m]) for m in methods] + _ratio_cells(e, ratio_methods)
             lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

@@ -139,12 +139,12 @@ class PoseEvalParams:
         for e in (*self.estimators, *self.vector_field_estimators, *self.tilt_estimators):
             if e not in ESTIMATORS:
                 raise InputError(src, f"unknown estimator {e!r}; known: {', '.join(ESTIMATORS)}")
-        from floorbot.vision.features import LEGACY_FEATURE_METHODS
+        from floorbot.vision.features import known_feature_methods
 
+        known = known_feature_methods()
         for m in self.feature_methods:
-            if m not in FEATURE_METHODS and m not in LEGACY_FEATURE_METHODS:
-                known = ", ".join([*FEATURE_METHODS, *LEGACY_FEATURE_METHODS])
-                raise InputError(src, f"unknown feature method {m!r}; known: {known}")
+            if m not in known:
+                raise InputError(src, f"unknown feature method {m!r}; known: {', '.join(known)}")
         if self.chunk_size < 1:
             raise InputError(src, "must be >= 1", "chunk_size")
         if self.tilt_deg and self.tilt_resolution not in self.resolutions:

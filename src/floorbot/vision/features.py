@@ -65,6 +65,7 @@ __all__ = [
     "available_feature_methods",
     "extract_features",
     "get_feature_method",
+    "known_feature_methods",
     "match_features",
 ]
 
@@ -251,9 +252,7 @@ FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
 
 LEGACY_FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
     {
-        "BRISK-2.4": FeatureMethod(
-            "BRISK-2.4", BriskParams(), cv2.NORM_HAMMING, lambda p: _LegacyBrisk(p)
-        ),
+        "BRISK-2.4": FeatureMethod("BRISK-2.4", BriskParams(), cv2.NORM_HAMMING, _LegacyBrisk),
     }
 )
 """Feature methods as the dissertation's OpenCV 2.4.9 (Table A.1) ran them, where this OpenCV
@@ -294,12 +293,22 @@ def get_feature_method(name: str | FeatureMethod) -> FeatureMethod:
     return method
 
 
+def known_feature_methods() -> tuple[str, ...]:
+    """Every feature method name: :data:`FEATURE_METHODS`, then :data:`LEGACY_FEATURE_METHODS`."""
+    return (*FEATURE_METHODS, *LEGACY_FEATURE_METHODS)
+
+
+def _find(name: str) -> FeatureMethod | None:
+    """The method called ``name`` in either registry, or None."""
+    return FEATURE_METHODS.get(name) or LEGACY_FEATURE_METHODS.get(name)
+
+
 def _lookup(name: str | FeatureMethod) -> FeatureMethod:
     if isinstance(name, FeatureMethod):
         return name
-    method = FEATURE_METHODS.get(name) or LEGACY_FEATURE_METHODS.get(name)
+    method = _find(name)
     if method is None:
-        known = ", ".join([*FEATURE_METHODS, *LEGACY_FEATURE_METHODS])
+        known = ", ".join(known_feature_methods())
         raise InputError("method", f"unknown feature method {name!r}; known: {known}")
     return method
 
@@ -533,7 +542,7 @@ def match_features(first: Features, second: Features) -> Matches:
         raise InputError(
             "features", f"cannot match {first.method!r} features with {second.method!r} features"
         )
-    fm = FEATURE_METHODS.get(first.method) or LEGACY_FEATURE_METHODS.get(first.method)
+    fm = _find(first.method)
     if fm is None:
         raise InputError("features", f"unknown feature method {first.method!r}")
     if len(first) == 0 or len(second) == 0:
