@@ -4,10 +4,14 @@ Times, single-threaded (numba kernels are compiled without ``parallel``, OpenCV 
 thread; Section 3.2.4.2 pins each program to one core):
 
 (a) column distances -- the 9-plane scale-plane stack of one pair in search layout, with the
-    window minima the search reads (Table 3.9 "column distances"); both images prepared before,
-(b) search -- the 96 x 96 grid with compass acceleration (fraction 0.3, Table 3.9 "search"), and
-    the cleaning robot's restricted search (a quarter of the alpha and psi ranges around a
-    predicted pose, Section 3.2.2.1; not timed in the dissertation),
+    window minima the search reads, and the exchanged pair's stack derived from it for the
+    double search (Table 3.9 "column distances"); both images prepared before, the stack's
+    buffers reused (``out=``, as ``estimate`` and WarpingSIMD do) and, as evidence, allocated
+    fresh,
+(b) search -- the 96 x 96 grid with compass acceleration (fraction 0.3, Table 3.9 "search"),
+    double search (both orders of the pair over the 29 compass orientations), and the cleaning
+    robot's restricted search (a quarter of the alpha and psi ranges around a predicted pose,
+    Section 3.2.2.1; not timed in the dissertation); (a) and (b) also without double search,
 (c) the homing scenario of Table 3.10: unfolding of the current camera image (7x7 prefilter,
     nearest-neighbour unfolding, histogram equalization; ``floorbot.camera.unfold``) + ``prepare``
     (magnifications, edge filter, column layout) + column distances + search against a prepared
@@ -24,6 +28,7 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -96,6 +101,7 @@ def _run(repeats: int) -> None:
     )
     params = MinWarpingParams()
     mw = MinWarping(params)
+    single = MinWarping(replace(params, double_search=False))
     rng = np.random.default_rng(2018)
     shape = (params.image_height_px, params.image_width_px)
     snapshot_img = _panorama(rng, shape)
@@ -103,6 +109,7 @@ def _run(repeats: int) -> None:
     snapshot = mw.prepare(snapshot_img)
     current = mw.prepare(current_img)
     stack = mw.scale_plane_stack(current, snapshot)
+    single_stack = single.scale_plane_stack(current, snapshot)
     prediction = RelativePose(bearing_rad=1.0, orientation_rad=-0.6)
 
     camera = calibrated_robot_camera("half")
@@ -111,26 +118,44 @@ def _run(repeats: int) -> None:
     unfolder.unfold(camera_img)  # build the mapping once (cached afterwards)
 
     def homing_prepared() -> None:
-        mw.search(mw.scale_plane_stack(mw.prepare(current_img), snapshot))
+        mw.estimate(mw.prepare(current_img), snapshot)  # reuses its stack buffer
 
     def homing() -> None:
-        mw.search(mw.scale_plane_stack(mw.prepare(unfolder.unfold(camera_img)), snapshot))
+        mw.estimate(mw.prepare(unfolder.unfold(camera_img)), snapshot)
 
     phases: list[tuple[str, Callable[[], object], float | None, str]] = [
         (
-            "(a) column distances (9-plane scale-plane stack)",
-            lambda: mw.scale_plane_stack(current, snapshot),
+            "(a) column distances (9-plane stack, and the exchanged pair's)",
+            lambda: mw.scale_plane_stack(current, snapshot, out=stack),
             t39["distances_median"],
             "Table 3.9 desktop",
         ),
         (
-            "(b) search, compass 0.3 (29 x 96 hypotheses)",
+            "(b) search, compass 0.3, double (2 x 29 x 96 hypotheses)",
             lambda: mw.search(stack),
             t39["search_median"],
             "Table 3.9 desktop",
         ),
         (
-            "(b') search, restricted to 1/4 alpha x 1/4 psi (24 x 24)",
+            "(a) without double search (one 9-plane stack)",
+            lambda: single.scale_plane_stack(current, snapshot, out=single_stack),
+            None,
+            "",
+        ),
+        (
+            "(b) without double search (29 x 96 hypotheses)",
+            lambda: single.search(single_stack),
+            None,
+            "",
+        ),
+        (
+            "(a) in fresh arrays (no buffer reuse: page faults)",
+            lambda: mw.scale_plane_stack(current, snapshot),
+            None,
+            "",
+        ),
+        (
+            "(b') search, restricted to 1/4 alpha x 1/4 psi, double (2 x 24 x 24)",
             lambda: mw.search(stack, prediction),
             None,
             "",

@@ -266,8 +266,7 @@ def _minwarp_record(
     for s, c in pairs:
 
         def homing(img: np.ndarray = images[c], snap: Any = prepared[s]) -> Any:
-            cur = mw.prepare(unfolder.unfold(img))
-            return mw.search(mw.scale_plane_stack(cur, snap))
+            return mw.estimate(mw.prepare(unfolder.unfold(img)), snap)  # reuses its stack
 
         wall, cpu, _ = _timed(homing, repeats)
         rec["wall"].append(wall)

@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import asdict
 from functools import lru_cache
 
+import cv2
 import numpy as np
 import pytest
 
@@ -447,6 +449,46 @@ def test_params_reject_bad_values():
     assert PoseEvalParams(resolutions=("half",), tilt_resolution="half").all_resolutions == (
         "half",
     )
+    with pytest.raises(InputError, match="MinWarpingParams") as err:
+        PoseEvalParams(min_warping_params={"double_search": False})  # type: ignore[arg-type]
+    assert err.value.field == "min_warping_params"
+
+
+def test_summary_records_the_min_warping_settings(evaluated):
+    from floorbot.vision.minwarp import MinWarpingParams
+
+    _, _, out, _ = evaluated
+    on_disk = json.loads((out / "summary.json").read_text())
+    mwp = on_disk["min_warping_params"]
+    assert mwp["double_search"] is True and mwp["edge_filter_first"] is True
+    assert mwp["compass_search_fraction"] == 0.3 and mwp["n_alpha"] == 96
+    assert set(mwp) == set(asdict(MinWarpingParams()))
+
+
+def test_min_warping_params_reach_the_estimator():
+    """``min_warping_params`` replaces the settings of both min-warping rows."""
+    from floorbot.experiments.pose_eval import _minwarp_chunk, _minwarping
+    from floorbot.vision.minwarp import MinWarpingParams
+
+    single = MinWarpingParams(double_search=False, edge_filter_first=False)
+    assert _minwarping(single).params == single
+    full = _minwarping(single, True).params
+    assert full.compass_search_fraction == 1.0 and not full.double_search
+    assert _minwarping().params == MinWarpingParams()
+    rng = np.random.default_rng(3)
+    base = cv2.GaussianBlur(rng.integers(0, 256, (48, 288)).astype(np.uint8), (0, 0), 1.5)
+    cur = np.roll(base, -21, axis=1)  # turned 21 columns (7 psi steps) counter-clockwise
+    unf = {("LabD", 0): (base, 1.0), ("LabD", 1): (cur, 1.0)}
+    task = _Task(
+        "main", "same_db", "LabD", 0, ("LabD", 0), ("LabD", 1), (0.0, 1.0, 0.3),
+        ((0.0, 0.0),), (), False, (0, 0, 0, 0),
+    )  # fmt: skip
+    for params in (None, single):
+        rows = _minwarp_chunk([task], unf, {}, None, "half", True, params)
+        assert [r["method"] for r in rows] == [MINWARP, MINWARP_FULL]
+        # a pure rotation by 26.25 deg: every variant finds it
+        for r in rows:
+            assert r["est_orient_rad"] == pytest.approx(math.radians(26.25))
 
 
 def test_corrupt_image_is_a_typed_error_naming_the_file(evaluated, tmp_path):

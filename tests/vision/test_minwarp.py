@@ -9,6 +9,7 @@ and the ground-truth relative pose of every image pair is known.
 from __future__ import annotations
 
 import math
+import pickle
 
 import cv2
 import numpy as np
@@ -131,6 +132,8 @@ def test_params_defaults_are_table_a2():
     assert p.post_scale == 227.552
     assert p.n_scale_planes == 9 and p.max_scale_factor == 2.0 and p.max_threshold == 2.5
     assert not p.fine_search and not p.interpolation
+    # not in Table A.2: WarpingSIMD's behaviour (Release Code6, the implementation of [98])
+    assert p.double_search and p.edge_filter_first
     assert math.degrees(p.elevation_max_rad) == pytest.approx(75.0)
     s = p.scale_factors
     assert s[0] == pytest.approx(0.5) and s[4] == 1.0 and s[-1] == pytest.approx(2.0)
@@ -171,13 +174,36 @@ def test_prepare_shapes_and_edge_filter(mw, world):
     np.testing.assert_array_equal(prep.abs_sums, np.abs(e).sum(axis=1))
 
 
-def test_magnification_keeps_horizon_and_only_magnifies(mw):
-    h = MinWarpingParams().image_height_px
-    for m, (lo, _, _) in zip(MinWarpingParams().magnifications, mw._row_tables, strict=True):
-        assert lo[-1] == h - 1  # the horizon stays at the horizon
-        assert np.all(lo >= np.arange(h))  # sources are never above their target (m <= 1)
+@pytest.mark.parametrize("edge_first", [True, False], ids=["edge-first", "magnify-first"])
+def test_magnification_keeps_horizon_and_only_magnifies(edge_first):
+    p = MinWarpingParams(edge_filter_first=edge_first)
+    tables = MinWarping(p)._row_tables
+    n = p.image_height_px - 1 if edge_first else p.image_height_px  # edge rows / image rows
+    for m, (lo, _, _) in zip(p.magnifications, tables, strict=True):
+        assert len(lo) == n
+        assert lo[-1] == n - 1  # the horizon stays at the horizon
+        assert np.all(lo >= np.arange(n))  # sources are never above their target (m <= 1)
         if m < 1:
             assert lo[0] > 0
+        else:
+            np.testing.assert_array_equal(lo, np.arange(n))
+
+
+def test_edge_filter_first_magnifies_the_edge_image(world):
+    """WarpingSIMD's order: a magnified edge image repeats edge rows (an edge grows with the
+    magnification), while magnify-then-filter keeps one edge row per intensity step."""
+    img = world.render(Pose2D(0.1, 0.2, 0.3))
+    first = MinWarping(MinWarpingParams(edge_filter_first=True))
+    later = MinWarping(MinWarpingParams(edge_filter_first=False))
+    e = np.diff(img.astype(np.int16), axis=0)
+    a, b = first.prepare(img), later.prepare(img)
+    np.testing.assert_array_equal(a.edges[0], b.edges[0])  # m = 1: the same edge image
+    lo = first._row_tables[-1][0]
+    np.testing.assert_array_equal(a.edge_images[-1], e[lo])
+    # magnifying repeats edge rows, so the magnified edge image sums to more than the edges of
+    # the magnified intensity image, which sum to at most the original ones (steps stay steps)
+    assert a.abs_sums[-1].sum() > 1.05 * b.abs_sums[-1].sum()
+    assert b.abs_sums[-1].sum() <= b.abs_sums[0].sum()
 
 
 def test_prepare_rejects_bad_images(mw):
@@ -248,8 +274,13 @@ def test_column_distances_are_mean_of_nsad_and_nsada(mw, world):
 
 # ------------------------------------------------------------- compiled kernels vs numpy
 def reference_prepare(mw: MinWarping, img: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(M, H-1, w) int64 signed edge images and (M, w) sums of |e|, nearest-row magnification."""
-    e = np.stack([np.diff(img[lo].astype(np.int64), axis=0) for lo, _, _ in mw._row_tables])
+    """(M, H-1, w) int64 signed edge images and (M, w) sums of |e|, nearest-row magnification
+    of the edge image (``edge_filter_first``) or of the intensity image."""
+    if mw.params.edge_filter_first:
+        d = np.diff(img.astype(np.int64), axis=0)
+        e = np.stack([d[lo] for lo, _, _ in mw._row_tables])
+    else:
+        e = np.stack([np.diff(img[lo].astype(np.int64), axis=0) for lo, _, _ in mw._row_tables])
     return e, np.abs(e).sum(axis=1)
 
 
@@ -311,7 +342,9 @@ def kernel_cases(mw):
     return [(s, c, reference_stack(mw, s, c)) for s, c in kernel_inputs()]
 
 
-def test_prepare_matches_numpy_reference(mw, kernel_cases):
+@pytest.mark.parametrize("edge_first", [True, False], ids=["edge-first", "magnify-first"])
+def test_prepare_matches_numpy_reference(kernel_cases, edge_first):
+    mw = MinWarping(MinWarpingParams(edge_filter_first=edge_first))
     for snap_img, _, _ in kernel_cases:
         prep = mw.prepare(snap_img)
         e, sums = reference_prepare(mw, snap_img)
@@ -497,6 +530,17 @@ def test_swapped_pair_gives_inverse(mw, pairs):
     assert max(eo) <= 7.5
 
 
+def test_swapped_stack_is_the_exchanged_pairs_stack(mw, kernel_cases):
+    """The double search's stack, derived by ``swap_stack`` from the pair's own, equals the
+    stack computed directly for the exchanged pair (plane k <-> K-1-k, columns exchanged)."""
+    for snap_img, cur_img, _ in kernel_cases[:2]:
+        s, c = mw.prepare(snap_img), mw.prepare(cur_img)
+        fwd, back = mw.scale_plane_stack(c, s), mw.scale_plane_stack(s, c)
+        assert fwd.swapped is not None
+        np.testing.assert_array_equal(fwd.swapped, back.distances)
+        np.testing.assert_array_equal(fwd.swapped_shuffled, back.shuffled)
+
+
 def test_double_search_is_exactly_symmetric(pairs):
     mw2 = MinWarping(MinWarpingParams(double_search=True, compass_search_fraction=1.0))
     for snap_img, cur_img, truth in pairs[:6]:
@@ -548,7 +592,7 @@ def test_search_value_equals_direct_match(mw, pairs):
         stack = mw.scale_plane_stack(mw.prepare(cur_img), mw.prepare(snap_img))
         res = mw.search(stack)
         assert res.match_raw == mw.match_at(stack, res.alpha_col, res.psi_col)
-        assert float(res.match_raw).is_integer()
+        assert float(2 * res.match_raw).is_integer()  # the mean of the two searches' sums
         assert 0.0 < res.match_value < 1.0
         assert res.match_value == pytest.approx(res.match_raw / (227.552 * (W - 2)))
 
@@ -618,3 +662,33 @@ def test_interpolation_and_restricted_double_search(pairs):
     img = pairs[0][0]
     assert not np.array_equal(mw_i.prepare(img).edges[1:], MinWarping().prepare(img).edges[1:])
     np.testing.assert_array_equal(mw_i.prepare(img).edges[0], MinWarping().prepare(img).edges[0])
+    # both orders interpolate; they agree at m = 1 and differ when magnifying
+    mw_j = MinWarping(MinWarpingParams(interpolation=True, edge_filter_first=False))
+    np.testing.assert_array_equal(mw_j.prepare(img).edges[0], mw_i.prepare(img).edges[0])
+    assert not np.array_equal(mw_j.prepare(img).edges[1:], mw_i.prepare(img).edges[1:])
+
+
+def test_stack_buffers_are_reused_only_when_asked(mw, pairs):
+    """``out`` overwrites an earlier stack (same values as a fresh one); ``estimate`` reuses a
+    per-thread buffer and stays picklable."""
+    (s1, c1, _), (s2, c2, _) = pairs[0], pairs[1]
+    a1, b1, a2, b2 = (mw.prepare(x) for x in (s1, c1, s2, c2))
+    first = mw.scale_plane_stack(b1, a1)
+    kept = first.shuffled.copy()
+    _ = first.distances  # cached natural order must not survive the reuse
+    fresh = mw.scale_plane_stack(b2, a2)
+    again = mw.scale_plane_stack(b2, a2, out=first)
+    assert again is first
+    np.testing.assert_array_equal(again.shuffled, fresh.shuffled)
+    np.testing.assert_array_equal(again.swapped_shuffled, fresh.swapped_shuffled)
+    np.testing.assert_array_equal(again.distances, fresh.distances)
+    assert not np.array_equal(kept, fresh.shuffled)
+    assert mw.estimate(b1, a1) == mw.search(mw.scale_plane_stack(b1, a1))
+    assert mw.estimate(b2, a2) == mw.search(fresh)
+    single = MinWarping(MinWarpingParams(double_search=False))
+    with pytest.raises(InputError, match="other parameters"):
+        single.scale_plane_stack(b1, a1, out=fresh)
+    with pytest.raises(InputError, match="ScalePlaneStack"):
+        mw.scale_plane_stack(b1, a1, out=kept)  # type: ignore[arg-type]
+    clone = pickle.loads(pickle.dumps(mw))
+    assert clone.estimate(b1, a1) == mw.estimate(b1, a1)

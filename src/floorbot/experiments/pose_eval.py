@@ -47,10 +47,10 @@ import math
 import os
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import asdict, dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from joblib import Parallel, delayed
@@ -67,6 +67,9 @@ from floorbot.experiments.pose_metrics import (
 from floorbot.experiments.posedb import BASES, DAY_NIGHT, build_databases, open_database
 from floorbot.experiments.report import side_by_side
 from floorbot.experiments.thesis import ThesisTable
+
+if TYPE_CHECKING:
+    from floorbot.vision.minwarp import MinWarpingParams
 
 MINWARP = "Min-warping"
 MINWARP_FULL = "Min-warping, full search"  # compass acceleration off (evidence row, our addition)
@@ -95,6 +98,10 @@ class PoseEvalParams:
     addition, evidence for what compass acceleration costs on the rendered rooms; main pairs
     only, not the tilt and vector-field experiments).
 
+    ``min_warping_params`` replaces the min-warping settings (default
+    :class:`~floorbot.vision.minwarp.MinWarpingParams`: Table A.2, with WarpingSIMD's double
+    search and edge-filter order), e.g. for the ablation of ``docs/experiments-pose.md``.
+
     ``feature_methods`` are Table 3.1's by default; ``"BRISK-2.4"``
     (:data:`~floorbot.vision.features.LEGACY_FEATURE_METHODS`: BRISK with OpenCV 2.4's detector,
     emulated) may be added for comparison; its rows have no dissertation values.
@@ -112,6 +119,7 @@ class PoseEvalParams:
     min_warping: bool = True
     min_warping_resolution: str = "half"  # Section 3.2.4.2
     min_warping_full_search: bool = True  # also search every orientation (no compass)
+    min_warping_params: MinWarpingParams | None = None  # None: MinWarpingParams() (Table A.2)
     max_trials: int = 1000  # RANSAC iteration limit (Section 3.2.3.2)
     residual_threshold: float = 3e-5  # ε (Section 3.2.3.2)
     five_point_pairs: int | None = None
@@ -147,6 +155,15 @@ class PoseEvalParams:
                 raise InputError(src, f"unknown feature method {m!r}; known: {', '.join(known)}")
         if self.chunk_size < 1:
             raise InputError(src, "must be >= 1", "chunk_size")
+        if self.min_warping_params is not None:
+            from floorbot.vision.minwarp import MinWarpingParams
+
+            if not isinstance(self.min_warping_params, MinWarpingParams):
+                raise InputError(
+                    src,
+                    f"expected MinWarpingParams, got {type(self.min_warping_params).__name__}",
+                    "min_warping_params",
+                )
         if self.tilt_deg and self.tilt_resolution not in self.resolutions:
             raise InputError(
                 src,
@@ -323,13 +340,15 @@ def _cell(v: Any) -> str:
 
 
 # ------------------------------------------------------------------------------------ workers
-@lru_cache(maxsize=2)
-def _minwarping(full_search: bool = False) -> Any:
+@lru_cache(maxsize=4)
+def _minwarping(params: MinWarpingParams | None = None, full_search: bool = False) -> Any:
     """One min-warping estimator per process and variant (building its search template takes
-    ~1 s); ``full_search`` turns compass acceleration off."""
+    ~1 s): ``params`` (default :class:`~floorbot.vision.minwarp.MinWarpingParams`), with
+    compass acceleration off if ``full_search``."""
     from floorbot.vision.minwarp import MinWarping, MinWarpingParams
 
-    return MinWarping(MinWarpingParams(compass_search_fraction=1.0) if full_search else None)
+    p = params if params is not None else MinWarpingParams()
+    return MinWarping(replace(p, compass_search_fraction=1.0) if full_search else p)
 
 
 _WARM: dict[str, bool] = {}  # per process: which compiled kernels have been warmed up
@@ -393,14 +412,18 @@ def _extract_chunk(
 
 
 def _unfold_chunk(
-    db_path: str, indices: Sequence[int], camera: Any, bilinear: bool
+    db_path: str,
+    indices: Sequence[int],
+    camera: Any,
+    bilinear: bool,
+    mw_params: MinWarpingParams | None = None,
 ) -> list[tuple[NDArray[np.uint8], float]]:
     from floorbot.camera.unfold import Unfolder, UnfoldParams
 
     _single_thread("minwarp")
     db = ImageDatabase(db_path)
     unf = Unfolder(camera, UnfoldParams(interpolation="bilinear" if bilinear else "nearest"))
-    mw = _minwarping()
+    mw = _minwarping(mw_params)
     out = []
     for i in indices:
         img = db.image(int(i))
@@ -553,12 +576,13 @@ def _minwarp_chunk(
     camera: Any,
     resolution: str,
     full_search: bool = False,
+    mw_params: MinWarpingParams | None = None,
 ) -> list[dict[str, Any]]:
     from floorbot.camera.unfold import Unfolder, UnfoldParams
 
     _single_thread("minwarp")
-    mw = _minwarping()
-    mw_full = _minwarping(True) if full_search else None
+    mw = _minwarping(mw_params)
+    mw_full = _minwarping(mw_params, True) if full_search else None
     cache: dict[tuple[str, int], Any] = {}
     bilinear: Unfolder | None = None
     dbs: dict[str, ImageDatabase] = {}
@@ -569,6 +593,7 @@ def _minwarp_chunk(
         return cache[key]
 
     rows = []
+    stack = None
     for t in tasks:
         tilted = any(a != 0.0 for a, _ in t.tilts)
         if tilted:
@@ -609,7 +634,7 @@ def _minwarp_chunk(
                 )
                 continue
             t1 = time.perf_counter()
-            stack = mw.scale_plane_stack(cur, snap)
+            stack = mw.scale_plane_stack(cur, snap, out=stack)  # one buffer per chunk
             stack_ms = (time.perf_counter() - t1) * 1e3
             variants = [(MINWARP, mw)]
             if mw_full is not None and t.experiment == "main":
@@ -916,7 +941,10 @@ def run_pose_eval(
             say(f"{res}: unfolding for min-warping")
             need = _needed(tasks)
             jobs = [(db, list(c)) for db, idx in need.items() for c in _chunks(idx, 32)]
-            parts = par(delayed(_unfold_chunk)(paths[db], c, cam, False) for db, c in jobs)
+            parts = par(
+                delayed(_unfold_chunk)(paths[db], c, cam, False, params.min_warping_params)
+                for db, c in jobs
+            )
             unf: dict[tuple[str, int], tuple[NDArray[np.uint8], float]] = {}
             for (db, c), part in zip(jobs, parts, strict=True):
                 for i, u in zip(c, part, strict=True):
@@ -941,6 +969,7 @@ def run_pose_eval(
                     cam,
                     res,
                     params.min_warping_full_search,
+                    params.min_warping_params,
                 )
                 for c in chunks
             )
@@ -1183,6 +1212,11 @@ def summary(res: PoseEvalResult) -> dict[str, Any]:
         r: {c: pick(error_stats(res, c, r)) for c in CONDITIONS} for r in res.params.resolutions
     }
     doc["compass_loss"] = compass_loss(res)
+    if res.params.min_warping:
+        from floorbot.vision.minwarp import MinWarpingParams
+
+        mwp = res.params.min_warping_params or MinWarpingParams()
+        doc["min_warping_params"] = {k: _json_num(v) for k, v in asdict(mwp).items()}
     return doc
 
 

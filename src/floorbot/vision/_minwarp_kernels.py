@@ -325,27 +325,26 @@ _deinterleave3: Any = intrinsic(_deinterleave3_typer)
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def edge_planes(src, rows, edges, abs_sums):
-    """Vertical edge filter of magnified images (Section 3.2.2.2), for ``prepare``.
+def magnified_edges(src, rows, edges, abs_sums):
+    """Signed edge rows split into positive and negative parts, for ``prepare``.
 
-    Magnification m consists of the rows ``src[rows[m, r]]`` (``src`` (S, w) uint8 or int16
-    intensities 0..255, ``rows`` (M, H) int64); its edges ``e[r] = I[r + 1] - I[r]`` go to
-    ``edges[m, r] = max(e, 0)`` and ``edges[m, r + H - 1] = max(-e, 0)`` ((M, 2 (H-1), w)
-    uint8), the column sums of ``|e|`` to ``abs_sums`` ((M, w) int32).
+    ``src`` (S, w) int16 holds signed edge rows; magnification m consists of the rows
+    ``src[rows[m, r]]`` (``rows`` (M, R) int64), written as ``edges[m, r] = max(e, 0)`` and
+    ``edges[m, r + R] = max(-e, 0)`` ((M, 2 R, w) uint8), with the column sums of ``|e|`` in
+    ``abs_sums`` ((M, w) int32).
     """
     n_mag = rows.shape[0]
-    n_edge = rows.shape[1] - 1
+    n_edge = rows.shape[1]
     w = src.shape[1]
     for m in range(n_mag):
         sums = abs_sums[m]
         sums[:] = 0
         for r in range(n_edge):
-            upper = src[rows[m, r]]
-            lower = src[rows[m, r + 1]]
+            row = src[rows[m, r]]
             pos = edges[m, r]
             neg = edges[m, r + n_edge]
             for j in range(w):
-                e = np.int32(lower[j]) - np.int32(upper[j])
+                e = np.int32(row[j])
                 pos[j] = max(e, 0)
                 neg[j] = max(-e, 0)
                 sums[j] += abs(e)
@@ -507,17 +506,30 @@ def swap_stack(shuf, shuf_swapped):
     n_planes = shuf_swapped.shape[0]
     w = shuf.shape[1]
     step = shuf.shape[2]
+    n_a = shuf.shape[3]
+    flat_s = shuf.reshape(-1)
+    flat_d = shuf_swapped.reshape(-1)
+    row = step * n_a
     for kp in range(n_planes):
         k = n_planes - 1 - kp
         for dp in range(w):
             d = (w - dp) % w
-            src = shuf[k, d]
-            dst = shuf_swapped[kp, dp]
-            for ip in range(w):
-                i = ip + dp
-                if i >= w:
-                    i -= w
-                dst[ip % step, ip // step] = src[i % step, i // step]
+            s_base = (k * w + d) * row
+            d_base = (kp * w + dp) * row
+            # column i' = res' + step q' reads i = i' + dp = r + step (q' + c): row r of the
+            # source, rotated by c bearings (two contiguous copies; unsigned offsets, so that
+            # numba adds no negative-index handling and LLVM vectorizes the copies)
+            for res_p in range(step):
+                t = res_p + dp
+                r = t % step
+                c = (t // step) % n_a
+                n1 = n_a - c
+                src = numba.uint64(s_base + r * n_a)
+                dst = numba.uint64(d_base + res_p * n_a)
+                for q in range(numba.uint64(n1)):
+                    flat_d[dst + q] = flat_s[src + numba.uint64(c) + q]
+                for q in range(numba.uint64(c)):
+                    flat_d[dst + numba.uint64(n1) + q] = flat_s[src + q]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)

@@ -24,17 +24,28 @@ unknown (scale ambiguity). :meth:`RelativePose.from_poses` computes them from tw
 
 Pipeline
 --------
-``prepare`` (once per image; the map stores prepared node images): vertical magnification of every
-column by the factors of the scale-plane stack, then the vertical edge filter (difference of
-vertically adjacent rows, 47 rows remain). ``scale_plane_stack`` ("column distances" of Table 3.9):
-distance of every column pair at every scale plane, 8 bit. ``search`` (Table 3.9 "search"): the
-``n_alpha x n_psi`` hypothesis grid with compass acceleration, or the restricted search around a
-predicted pose used by the cleaning robot (Section 2.5.2 / 3.2.2.1).
+``prepare`` (once per image; the map stores prepared node images): the vertical edge filter
+(difference of vertically adjacent rows, 47 rows remain), then vertical magnification of every
+edge column by the factors of the scale-plane stack. ``scale_plane_stack`` ("column distances" of
+Table 3.9): distance of every column pair at every scale plane, 8 bit. ``search`` (Table 3.9
+"search"): the ``n_alpha x n_psi`` hypothesis grid with compass acceleration, or the restricted
+search around a predicted pose used by the cleaning robot (Section 2.5.2 / 3.2.2.1); in both, the
+exchanged pair is searched as well and the two match arrays are added (double search).
+
+Settings the dissertation does not list
+---------------------------------------
+Table A.2 refers to WarpingSIMD [98] (Release Code6, Table A.1) for details. Two of its
+behaviours are not in the table, and we follow the implementation: the edge filter comes before
+the magnification (its ``WarpingSPSComputation`` magnifies the edge image), and double search is
+on (the default of its test drivers, e.g. ``warpingSIMDSmallTest``: "compass acceleration, and
+double search"). Table A.2 does switch fine search off, which those drivers turn on. Both
+settings are fields of :class:`MinWarpingParams`; ``docs/experiments-pose.md`` measures them.
 """
 
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass, field, fields
 from functools import cached_property
 
@@ -84,7 +95,8 @@ class MinWarpingParams:
     rho_max: float = 100.0
     interpolation: bool = False  # linear row interpolation when magnifying (Table A.2: off)
     fine_search: bool = False  # test the columns between coarse grid steps (Table A.2: off)
-    double_search: bool = False  # also search the exchanged pair and average (not in Table A.2)
+    double_search: bool = True  # also search the exchanged pair and average (WarpingSIMD default)
+    edge_filter_first: bool = True  # edge filter, then magnify (WarpingSIMD's order)
 
     def __post_init__(self) -> None:
         src = "MinWarpingParams"
@@ -465,13 +477,25 @@ class MinWarping:
         # (M, H) source rows of the magnified images: in the input image (nearest row), or in
         # the stack of interpolated magnified images
         self._source_row_table = np.stack([lo for lo, _, _ in self._row_tables])
-        self._stacked_rows = np.arange(self._source_row_table.size).reshape(
-            self._source_row_table.shape
+        # (M, H - 1) rows of a stack of M magnified edge images, one after the other
+        self._edge_rows = np.arange(len(self._row_tables) * (p.image_height_px - 1)).reshape(
+            len(self._row_tables), p.image_height_px - 1
         )
+        # per-thread scale-plane stack reused by estimate() (no page faults per call)
+        self._scratch = threading.local()
         # the AVX2 kernel where it compiles and the column fits its layout (bit-identical results)
         self._sad_kernel = (
             _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= _k.COLUMN_BYTES
         )
+
+    def __getstate__(self) -> dict[str, object]:
+        state = self.__dict__.copy()
+        del state["_scratch"]  # a thread-local buffer; not picklable, rebuilt on unpickling
+        return state
+
+    def __setstate__(self, state: dict[str, object]) -> None:
+        self.__dict__.update(state)
+        self._scratch = threading.local()
 
     # ------------------------------------------------------------------ preprocessing
     def _source_rows(
@@ -480,23 +504,28 @@ class MinWarping:
         """Source row (floor, ceil, fraction) of each target row for magnification m <= 1.
 
         A target row at elevation gamma takes the value at elevation ``atan(m tan gamma)``, which
-        is never above gamma, so every source lies inside the image.
+        is never above gamma, so every source lies inside the image. The rows are those of the
+        unfolded image, or with ``edge_filter_first`` those of its edge image: edge row ``r``
+        (``I[r + 1] - I[r]``) lies at the elevation of image row ``r + 1`` (WarpingSIMD lowers the
+        horizon index by one after filtering), so the horizon stays the last row.
         """
         p = self.params
         h = p.image_height_px
-        gamma = p.row_elevations_rad
+        first = 1 if p.edge_filter_first else 0
+        n = h - first
+        gamma = p.row_elevations_rad[first:]
         src_gamma = np.arctan(m * np.tan(gamma))
-        pos = (h - 1) * (1.0 - src_gamma / p.elevation_max_rad)
-        pos = np.clip(pos, 0.0, h - 1)
+        pos = (h - 1) * (1.0 - src_gamma / p.elevation_max_rad) - first
+        pos = np.clip(pos, 0.0, n - 1)
         if not p.interpolation:
             nearest = np.rint(pos).astype(np.int64)
-            return nearest, nearest, np.zeros(h, np.float32)
+            return nearest, nearest, np.zeros(n, np.float32)
         lo = np.floor(pos).astype(np.int64)
-        hi = np.minimum(lo + 1, h - 1)
+        hi = np.minimum(lo + 1, n - 1)
         return lo, hi, (pos - lo).astype(np.float32)
 
     def prepare(self, unfolded_image: NDArray[np.uint8]) -> PreparedImage:
-        """Magnify and edge-filter an unfolded image (Section 3.2.2.2).
+        """Edge-filter and magnify an unfolded image (Section 3.2.2.2).
 
         Parameters
         ----------
@@ -506,10 +535,12 @@ class MinWarping:
         Returns
         -------
         PreparedImage
-            Edge images for all magnifications ``m`` (first the original, m = 1). The column is
-            magnified about the horizon in ``tan(elevation)`` (nearest source row, or linear
-            interpolation if ``params.interpolation``) and then filtered with the vertical edge
-            filter ``e[r] = I[r + 1] - I[r]``.
+            Edge images for all magnifications ``m`` (first the original, m = 1). The image is
+            filtered with the vertical edge filter ``e[r] = I[r + 1] - I[r]`` and the edge image
+            is magnified about the horizon in ``tan(elevation)`` (nearest source row, or linear
+            interpolation if ``params.interpolation``), in WarpingSIMD's order [98]. With
+            ``params.edge_filter_first=False`` the intensity image is magnified first and then
+            filtered, so that an intensity step stays one edge row in every magnification.
         """
         p = self.params
         img = np.asarray(unfolded_image)
@@ -522,15 +553,25 @@ class MinWarping:
         n_mag = len(self._row_tables)
         edges = np.empty((n_mag, 2 * rows, p.image_width_px), np.uint8)
         abs_sums = np.empty((n_mag, p.image_width_px), np.int32)
+        table = self._source_row_table
+        # the rows to magnify: the edge image's (H - 1, w), or the intensities' (H, w)
+        intensities = img.astype(np.int16)
+        src = np.diff(intensities, axis=0) if p.edge_filter_first else intensities
         if p.interpolation:
-            mags = np.empty((n_mag, p.image_height_px, p.image_width_px), np.int16)
+            mags = np.empty((n_mag, table.shape[1], p.image_width_px), np.int16)
             for m_idx, (lo, hi, frac) in enumerate(self._row_tables):
                 f = frac[:, None]
-                mags[m_idx] = np.rint(img[lo] * (1.0 - f) + img[hi] * f)
-            src = mags.reshape(n_mag * p.image_height_px, p.image_width_px)
-            _k.edge_planes(src, self._stacked_rows, edges, abs_sums)
+                mags[m_idx] = np.rint(src[lo] * (1.0 - f) + src[hi] * f)
+        elif p.edge_filter_first:
+            # the default: the kernel reads the magnified rows of the edge image directly
+            _k.magnified_edges(src, table, edges, abs_sums)
+            return PreparedImage(edges=edges, abs_sums=abs_sums)
         else:
-            _k.edge_planes(img, self._source_row_table, edges, abs_sums)
+            mags = src[table]  # (M, H, w) magnified intensity images
+        if not p.edge_filter_first:
+            mags = np.diff(mags, axis=1)  # the edge filter of each magnified image
+        flat = np.ascontiguousarray(mags).reshape(n_mag * rows, p.image_width_px)
+        _k.magnified_edges(flat, self._edge_rows, edges, abs_sums)
         return PreparedImage(edges=edges, abs_sums=abs_sums)
 
     def _check_prepared(self, image: PreparedImage, name: str) -> None:
@@ -544,7 +585,12 @@ class MinWarping:
             )
 
     # ------------------------------------------------------------------ column distances
-    def scale_plane_stack(self, current: PreparedImage, snapshot: PreparedImage) -> ScalePlaneStack:
+    def scale_plane_stack(
+        self,
+        current: PreparedImage,
+        snapshot: PreparedImage,
+        out: ScalePlaneStack | None = None,
+    ) -> ScalePlaneStack:
         """Distances of all column pairs at all scale planes (Section 3.2.2.1, Table 3.9).
 
         The column distance of edge columns a (snapshot) and b (current view), after magnifying
@@ -556,21 +602,34 @@ class MinWarping:
         both in [0, 1] (0 when both columns are edge-free), stored as
         ``min(255, round(post_scale * d))`` in 8 bit. For s_k > 1 the current view's column is
         magnified by 1/s_k, for s_k < 1 the snapshot's by s_k (only magnification, m <= 1).
+
+        ``out``, a stack returned by an earlier call of this estimator, is overwritten and
+        returned instead of allocating a new one (WarpingSIMD allocates its stacks once, too):
+        fresh 3 MB arrays cost page faults on every call. The earlier stack's values are gone.
         """
         self._check_prepared(current, "current")
         self._check_prepared(snapshot, "snapshot")
         p = self.params
         w = p.image_width_px
         n_k, step, n_a = p.n_scale_planes, p.alpha_step_cols, p.n_alpha
-        shuffled = np.empty((WINDOW_LEVELS * n_k, w, step, n_a), np.uint8)
+        shape = (WINDOW_LEVELS * n_k, w, step, n_a)
+        if out is None:
+            shuffled = np.empty(shape, np.uint8)
+            swapped = np.empty(shape, np.uint8) if p.double_search else None
+        else:
+            if not isinstance(out, ScalePlaneStack):
+                raise InputError("out", f"expected a ScalePlaneStack, got {type(out).__name__}")
+            if out.shuffled.shape != shape or (out.swapped_shuffled is None) == p.double_search:
+                raise InputError("out", "stack of an estimator with other parameters")
+            shuffled, swapped = out.shuffled, out.swapped_shuffled
+            out.__dict__.pop("distances", None)  # cached natural-order copies are stale now
+            out.__dict__.pop("swapped", None)
         self._distances(current, snapshot, shuffled[:n_k])
         _k.window_minima(shuffled, n_k)
-        if not p.double_search:
-            return ScalePlaneStack(shuffled)
-        swapped = np.empty_like(shuffled)
-        _k.swap_stack(shuffled[:n_k], swapped[:n_k])
-        _k.window_minima(swapped, n_k)
-        return ScalePlaneStack(shuffled, swapped)
+        if swapped is not None:
+            _k.swap_stack(shuffled[:n_k], swapped[:n_k])
+            _k.window_minima(swapped, n_k)
+        return out if out is not None else ScalePlaneStack(shuffled, swapped)
 
     def _distances(
         self, current: PreparedImage, snapshot: PreparedImage, out: NDArray[np.uint8]
@@ -760,5 +819,11 @@ class MinWarping:
         MinWarpingResult
             ``orientation_rad`` = theta_current - theta_snapshot, ``bearing_rad`` = direction from
             the snapshot to the current position in the snapshot's frame.
+
+        The stack is computed into a per-thread buffer that later calls reuse
+        (:meth:`scale_plane_stack` with ``out``); call :meth:`scale_plane_stack` to keep it.
         """
-        return self.search(self.scale_plane_stack(current, snapshot), prediction)
+        scratch = getattr(self._scratch, "stack", None)
+        stack = self.scale_plane_stack(current, snapshot, out=scratch)
+        self._scratch.stack = stack
+        return self.search(stack, prediction)
