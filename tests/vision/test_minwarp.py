@@ -692,3 +692,24 @@ def test_stack_buffers_are_reused_only_when_asked(mw, pairs):
         mw.scale_plane_stack(b1, a1, out=kept)  # type: ignore[arg-type]
     clone = pickle.loads(pickle.dumps(mw))
     assert clone.estimate(b1, a1) == mw.estimate(b1, a1)
+
+
+def test_restricted_double_search_is_the_window_minimum(mw, pairs):
+    """The restricted double search searches only the union of the exchanged windows; its
+    result is still the minimum of the summed match over the 24 x 24 window."""
+    snap_img, cur_img, truth = pairs[3]
+    stack = mw.scale_plane_stack(mw.prepare(cur_img), mw.prepare(snap_img))
+    for pred in (truth, RelativePose(bearing_rad=3.1, orientation_rad=-3.0)):  # wraps around
+        res = mw.search(stack, prediction=pred)
+        assert res.n_hypotheses == 24 * 24
+        a0, n_a = mw._window(pred.bearing_rad, 96, 3 * mw.params.column_step_rad)
+        p0, n_p = mw._window(pred.orientation_rad, 96, 3 * mw.params.column_step_rad)
+        values = {
+            (3 * ((a0 + a) % 96), 3 * ((p0 + q) % 96)): mw._match_sum(
+                stack, 3 * ((a0 + a) % 96), 3 * ((p0 + q) % 96)
+            )
+            for q in range(n_p)
+            for a in range(n_a)
+        }
+        best = min(values.values())
+        assert 2 * res.match_raw == best == values[(res.alpha_col, res.psi_col)]
