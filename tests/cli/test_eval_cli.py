@@ -160,3 +160,42 @@ def test_eval_density_bad_input_names_the_option(tmp_path, capsys):
         line = _one_line_error(capsys, ["eval", "density", *argv, "--out", out])
         assert line.startswith(f"floorbot: error: {option}:") and text in line
     assert not (tmp_path / "out").exists()
+
+
+def test_eval_pose_min_warping_settings(monkeypatch, tmp_path, capsys):
+    """``--min-warping FIELD=VALUE,...`` reaches PoseEvalParams; bad items are one-line errors
+    naming the option (and the field, where MinWarpingParams refuses the value)."""
+    from floorbot.cli.eval import min_warping_params
+    from floorbot.experiments import pose_eval
+    from floorbot.vision.minwarp import MinWarpingParams
+
+    old = min_warping_params("double_search=false, edge_filter_first=off")
+    assert old == MinWarpingParams(double_search=False, edge_filter_first=False)
+    assert min_warping_params("n_alpha=48,n_psi=48,post_scale=200").n_alpha == 48
+    assert min_warping_params("") == MinWarpingParams()
+
+    seen = []
+
+    def stop(dbs, params, **kw):
+        seen.append(params)
+        raise pose_eval.InputError("databases", "stop here")
+
+    monkeypatch.setattr(pose_eval, "load_databases", lambda *a, **kw: {})
+    monkeypatch.setattr(pose_eval, "run_pose_eval", stop)
+    out = str(tmp_path / "o")
+    line = _one_line_error(
+        capsys, ["eval", "pose", "--min-warping", "double_search=false", "--out", out]
+    )
+    assert "stop here" in line
+    assert seen[-1].min_warping_params == MinWarpingParams(double_search=False)
+    _one_line_error(capsys, ["eval", "pose", "--out", out])
+    assert seen[-1].min_warping_params is None  # the defaults
+    for bad, words in (
+        ("double=false", ("--min-warping", "double_search", "'double=false'")),
+        ("double_search=maybe", ("--min-warping", "true or false")),
+        ("n_alpha=4.5", ("--min-warping", "n_alpha must be int")),
+        ("n_alpha=97", ("--min-warping", "n_alpha", "divide")),
+        ("double_search", ("--min-warping", "FIELD=VALUE")),
+    ):
+        line = _one_line_error(capsys, ["eval", "pose", "--min-warping", bad, "--out", out])
+        assert all(w in line for w in words), (bad, line)

@@ -1,12 +1,15 @@
 """``floorbot eval``: the dissertation's evaluations.
 
 * ``floorbot eval pose [--quick] [--workers N] [--db-dir DIR] [--pairs N]
-  [--resolutions full,half] [--no-build] [--seed S] --out OUT`` — the relative-pose comparison of
+  [--resolutions full,half] [--min-warping FIELD=VALUE,...] [--no-build] [--seed S] --out OUT``
+  — the relative-pose comparison of
   Chapter 3 (:mod:`floorbot.experiments.pose_eval`): reads the databases from ``DIR`` (default
   ``out/db``), rendering missing ones first unless ``--no-build`` (then a missing database is a
   one-line error telling to run ``floorbot db build``), and writes ``pairs.csv``, ``images.csv``,
   the tables (Markdown, the dissertation's values beside ours), the figures (PNG) and
   ``summary.json`` into ``OUT``. ``--quick``: coarse half-resolution databases, 50 pairs per set.
+  ``--min-warping`` replaces fields of :class:`~floorbot.vision.minwarp.MinWarpingParams`, e.g.
+  ``double_search=false,edge_filter_first=false`` (the settings before 2026-12-20).
 * ``floorbot eval daynight [--world lab] [--variants a,b] [--pairs N] [--quick] [--workers N]
   [--seed S] --out OUT`` — our day-night ablation of min-warping
   (:mod:`floorbot.experiments.daynight`): renders a grid under renderer variants that remove one
@@ -28,6 +31,51 @@ import numpy as np
 
 from floorbot.cli.db import parse_workers
 from floorbot.errors import InputError
+
+_TRUE = ("1", "true", "yes", "on")
+_FALSE = ("0", "false", "no", "off")
+
+
+def min_warping_params(text: str) -> Any:
+    """:class:`~floorbot.vision.minwarp.MinWarpingParams` with the ``FIELD=VALUE,...`` of
+    ``--min-warping`` (values parsed by the field's type: bool, int or float).
+
+    Raises
+    ------
+    InputError
+        Naming ``--min-warping`` and the field: an unknown field, a malformed item or value, or
+        a value ``MinWarpingParams`` refuses.
+    """
+    from floorbot.vision.minwarp import MinWarpingParams
+
+    defaults = MinWarpingParams()
+    known = {f.name: type(getattr(defaults, f.name)) for f in dataclasses.fields(defaults)}
+    changes: dict[str, Any] = {}
+    for item in (t.strip() for t in text.split(",") if t.strip()):
+        name, sep, raw = (x.strip() for x in item.partition("="))
+        if not sep or name not in known:
+            raise InputError(
+                "--min-warping",
+                f"expected FIELD=VALUE with FIELD one of {', '.join(known)}, got {item!r}",
+            )
+        kind = known[name]
+        value: Any
+        if kind is bool:
+            if raw.lower() not in (*_TRUE, *_FALSE):
+                raise InputError("--min-warping", f"{name} must be true or false, got {raw!r}")
+            value = raw.lower() in _TRUE
+        else:
+            try:
+                value = kind(raw)
+            except ValueError:
+                raise InputError(
+                    "--min-warping", f"{name} must be {kind.__name__}, got {raw!r}"
+                ) from None
+        changes[name] = value
+    try:
+        return dataclasses.replace(defaults, **changes)
+    except InputError as err:  # a value MinWarpingParams refuses: name the option and field
+        raise InputError("--min-warping", err.reason, field=err.field) from None
 
 
 def _pose(args: argparse.Namespace) -> int:
@@ -53,6 +101,8 @@ def _pose(args: argparse.Namespace) -> int:
         changes["resolutions"] = wanted
         if "full" not in wanted:
             changes["tilt_resolution"] = "half"
+    if args.min_warping is not None:
+        changes["min_warping_params"] = min_warping_params(args.min_warping)
     params = dataclasses.replace(params, **changes)
     t0 = time.perf_counter()
     dbs = {
@@ -194,6 +244,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     e.add_argument("--db-dir", default="out/db", help="database directory (default out/db)")
     e.add_argument("--pairs", type=int, default=None, help="pairs per database (default 10000)")
     e.add_argument("--resolutions", default=None, help="comma-separated: full,half")
+    e.add_argument(
+        "--min-warping",
+        default=None,
+        metavar="FIELD=VALUE,...",
+        help="min-warping settings to change, e.g. double_search=false,edge_filter_first=false",
+    )
     e.add_argument("--no-build", action="store_true", help="fail if a database is missing")
     e.add_argument("--seed", type=int, default=0, help="pair/RANSAC seed (default 0)")
     e.add_argument("--out", required=True, help="output directory")
