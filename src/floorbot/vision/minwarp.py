@@ -286,6 +286,12 @@ class ScalePlaneStack:
     shuffled: NDArray[np.uint8]
     swapped_shuffled: NDArray[np.uint8] | None = None
 
+    def _forget_natural_order(self) -> None:
+        """Drop the cached :attr:`distances` / :attr:`swapped` copies (the buffers are about to
+        be overwritten by ``MinWarping.scale_plane_stack(..., out=self)``)."""
+        self.__dict__.pop("distances", None)
+        self.__dict__.pop("swapped", None)
+
     @cached_property
     def distances(self) -> NDArray[np.uint8]:
         """(K, w, w) uint8 ``distances[k, delta, i] = d_k(i, (i + delta) mod w)``: distance of
@@ -474,8 +480,8 @@ class MinWarping:
         self._plane_s = np.where(ks < half, half - ks, 0).astype(np.int64)
         self._plane_c = np.where(ks > half, ks - half, 0).astype(np.int64)
         self._row_tables = [self._source_rows(m) for m in p.magnifications]
-        # (M, H) source rows of the magnified images: in the input image (nearest row), or in
-        # the stack of interpolated magnified images
+        # (M, R) nearest source rows of the magnified images, in the edge image (R = H - 1) or,
+        # with edge_filter_first=False, in the intensity image (R = H)
         self._source_row_table = np.stack([lo for lo, _, _ in self._row_tables])
         # (M, H - 1) rows of a stack of M magnified edge images, one after the other
         self._edge_rows = np.arange(len(self._row_tables) * (p.image_height_px - 1)).reshape(
@@ -557,15 +563,15 @@ class MinWarping:
         # the rows to magnify: the edge image's (H - 1, w), or the intensities' (H, w)
         intensities = img.astype(np.int16)
         src = np.diff(intensities, axis=0) if p.edge_filter_first else intensities
+        if p.edge_filter_first and not p.interpolation:
+            # the default: the kernel reads the magnified rows of the edge image directly
+            _k.magnified_edges(src, table, edges, abs_sums)
+            return PreparedImage(edges=edges, abs_sums=abs_sums)
         if p.interpolation:
             mags = np.empty((n_mag, table.shape[1], p.image_width_px), np.int16)
             for m_idx, (lo, hi, frac) in enumerate(self._row_tables):
                 f = frac[:, None]
                 mags[m_idx] = np.rint(src[lo] * (1.0 - f) + src[hi] * f)
-        elif p.edge_filter_first:
-            # the default: the kernel reads the magnified rows of the edge image directly
-            _k.magnified_edges(src, table, edges, abs_sums)
-            return PreparedImage(edges=edges, abs_sums=abs_sums)
         else:
             mags = src[table]  # (M, H, w) magnified intensity images
         if not p.edge_filter_first:
@@ -622,8 +628,7 @@ class MinWarping:
             if out.shuffled.shape != shape or (out.swapped_shuffled is None) == p.double_search:
                 raise InputError("out", "stack of an estimator with other parameters")
             shuffled, swapped = out.shuffled, out.swapped_shuffled
-            out.__dict__.pop("distances", None)  # cached natural-order copies are stale now
-            out.__dict__.pop("swapped", None)
+            out._forget_natural_order()
         self._distances(current, snapshot, shuffled[:n_k])
         _k.window_minima(shuffled, n_k)
         if swapped is not None:
