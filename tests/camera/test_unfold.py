@@ -9,7 +9,7 @@ import pytest
 from floorbot.camera.calibration import calibrated_robot_camera, robot_lens
 from floorbot.camera.model import CameraModel, pixel_grid, rays_in_robot
 from floorbot.camera.tilt import robot_from_tilted
-from floorbot.camera.unfold import Unfolder, UnfoldParams, unfolded_rays_in_robot
+from floorbot.camera.unfold import Unfolder, UnfoldParams, box_mean_at, unfolded_rays_in_robot
 from floorbot.errors import ImageFormatError, InputError
 
 
@@ -88,6 +88,38 @@ def test_equals_full_image_prefilter_and_remap(camera: CameraModel) -> None:
     np.testing.assert_array_equal(
         Unfolder(camera).unfold(image), cv2.equalizeHist(nearest.unfold(image))
     )
+
+
+@pytest.mark.parametrize("k", [3, 5, 9])
+def test_nearest_prefilter_at_the_samples_equals_cv2_blur(camera: CameraModel, k: int) -> None:
+    """The prefilter evaluated at the sampled pixels only (integral image) has cv2.blur's
+    values, for noise, smooth images and uint8 extremes; float32 images take cv2.blur itself."""
+    rng = np.random.default_rng(k)
+    noise = rng.integers(0, 256, (camera.height, camera.width), dtype=np.uint8)
+    smooth = cv2.GaussianBlur(noise, (0, 0), 2.0)
+    extremes = np.where(noise > 127, 255, 0).astype(np.uint8)
+    unfolder = Unfolder(camera, UnfoldParams(equalize=False, prefilter_size_px=k))
+    map_x, map_y = unfolder.maps()
+    rows, cols = np.rint(map_y).astype(int), np.rint(map_x).astype(int)
+    for image in (noise, smooth, extremes):
+        np.testing.assert_array_equal(unfolder.unfold(image), cv2.blur(image, (k, k))[rows, cols])
+        as_float = image.astype(np.float32)
+        np.testing.assert_allclose(
+            unfolder.unfold_unequalized(as_float), cv2.blur(as_float, (k, k))[rows, cols]
+        )
+
+
+def test_box_mean_at_rounds_like_cv2_blur() -> None:
+    rng = np.random.default_rng(5)
+    image = rng.integers(0, 256, (40, 50), dtype=np.uint8)
+    integral = cv2.integral(image, sdepth=cv2.CV_32S)
+    for k in (3, 7):
+        h = k // 2
+        r = rng.integers(h, 40 - h, 500)
+        c = rng.integers(h, 50 - h, 500)
+        out = np.empty(500, np.uint8)
+        box_mean_at(integral, (r - h) * 51 + (c - h), k, out)
+        np.testing.assert_array_equal(out, cv2.blur(image, (k, k))[r, c])
 
 
 def test_tilt_correction_restores_the_untilted_panorama(camera: CameraModel) -> None:

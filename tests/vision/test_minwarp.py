@@ -359,6 +359,60 @@ def test_prepare_matches_numpy_reference(kernel_cases, edge_first):
         assert not cols[:, :, 3 * r :].any()
 
 
+def _sad_runner(n_pairs: int, wide: bool):  # type: ignore[no-untyped-def]
+    from numba import njit
+
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    sad = kernels._sad_intrinsic(n_pairs, wide=wide)
+
+    @njit
+    def run(a, b, out):  # type: ignore[no-untyped-def]
+        width = kernels.COLUMN_BYTES
+        for i in range(a.shape[0] // width):
+            for j in range(b.shape[0] // width - n_pairs + 1):
+                sad(a, i * width, b, j * width, out, (i * (b.shape[0] // width) + j) * 8)
+
+    return run
+
+
+@pytest.mark.parametrize("wide", [False, True], ids=["avx2", "avx512bw"])
+@pytest.mark.parametrize("n_pairs", [1, 4, 8])
+def test_sad_intrinsic_forms_match_numpy(wide: bool, n_pairs: int) -> None:
+    """Every form of the vpsadbw intrinsic (AVX2 / AVX-512BW, packed reductions of 4 and 8
+    pairs, the per-pair one) sums absolute differences of whole 160-byte columns exactly, up to
+    the largest sum (all 160 bytes 255 against 0)."""
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    if not kernels.sad_kernel_available() or (wide and not kernels.wide_sad_available()):
+        pytest.skip("no AVX2 / AVX-512BW on this machine")
+    width = kernels.COLUMN_BYTES
+    rng = np.random.default_rng(n_pairs)
+    a = rng.integers(0, 256, (6, width), dtype=np.uint8)
+    b = rng.integers(0, 256, (12, width), dtype=np.uint8)
+    a[0], b[3], b[4] = 255, 0, 255  # the extreme sums 40 800 and 0
+    out = np.zeros(6 * 12 * 8, np.uint16)
+    _sad_runner(n_pairs, wide)(a.ravel(), b.ravel(), out)
+    got = out.reshape(6, 12, 8)
+    ref = np.abs(a[:, None, :].astype(np.int64) - b[None, :, :]).sum(axis=2)
+    for j in range(12 - n_pairs + 1):
+        for q in range(n_pairs):
+            np.testing.assert_array_equal(got[:, j, q], ref[:, j + q])
+    assert ref.max() == 160 * 255
+
+
+def test_kernel_buffers_are_cache_line_aligned(mw) -> None:
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    for shape in [(3,), (5, 288, 160), (36, 288, 3, 96)]:
+        x = kernels.aligned_empty(shape, np.uint8)
+        assert x.shape == shape and x.flags.c_contiguous and x.ctypes.data % 64 == 0
+    assert kernels.aligned_empty((7, 3), np.int32).ctypes.data % 64 == 0
+    image = mw.prepare(np.random.default_rng(0).integers(0, 256, (48, 288), dtype=np.uint8))
+    stack = mw.scale_plane_stack(image, image)
+    assert image.columns.ctypes.data % 64 == 0 and stack.shuffled.ctypes.data % 64 == 0
+
+
 @pytest.mark.parametrize("sad_kernel", [True, False], ids=["avx2-psadbw", "portable"])
 def test_column_distance_kernels_match_numpy_reference(mw, kernel_cases, sad_kernel):
     """Both column-distance kernels reproduce the definition bit for bit, in both layouts."""
@@ -530,9 +584,15 @@ def test_swapped_pair_gives_inverse(mw, pairs):
     assert max(eo) <= 7.5
 
 
-def test_swapped_stack_is_the_exchanged_pairs_stack(mw, kernel_cases):
-    """The double search's stack, derived by ``swap_stack`` from the pair's own, equals the
-    stack computed directly for the exchanged pair (plane k <-> K-1-k, columns exchanged)."""
+@pytest.mark.parametrize("sad_kernel", [True, False], ids=["avx2-fused", "portable-swap_stack"])
+def test_swapped_stack_is_the_exchanged_pairs_stack(kernel_cases, sad_kernel):
+    """The double search's stack, derived from the pair's own (written by the AVX2 distance
+    kernel beside it, or by ``swap_stack`` after the portable one), equals the stack computed
+    directly for the exchanged pair (plane k <-> K-1-k, columns exchanged)."""
+    mw = MinWarping()
+    if sad_kernel and not mw._sad_kernel:
+        pytest.skip("no AVX2 on this machine")
+    mw._sad_kernel = sad_kernel
     for snap_img, cur_img, _ in kernel_cases[:2]:
         s, c = mw.prepare(snap_img), mw.prepare(cur_img)
         fwd, back = mw.scale_plane_stack(c, s), mw.scale_plane_stack(s, c)

@@ -24,7 +24,10 @@ are cached per rounded ``(alpha, beta)`` in a bounded LRU cache. The dissertatio
 nearest-neighbour sampling normally and bilinear interpolation for tilted images.
 
 Speed: the prefilter only runs on the bounding box (plus the filter margin) of the pixels that the
-mapping samples; the result equals filtering the whole image.
+mapping samples; the result equals filtering the whole image. With nearest-neighbour sampling of
+an 8-bit image the window sums are read at the sampled pixels only, from the crop's integral
+image (:func:`box_mean_at`; 0.15 ms against 0.5 ms for ``cv2.blur`` on the 450 x 450 crop of
+the half-resolution camera, 2.0 GHz Xeon, 2026-12-20), with ``cv2.blur``'s values (tested equal).
 """
 
 from __future__ import annotations
@@ -36,7 +39,9 @@ from functools import lru_cache
 from typing import Literal, cast
 
 import cv2
+import numba
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from floorbot.camera.model import CameraModel, project_rays_in_robot
@@ -105,6 +110,9 @@ class _Mapping:
     map_x: NDArray[np.float32]  # (H, W) column coordinates relative to col0
     map_y: NDArray[np.float32]  # (H, W) row coordinates relative to row0
     nearest_flat: NDArray[np.intp]  # (H * W,) flat indices into the crop (nearest neighbour)
+    windows_inside: bool  # every prefilter window around a nearest pixel lies inside the crop
+    window_corner: NDArray[np.intp]  # (H * W,) flat index, in the crop's integral image, of the
+    # top-left corner of the prefilter window around each nearest pixel (valid if windows_inside)
 
 
 def _make_mapping(
@@ -132,7 +140,33 @@ def _make_mapping(
     nearest = (iy * (col1 - col0) + ix).ravel()
     for a in (map_x, map_y, nearest):
         a.setflags(write=False)
-    return _Mapping(row0, row1, col0, col1, map_x, map_y, nearest)
+    h = params.prefilter_size_px // 2
+    inside = bool(
+        ix.min() >= h
+        and iy.min() >= h
+        and ix.max() < col1 - col0 - h
+        and iy.max() < row1 - row0 - h
+    )
+    corner = ((iy - h) * (col1 - col0 + 1) + (ix - h)).ravel()
+    corner.setflags(write=False)
+    return _Mapping(row0, row1, col0, col1, map_x, map_y, nearest, inside, corner)
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def box_mean_at(integral, corner, k, out):
+    """``out[n]`` = the mean of the k x k window whose top-left corner has the flat index
+    ``corner[n]`` in ``integral`` ((h + 1, w + 1) int32, ``cv2.integral`` of a uint8 image),
+    rounded to the nearest integer as ``cv2.blur`` rounds (``s / k**2`` is never half-way for
+    odd k). Every window must lie inside the image."""
+    w1 = integral.shape[1]
+    flat = integral.ravel()
+    inv_area = 1.0 / (k * k)
+    below = k * w1
+    for n in range(corner.shape[0]):
+        tl = numba.uint64(corner[n])
+        bl = tl + numba.uint64(below)
+        s = flat[bl + numba.uint64(k)] - flat[bl] - flat[tl + numba.uint64(k)] + flat[tl]
+        out[n] = np.uint8(np.int64(s * inv_area + 0.5))
 
 
 @lru_cache(maxsize=32)
@@ -237,9 +271,15 @@ class Unfolder:
         m = self._mapping(tilt)
         crop = img[m.row0 : m.row1, m.col0 : m.col1]
         k = self.params.prefilter_size_px
+        nearest = self.params.interpolation == "nearest"
+        if k > 1 and nearest and m.windows_inside and img.dtype == np.uint8:
+            sampled = np.empty(self.shape, np.uint8)
+            integral = cv2.integral(np.asarray(crop, np.uint8), sdepth=cv2.CV_32S)
+            box_mean_at(integral, m.window_corner, k, sampled.ravel())
+            return sampled
         if k > 1:
             crop = cv2.blur(np.ascontiguousarray(crop), (k, k))
-        if self.params.interpolation == "nearest":
+        if nearest:
             return np.ascontiguousarray(crop).ravel()[m.nearest_flat].reshape(self.shape)
         out = cv2.remap(
             np.asarray(crop), m.map_x, m.map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE

@@ -5,7 +5,8 @@ All kernels are ``@njit(cache=True, nogil=True)`` single-threaded loops (no ``pa
 innermost loops (contiguous arrays, indices numba knows to be non-negative, no slice assignments
 in hot loops). Where LLVM cannot find the vector code by itself, small numba intrinsics emit it:
 
-* ``_sad_intrinsic`` -- ``vpsadbw`` (``llvm.x86.avx2.psad.bw``, x86-64 with AVX2 only) for the
+* ``_sad_intrinsic`` -- ``vpsadbw`` (``llvm.x86.avx2.psad.bw``, x86-64 with AVX2 only; on
+  64-byte vectors, ``llvm.x86.avx512.psad.bw.512``, where the target has AVX-512BW) for the
   column distances, :func:`column_distances_sad`. :func:`column_distances` is the portable
   row-major kernel with bit-identical results, used where AVX2 is missing;
 * ``_min_rows_intrinsic`` -- the running minimum of the search in vector registers;
@@ -99,22 +100,48 @@ def column_distances(s_pm, s_sums, c_pm2, c_sums2, plane_s, plane_c, post_scale,
                 out[i] = np.uint8(min(val, top))
 
 
-@functools.cache
-def sad_kernel_available() -> bool:
-    """Whether :func:`column_distances_sad` can be compiled here: an x86-64 CPU with AVX2 (the
-    ``vpsadbw`` instruction on 32-byte vectors), as seen by numba's code generator."""
+def aligned_empty(shape: tuple[int, ...], dtype: Any, align: int = 64) -> np.ndarray:
+    """``np.empty(shape, dtype)`` whose data start on an ``align``-byte boundary (a cache line).
+
+    NumPy's large arrays start 16 bytes past a page boundary (glibc's ``mmap`` chunks), so the
+    32- and 64-byte vector loads of the kernels would straddle two cache lines in every other
+    column or row; aligned, none does (columns of 160 bytes, rows of 96 bytes).
+    """
+    dt = np.dtype(dtype)
+    n_bytes = int(np.prod(shape, dtype=np.int64)) * dt.itemsize
+    buf = np.empty(n_bytes + align, np.uint8)
+    start = -buf.ctypes.data % align
+    return buf[start : start + n_bytes].view(dt).reshape(shape)
+
+
+def _target_has(feature: str) -> bool:
+    """Whether numba's code generator targets an x86-64 CPU with ``feature`` (e.g. "avx2")."""
     if platform.machine().lower() not in ("x86_64", "amd64"):
         return False
     features = getattr(numba.config, "CPU_FEATURES", None)
     if features:  # explicit target features (NUMBA_CPU_FEATURES, e.g. for portable caches)
-        return "+avx2" in str(features).split(",")
+        return f"+{feature}" in str(features).split(",")
     name = getattr(numba.config, "CPU_NAME", None)
     if name and name != "host":
-        return False  # a named (generic) target (NUMBA_CPU_NAME): do not assume AVX2
-    return bool(llvm_binding.get_host_cpu_features().get("avx2", False))
+        return False  # a named (generic) target (NUMBA_CPU_NAME): do not assume the feature
+    return bool(llvm_binding.get_host_cpu_features().get(feature, False))
 
 
-def _sad_intrinsic(n_pairs: int) -> Any:
+@functools.cache
+def sad_kernel_available() -> bool:
+    """Whether :func:`column_distances_sad` can be compiled here: an x86-64 CPU with AVX2 (the
+    ``vpsadbw`` instruction on 32-byte vectors), as seen by numba's code generator."""
+    return _target_has("avx2")
+
+
+@functools.cache
+def wide_sad_available() -> bool:
+    """Whether the code generator targets AVX-512BW (``vpsadbw`` on 64-byte vectors), which
+    :func:`column_distances_sad` then uses for the first 128 bytes of each column."""
+    return sad_kernel_available() and _target_has("avx512bw")
+
+
+def _sad_intrinsic(n_pairs: int, wide: bool = False) -> Any:
     """Numba intrinsic ``f(a, ia, b, ib, out, io)`` for ``n_pairs`` column pairs.
 
     ``a`` and ``b`` are flat uint8 arrays of ``COLUMN_BYTES``-byte columns, ``ia`` / ``ib`` the
@@ -123,10 +150,20 @@ def _sad_intrinsic(n_pairs: int) -> Any:
     ``out[io + q]`` for ``q < n_pairs`` (current columns ``j + q`` are consecutive in ``b``; one
     vector store).
 
-    One ``llvm.x86.avx2.psad.bw`` per 32 bytes (sums of 8 byte differences in 4 uint64 lanes); the
-    4 lanes of 4 pairs are reduced together with two shuffle-and-add steps.
+    ``vpsadbw`` sums 8 byte differences into each 64-bit lane: one ``llvm.x86.avx2.psad.bw`` per
+    32 bytes, or with ``wide`` (AVX-512BW) one ``llvm.x86.avx512.psad.bw.512`` per 64 bytes for
+    the first 128 bytes of a column and the AVX2 form for the last 32. ``vpsadbw`` is the
+    bottleneck (Intel issues it on one port only), so the reduction avoids the shuffles that
+    share its port: the lanes of 4 pairs are packed into one
+    vector by 64-bit shifts (pair q at bit ``16 q`` of every lane; a lane holds at most
+    ``COLUMN_BYTES * 255 < 2**16``) and then summed as uint16, which leaves one 128-bit
+    extraction per 4 pairs (``n_pairs`` 4 or 8). Other ``n_pairs`` extract and add the lanes of
+    each pair.
     """
     n_vec = COLUMN_BYTES // 32
+    n_wide = 2 if wide else 0  # 64-byte chunks at the start of a column
+    if wide and COLUMN_BYTES != 160:
+        raise ValueError("the wide SAD intrinsic is written for 160-byte columns")
 
     @intrinsic
     def sad(typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, out: Any, io: Any) -> Any:
@@ -134,50 +171,89 @@ def _sad_intrinsic(n_pairs: int) -> Any:
 
         def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
             i8, i16, i32, i64 = (llvm_ir.IntType(n) for n in (8, 16, 32, 64))
-            v32x8 = llvm_ir.VectorType(i8, 32)
-            v4x64 = llvm_ir.VectorType(i64, 4)
+            v32x8, v64x8 = llvm_ir.VectorType(i8, 32), llvm_ir.VectorType(i8, 64)
+            v4x64, v8x64 = llvm_ir.VectorType(i64, 4), llvm_ir.VectorType(i64, 8)
             psad = cgutils.get_or_insert_function(
                 builder.module, llvm_ir.FunctionType(v4x64, [v32x8, v32x8]), "llvm.x86.avx2.psad.bw"
+            )
+            psad512 = (
+                cgutils.get_or_insert_function(
+                    builder.module,
+                    llvm_ir.FunctionType(v8x64, [v64x8, v64x8]),
+                    "llvm.x86.avx512.psad.bw.512",
+                )
+                if wide
+                else None
             )
 
             def data(k: int) -> Any:
                 arr = context.make_array(signature.args[k])(context, builder, args[k])
                 return builder.gep(arr.data, [args[k + 1]])
 
-            def load(ptr: Any, offset: int) -> Any:
+            def load(ptr: Any, offset: int, vt: Any) -> Any:
                 p = builder.gep(ptr, [llvm_ir.Constant(i64, offset)])
-                return builder.load(builder.bitcast(p, v32x8.as_pointer()), align=1)
+                return builder.load(builder.bitcast(p, vt.as_pointer()), align=1)
 
             def shuffle(x: Any, y: Any, mask: list[int]) -> Any:
-                m = llvm_ir.Constant(llvm_ir.VectorType(i32, 4), mask)
+                m = llvm_ir.Constant(llvm_ir.VectorType(i32, len(mask)), mask)
                 return builder.shuffle_vector(x, y, m)
 
+            def halves_added(x: Any, n: int) -> Any:  # x (n lanes) -> lo + hi (n / 2 lanes)
+                return builder.add(
+                    shuffle(x, x, list(range(n // 2))), shuffle(x, x, list(range(n // 2, n)))
+                )
+
+            def shl(x: Any, vt: Any, bits: int) -> Any:
+                return builder.shl(x, llvm_ir.Constant(vt, [bits] * vt.count))
+
             pa, pb, po = data(0), data(2), data(4)
-            a_vec = [load(pa, 32 * c) for c in range(n_vec)]
-            lanes = []
+            a_wide = [load(pa, 64 * c, v64x8) for c in range(n_wide)]
+            a_vec = [load(pa, 32 * c, v32x8) for c in range(2 * n_wide, n_vec)]
+            wide_sums, sums = [], []  # per pair: v8x64 (or None), v4x64
             for q in range(n_pairs):
+                o = q * COLUMN_BYTES
                 acc = None
-                for c in range(n_vec):
-                    s = builder.call(psad, [a_vec[c], load(pb, q * COLUMN_BYTES + 32 * c)])
+                for c, av in enumerate(a_wide):
+                    s = builder.call(psad512, [av, load(pb, o + 64 * c, v64x8)])
                     acc = s if acc is None else builder.add(acc, s)
-                lanes.append(acc)
-            totals = []
-            for g in range(0, n_pairs - n_pairs % 4, 4):
-                r0, r1, r2, r3 = lanes[g : g + 4]
-                ab = builder.add(shuffle(r0, r1, [0, 4, 2, 6]), shuffle(r0, r1, [1, 5, 3, 7]))
-                cd = builder.add(shuffle(r2, r3, [0, 4, 2, 6]), shuffle(r2, r3, [1, 5, 3, 7]))
-                s4 = builder.add(shuffle(ab, cd, [0, 1, 4, 5]), shuffle(ab, cd, [2, 3, 6, 7]))
-                totals += [builder.extract_element(s4, llvm_ir.Constant(i32, e)) for e in range(4)]
-            for r in lanes[len(totals) :]:
-                lane = [builder.extract_element(r, llvm_ir.Constant(i32, e)) for e in range(4)]
-                totals.append(
-                    builder.add(builder.add(lane[0], lane[1]), builder.add(lane[2], lane[3]))
-                )
-            vec = llvm_ir.Constant(llvm_ir.VectorType(i16, n_pairs), None)
-            for q, total in enumerate(totals):
-                vec = builder.insert_element(
-                    vec, builder.trunc(total, i16), llvm_ir.Constant(i32, q)
-                )
+                wide_sums.append(acc)
+                acc = None
+                for c, av in enumerate(a_vec):
+                    s = builder.call(psad, [av, load(pb, o + 32 * (2 * n_wide + c), v32x8)])
+                    acc = s if acc is None else builder.add(acc, s)
+                sums.append(acc)
+            if n_pairs in (4, 8):
+                parts = []  # per group of 4 pairs: v8x16, lanes 0-3 + lanes 4-7 = the 4 sums
+                for g in range(0, n_pairs, 4):
+                    packed = sums[g]
+                    for q in range(1, 4):
+                        packed = builder.or_(packed, shl(sums[g + q], v4x64, 16 * q))
+                    p16 = builder.bitcast(packed, llvm_ir.VectorType(i16, 16))
+                    if wide:
+                        wp = wide_sums[g]
+                        for q in range(1, 4):
+                            wp = builder.or_(wp, shl(wide_sums[g + q], v8x64, 16 * q))
+                        w16 = builder.bitcast(wp, llvm_ir.VectorType(i16, 32))
+                        p16 = builder.add(p16, halves_added(w16, 32))
+                    parts.append(halves_added(p16, 16))
+                if n_pairs == 4:
+                    vec = halves_added(parts[0], 8)
+                else:  # 8 pairs: lanes 0-3 of both parts plus lanes 4-7 of both
+                    x0, x1 = parts
+                    lo = shuffle(x0, x1, [0, 1, 2, 3, 8, 9, 10, 11])
+                    hi = shuffle(x0, x1, [4, 5, 6, 7, 12, 13, 14, 15])
+                    vec = builder.add(lo, hi)
+            else:
+                vec = llvm_ir.Constant(llvm_ir.VectorType(i16, n_pairs), None)
+                for q in range(n_pairs):
+                    lanes = sums[q]
+                    if wide:
+                        lanes = builder.add(lanes, halves_added(wide_sums[q], 8))
+                    e = [builder.extract_element(lanes, llvm_ir.Constant(i32, x)) for x in range(4)]
+                    total = builder.add(builder.add(e[0], e[1]), builder.add(e[2], e[3]))
+                    vec = builder.insert_element(
+                        vec, builder.trunc(total, i16), llvm_ir.Constant(i32, q)
+                    )
             builder.store(vec, builder.bitcast(po, vec.type.as_pointer()), align=2)
             return context.get_dummy_value()
 
@@ -186,7 +262,9 @@ def _sad_intrinsic(n_pairs: int) -> Any:
     return sad
 
 
-_sad_block = _sad_intrinsic(SAD_PAIRS)
+# numba's cache is keyed by the target CPU and its features, so a cached kernel compiled with
+# the wide form is never loaded on a CPU without AVX-512BW
+_sad_block = _sad_intrinsic(SAD_PAIRS, wide=wide_sad_available())
 _sad_one = _sad_intrinsic(1)
 
 
@@ -394,10 +472,17 @@ def column_layout(edges, cols):
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post_scale, stack):
+def column_distances_sad(
+    s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post_scale, stack, swapped, with_swapped
+):
     """:func:`column_distances` from the column-major layouts with ``vpsadbw`` (AVX2 only),
     written in search layout: ``stack[k, delta, res, q] = d_k(i, (i + delta) mod w)`` for
     ``i = res + step q`` (``stack`` (K, w, step, n_alpha) uint8).
+
+    With ``with_swapped``, ``swapped`` (same shape) receives the exchanged pair's stack as well,
+    what :func:`swap_stack` derives: the normalized row of plane k and parallax delta, rotated by
+    ``delta' = -delta mod w`` (one contiguous read from the row written twice), is row delta' of
+    plane K-1-k there. Writing it while the row is in L1 replaces a second pass over the stack.
 
     ``s_cols`` / ``c_cols`` (M, w, COLUMN_BYTES) uint8 are the layouts of :func:`column_layout`,
     ``s_sums`` (M, w) and ``c_sums2`` (M, 2w) float32 the column sums of ``|e|`` (the current
@@ -412,14 +497,13 @@ def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post
     n_planes = plane_s.shape[0]
     w = s_cols.shape[1]
     width = s_cols.shape[2]
-    step = stack.shape[2]
-    n_q = stack.shape[3]
     flat_s = s_cols.ravel()
     flat_c = c_cols.ravel()
     flat_out = stack.ravel()
     sums_t = np.empty(SAD_PAIRS * w, np.uint16)
     sums = np.empty(SAD_PAIRS * w, np.uint16)
-    row = np.empty(w, np.uint8)
+    row = np.empty(2 * w, np.uint8)  # the normalized row, twice (for the swapped rotation)
+    flat_sw = swapped.ravel()
     one = np.float32(1.0)
     half = np.float32(0.5)
     top = np.float32(255.0)
@@ -459,15 +543,30 @@ def column_distances_sad(s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post
                     den = max(sa[i] + sbd[i], one)
                     val = np.float32(np.uint16(acc[i] >> 1)) * post_scale / den + half
                     row[i] = np.uint8(min(val, top))
-                if step == 3 and n_q % 32 == 0:
-                    o = (k * w + delta) * w
-                    for c in range(0, n_q, 32):
-                        _deinterleave3(row, 3 * c, flat_out, o + c, n_q)
-                else:
-                    out = stack[k, delta]
-                    for res in range(step):
-                        for q in range(n_q):
-                            out[res, q] = row[res + step * q]
+                _search_layout_row(row, 0, stack, flat_out, k, delta)
+                if with_swapped:
+                    for i in range(w):
+                        row[w + i] = row[i]
+                    dp = w - delta if delta > 0 else 0
+                    _search_layout_row(row, dp, swapped, flat_sw, n_planes - 1 - k, dp)
+
+
+@njit(cache=True, nogil=True, boundscheck=False, inline="always")
+def _search_layout_row(row, start, stack, flat, k, delta):
+    """Write ``row[start : start + w]`` (snapshot columns i) as row (k, delta) of ``stack`` in
+    search layout, ``stack[k, delta, res, q] = row[start + res + step q]``."""
+    w = stack.shape[1]
+    step = stack.shape[2]
+    n_q = stack.shape[3]
+    if step == 3 and n_q % 32 == 0:
+        o = (k * w + delta) * w
+        for c in range(0, n_q, 32):
+            _deinterleave3(row, start + 3 * c, flat, o + c, n_q)
+    else:
+        out = stack[k, delta]
+        for res in range(step):
+            for q in range(n_q):
+                out[res, q] = row[start + res + step * q]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
@@ -478,9 +577,9 @@ def window_minima(shuf, n_planes):
     n_levels = shuf.shape[0] // n_planes
     w = shuf.shape[1]
     flat = shuf.reshape(shuf.shape[0], w, shuf.shape[2] * shuf.shape[3])
-    for j in range(1, n_levels):
-        h = 1 << (j - 1)
-        for k in range(n_planes):
+    for k in range(n_planes):  # plane by plane: its levels (332 KB) stay in L2
+        for j in range(1, n_levels):
+            h = 1 << (j - 1)
             src = flat[(j - 1) * n_planes + k]
             dst = flat[j * n_planes + k]
             for delta in range(w):
@@ -496,7 +595,8 @@ def window_minima(shuf, n_planes):
 
 @njit(cache=True, nogil=True, boundscheck=False)
 def swap_stack(shuf, shuf_swapped):
-    """Stack of the exchanged pair: ``d'_k'(i', j') = d_{K-1-k'}(j', i')`` (Section 3.2.2.1).
+    """Stack of the exchanged pair: ``d'_k'(i', j') = d_{K-1-k'}(j', i')`` (Section 3.2.2.1),
+    after the portable :func:`column_distances` (:func:`column_distances_sad` writes it itself).
 
     With the symmetric scale factors of the stack, the distance of snapshot' column i' (current
     column) and current' column j' (snapshot column) at factor s_k' is the original distance at

@@ -261,7 +261,7 @@ class PreparedImage:
             raise ImageFormatError(
                 "PreparedImage", f"column layout holds at most 54 rows, got {rows2 // 2 + 1}"
             )
-        cols = np.empty((m, w, _k.COLUMN_BYTES), np.uint8)
+        cols = _k.aligned_empty((m, w, _k.COLUMN_BYTES), np.uint8)
         _k.column_layout(self.edges, cols)
         return cols
 
@@ -620,8 +620,8 @@ class MinWarping:
         n_k, step, n_a = p.n_scale_planes, p.alpha_step_cols, p.n_alpha
         shape = (WINDOW_LEVELS * n_k, w, step, n_a)
         if out is None:
-            shuffled = np.empty(shape, np.uint8)
-            swapped = np.empty(shape, np.uint8) if p.double_search else None
+            shuffled = _k.aligned_empty(shape, np.uint8)
+            swapped = _k.aligned_empty(shape, np.uint8) if p.double_search else None
         else:
             if not isinstance(out, ScalePlaneStack):
                 raise InputError("out", f"expected a ScalePlaneStack, got {type(out).__name__}")
@@ -629,17 +629,28 @@ class MinWarping:
                 raise InputError("out", "stack of an estimator with other parameters")
             shuffled, swapped = out.shuffled, out.swapped_shuffled
             out._forget_natural_order()
-        self._distances(current, snapshot, shuffled[:n_k])
+        fused_swap = self._distances(
+            current, snapshot, shuffled[:n_k], None if swapped is None else swapped[:n_k]
+        )
         _k.window_minima(shuffled, n_k)
         if swapped is not None:
-            _k.swap_stack(shuffled[:n_k], swapped[:n_k])
+            if not fused_swap:
+                _k.swap_stack(shuffled[:n_k], swapped[:n_k])
             _k.window_minima(swapped, n_k)
         return out if out is not None else ScalePlaneStack(shuffled, swapped)
 
     def _distances(
-        self, current: PreparedImage, snapshot: PreparedImage, out: NDArray[np.uint8]
-    ) -> None:
-        """Fill ``out`` (K, w, step, n_alpha) with the distances in search layout."""
+        self,
+        current: PreparedImage,
+        snapshot: PreparedImage,
+        out: NDArray[np.uint8],
+        swapped: NDArray[np.uint8] | None = None,
+    ) -> bool:
+        """Fill ``out`` (K, w, step, n_alpha) with the distances in search layout.
+
+        The AVX2 kernel also fills ``swapped`` (same shape) with the exchanged pair's distances,
+        if given, and returns True; the portable kernel leaves that to ``swap_stack`` (False).
+        """
         p = self.params
         w, step, n_a = p.image_width_px, p.alpha_step_cols, p.n_alpha
         post_scale = np.float32(p.post_scale)
@@ -656,8 +667,10 @@ class MinWarping:
                 self._plane_c,
                 post_scale,
                 out,
+                out[:1, :1] if swapped is None else swapped,
+                swapped is not None,
             )
-            return
+            return swapped is not None
         sps = np.empty((p.n_scale_planes, w, w), np.uint8)
         _k.column_distances(
             snapshot.edges,
@@ -670,6 +683,7 @@ class MinWarping:
             sps,
         )
         out[:] = sps.reshape(p.n_scale_planes, w, n_a, step).transpose(0, 1, 3, 2)
+        return False
 
     # ------------------------------------------------------------------ search
     def _window(self, center_rad: float, n: int, step_rad: float) -> tuple[int, int]:
