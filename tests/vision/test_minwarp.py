@@ -443,6 +443,14 @@ def test_search_kernel_matches_numpy_reference(mw, kernel_cases):
     got = mw._grid_search(stack.shuffled, psi_cols, 88, 24)
     alphas = 3 * ((88 + np.arange(24)) % 96)
     np.testing.assert_array_equal(got, reference_match(mw, ref, psi_cols, alphas))
+    # per-orientation bearing windows (the double search's exchanged pair), wrapping or not
+    for n_a in (1, 24, 32, 33):
+        starts = np.array([0, 41, 64, 95], np.int64)
+        got = mw._grid_search(stack.shuffled, psi_cols, starts, n_a)
+        for p, start in enumerate(starts):
+            alphas = 3 * ((start + np.arange(n_a)) % 96)
+            want = reference_match(mw, ref, psi_cols[p : p + 1], alphas)
+            np.testing.assert_array_equal(got[p : p + 1], want)
     comp = np.empty(96, np.int32)
     from floorbot.vision import _minwarp_kernels as kernels
 

@@ -653,17 +653,18 @@ def compass(shuf, n_planes, psi_cols, out):
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def search(shuf, t_start, t_len, t_y, t_k, t_res, psi_cols, alpha_start, n_a, out):
+def search(shuf, t_start, t_len, t_y, t_k, t_res, psi_cols, alpha_starts, n_a, out):
     """Match values ``out[p, a]`` for hypotheses (psi column ``psi_cols[p]``, alpha index
-    ``(alpha_start + a) mod n_alpha``), ``a < n_a <= n_alpha``.
+    ``(alpha_starts[p] + a) mod n_alpha``), ``a < n_a <= n_alpha``.
 
     ``match = sum_x min_{(y, k) in T[x]} shuf[k, (y - j_psi) mod w, x mod step, q]`` with
-    ``q = (x // step + alpha_start + a) mod n_alpha``, i.e. the sum over snapshot columns
+    ``q = (x // step + alpha_starts[p] + a) mod n_alpha``, i.e. the sum over snapshot columns
     ``i = x + j_alpha`` of the best distance to current column ``i + y - j_psi``. ``t_res[e]``
     is ``x mod step`` of the column that read e belongs to. The minima are taken over whole rows
     of n_alpha bytes (uint8, all bearings at once; in registers for n_alpha 96 and 48), then
     rotated by ``q0 = x // step + alpha_start`` (a contiguous read from the doubled minima) into
-    the int32 sums of the n_a bearings.
+    the int32 sums of the n_a bearings. (Reading only a 32-byte window of each row where at
+    most 32 bearings are needed, for the restricted search, was tried: no faster.)
     """
     w = shuf.shape[1]
     step = shuf.shape[2]
@@ -687,7 +688,11 @@ def search(shuf, t_start, t_len, t_y, t_k, t_res, psi_cols, alpha_start, n_a, ou
     offs = np.empty(n_reads, np.int32)
     best = np.empty(2 * lanes, np.uint8)
     acc = np.empty(n_a, np.int32)
+    x_group = np.empty(w, np.int64)  # x // step, without a division per column and psi
+    for x in range(w):
+        x_group[x] = x // step
     for p in range(psi_cols.shape[0]):
+        alpha_start = alpha_starts[p] % lanes
         j_psi = np.int32(psi_cols[p] % w)
         for e in range(n_reads):
             delta = np.int32(y_mod[e] - j_psi)
@@ -699,6 +704,9 @@ def search(shuf, t_start, t_len, t_y, t_k, t_res, psi_cols, alpha_start, n_a, ou
             e1 = e0 + t_len[x]
             if e1 == e0:
                 continue
+            q0 = x_group[x] + alpha_start
+            if q0 >= lanes:
+                q0 -= lanes
             if lanes == 96:
                 _min_rows_96(flat, offs, e0, e1, best)
             elif lanes == 48:
@@ -710,7 +718,6 @@ def search(shuf, t_start, t_len, t_y, t_k, t_res, psi_cols, alpha_start, n_a, ou
                     for a in range(lanes):
                         best[a] = min(best[a], row[a])
                 best[lanes:] = best[:lanes]
-            q0 = (x // step + alpha_start) % lanes
             rotated = best[q0 : q0 + n_a]
             if n_a == 96:
                 for a in range(96):

@@ -693,9 +693,16 @@ class MinWarping:
         return (center - count // 2) % n, count
 
     def _grid_search(
-        self, shuf: NDArray[np.uint8], psi_cols: NDArray[np.int64], alpha_start: int, n_a: int
+        self,
+        shuf: NDArray[np.uint8],
+        psi_cols: NDArray[np.int64],
+        alpha_start: int | NDArray[np.int64],
+        n_a: int,
     ) -> NDArray[np.int32]:
+        """Match values (len(psi_cols), n_a) of the bearings ``alpha_start + a`` (mod n_alpha),
+        ``alpha_start`` one start for all orientations or one per orientation."""
         t = self._template
+        starts = np.broadcast_to(np.asarray(alpha_start, np.int64), psi_cols.shape)
         out = np.empty((len(psi_cols), n_a), np.int32)
         _k.search(
             shuf,
@@ -705,7 +712,7 @@ class MinWarping:
             t.read_plane,
             t.read_res,
             psi_cols,
-            alpha_start,
+            np.ascontiguousarray(starts),
             n_a,
             out,
         )
@@ -758,10 +765,11 @@ class MinWarping:
         alpha_idx = (alpha_start + np.arange(n_a)) % p.n_alpha
         if p.double_search:
             assert stack.swapped_shuffled is not None, "stack computed without double search"
-            m2 = self._grid_search(stack.swapped_shuffled, (-psi_cols) % w, 0, p.n_alpha)
-            # hypothesis (a, psi) <-> exchanged (a + n_alpha/2 - psi/sa, -psi)
-            a2 = (alpha_idx[None, :] + p.n_alpha // 2 - (psi_cols // sa)[:, None]) % p.n_alpha
-            match = match + np.take_along_axis(m2, a2, axis=1)
+            # hypothesis (a, psi) <-> exchanged (a + n_alpha/2 - psi/sa, -psi): per psi, the
+            # exchanged pair's bearings are the window from alpha_start + n_alpha/2 - psi/sa
+            starts2 = (alpha_start + p.n_alpha // 2 - psi_cols // sa) % p.n_alpha
+            m2 = self._grid_search(stack.swapped_shuffled, (-psi_cols) % w, starts2, n_a)
+            match = match + m2
         flat = int(np.argmin(match))
         pi_, ai = divmod(flat, n_a)
         best = int(match[pi_, ai])
