@@ -401,6 +401,27 @@ def test_sad_intrinsic_forms_match_numpy(wide: bool, n_pairs: int) -> None:
     assert ref.max() == 160 * 255
 
 
+def test_vector_forms_follow_numbas_target(monkeypatch) -> None:
+    """The AVX2 / AVX-512BW forms are chosen by the target numba compiles for: explicit
+    NUMBA_CPU_FEATURES decide, a named generic NUMBA_CPU_NAME disables both."""
+    import platform
+
+    import numba
+
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    if platform.machine().lower() not in ("x86_64", "amd64"):
+        assert not kernels._target_has("avx2")
+        return
+    monkeypatch.setattr(numba.config, "CPU_FEATURES", "+avx2,-avx512bw", raising=False)
+    assert kernels._target_has("avx2") and not kernels._target_has("avx512bw")
+    monkeypatch.setattr(numba.config, "CPU_FEATURES", "+avx2,+avx512bw", raising=False)
+    assert kernels._target_has("avx512bw")
+    monkeypatch.setattr(numba.config, "CPU_FEATURES", "", raising=False)
+    monkeypatch.setattr(numba.config, "CPU_NAME", "generic", raising=False)
+    assert not kernels._target_has("avx2") and not kernels._target_has("avx512bw")
+
+
 def test_kernel_buffers_are_cache_line_aligned(mw) -> None:
     from floorbot.vision import _minwarp_kernels as kernels
 
