@@ -702,7 +702,11 @@ class MinWarping:
         """Match values (len(psi_cols), n_a) of the bearings ``alpha_start + a`` (mod n_alpha),
         ``alpha_start`` one start for all orientations or one per orientation."""
         t = self._template
-        starts = np.broadcast_to(np.asarray(alpha_start, np.int64), psi_cols.shape)
+        if np.ndim(alpha_start) == 0:
+            starts = np.full(psi_cols.shape, alpha_start, np.int64)
+        else:  # a writable contiguous int64 copy: one numba specialization for every caller
+            starts = np.array(alpha_start, np.int64)
+            assert starts.shape == psi_cols.shape, "one bearing window start per orientation"
         out = np.empty((len(psi_cols), n_a), np.int32)
         _k.search(
             shuf,
@@ -712,7 +716,7 @@ class MinWarping:
             t.read_plane,
             t.read_res,
             psi_cols,
-            np.ascontiguousarray(starts),
+            starts,
             n_a,
             out,
         )
