@@ -448,7 +448,10 @@ def test_column_distance_kernels_match_numpy_reference(mw, kernel_cases, sad_ker
         base = stack.shuffled[:9]
         np.testing.assert_array_equal(base, ref.reshape(9, W, 96, 3).transpose(0, 1, 3, 2))
         # window minima over 2**j consecutive deltas
-        for j in range(1, 4):
+        from floorbot.vision.minwarp import WINDOW_LEVELS
+
+        assert stack.shuffled.shape[0] == 9 * WINDOW_LEVELS
+        for j in range(1, WINDOW_LEVELS):
             win = np.min([np.roll(base, -o, axis=1) for o in range(1 << j)], axis=0)
             np.testing.assert_array_equal(stack.shuffled[9 * j : 9 * (j + 1)], win)
 

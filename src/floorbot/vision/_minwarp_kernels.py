@@ -577,7 +577,7 @@ def window_minima(shuf, n_planes):
     n_levels = shuf.shape[0] // n_planes
     w = shuf.shape[1]
     flat = shuf.reshape(shuf.shape[0], w, shuf.shape[2] * shuf.shape[3])
-    for k in range(n_planes):  # plane by plane: its levels (332 KB) stay in L2
+    for k in range(n_planes):  # plane by plane: its levels (249 KB) stay in L2
         for j in range(1, n_levels):
             h = 1 << (j - 1)
             src = flat[(j - 1) * n_planes + k]

@@ -365,7 +365,10 @@ class _Template:
     read_res: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, np.int64))
 
 
-WINDOW_LEVELS = 4  # window minima over 1, 2, 4, 8 consecutive parallaxes
+# window minima over 1, 2, 4 consecutive parallaxes: 5 346 reads per orientation. A fourth level
+# (windows of 8, 3 916 reads) costs more in writing the larger stack than it saves in reads:
+# homing medians 3-4 % higher, timed alternately on the 2.0 GHz Xeon (session 13)
+WINDOW_LEVELS = 3
 
 
 def _window_reads(y_lo: int, n: int, k: int, n_planes: int) -> list[tuple[int, int]]:
@@ -611,7 +614,7 @@ class MinWarping:
 
         ``out``, a stack returned by an earlier call of this estimator, is overwritten and
         returned instead of allocating a new one (WarpingSIMD allocates its stacks once, too):
-        fresh 3 MB arrays cost page faults on every call. The earlier stack's values are gone.
+        fresh 2.2 MB arrays cost page faults on every call. The earlier stack's values are gone.
         """
         self._check_prepared(current, "current")
         self._check_prepared(snapshot, "snapshot")
