@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import pickle
+from typing import Any
 
 import cv2
 import numpy as np
@@ -359,7 +360,7 @@ def test_prepare_matches_numpy_reference(kernel_cases, edge_first):
         assert not cols[:, :, 3 * r :].any()
 
 
-def _sad_runner(n_pairs: int, wide: bool):  # type: ignore[no-untyped-def]
+def _sad_runner(n_pairs: int, wide: bool) -> Any:
     from numba import njit
 
     from floorbot.vision import _minwarp_kernels as kernels
@@ -367,7 +368,7 @@ def _sad_runner(n_pairs: int, wide: bool):  # type: ignore[no-untyped-def]
     sad = kernels._sad_intrinsic(n_pairs, wide=wide)
 
     @njit
-    def run(a, b, out):  # type: ignore[no-untyped-def]
+    def run(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
         width = kernels.COLUMN_BYTES
         for i in range(a.shape[0] // width):
             for j in range(b.shape[0] // width - n_pairs + 1):
@@ -377,10 +378,10 @@ def _sad_runner(n_pairs: int, wide: bool):  # type: ignore[no-untyped-def]
 
 
 @pytest.mark.parametrize("wide", [False, True], ids=["avx2", "avx512bw"])
-@pytest.mark.parametrize("n_pairs", [1, 4, 8])
+@pytest.mark.parametrize("n_pairs", [1, 8])
 def test_sad_intrinsic_forms_match_numpy(wide: bool, n_pairs: int) -> None:
-    """Every form of the vpsadbw intrinsic (AVX2 / AVX-512BW, packed reductions of 4 and 8
-    pairs, the per-pair one) sums absolute differences of whole 160-byte columns exactly, up to
+    """Every form of the vpsadbw intrinsic (AVX2 / AVX-512BW, the packed reduction of 8 pairs,
+    the per-pair one) sums absolute differences of whole 160-byte columns exactly, up to
     the largest sum (all 160 bytes 255 against 0)."""
     from floorbot.vision import _minwarp_kernels as kernels
 

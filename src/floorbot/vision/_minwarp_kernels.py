@@ -157,8 +157,8 @@ def _sad_intrinsic(n_pairs: int, wide: bool = False) -> Any:
     share its port: the lanes of 4 pairs are packed into one
     vector by 64-bit shifts (pair q at bit ``16 q`` of every lane; a lane holds at most
     ``COLUMN_BYTES * 255 < 2**16``) and then summed as uint16, which leaves one 128-bit
-    extraction per 4 pairs (``n_pairs`` 4 or 8). Other ``n_pairs`` extract and add the lanes of
-    each pair.
+    extraction per 4 pairs (``n_pairs`` 8, ``SAD_PAIRS``). Other ``n_pairs`` extract and add the
+    lanes of each pair.
     """
     n_vec = COLUMN_BYTES // 32
     n_wide = 2 if wide else 0  # 64-byte chunks at the start of a column
@@ -222,7 +222,7 @@ def _sad_intrinsic(n_pairs: int, wide: bool = False) -> Any:
                     s = builder.call(psad, [av, load(pb, o + 32 * (2 * n_wide + c), v32x8)])
                     acc = s if acc is None else builder.add(acc, s)
                 sums.append(acc)
-            if n_pairs in (4, 8):
+            if n_pairs == 8:
                 parts = []  # per group of 4 pairs: v8x16, lanes 0-3 + lanes 4-7 = the 4 sums
                 for g in range(0, n_pairs, 4):
                     packed = sums[g]
@@ -236,13 +236,10 @@ def _sad_intrinsic(n_pairs: int, wide: bool = False) -> Any:
                         w16 = builder.bitcast(wp, llvm_ir.VectorType(i16, 32))
                         p16 = builder.add(p16, halves_added(w16, 32))
                     parts.append(halves_added(p16, 16))
-                if n_pairs == 4:
-                    vec = halves_added(parts[0], 8)
-                else:  # 8 pairs: lanes 0-3 of both parts plus lanes 4-7 of both
-                    x0, x1 = parts
-                    lo = shuffle(x0, x1, [0, 1, 2, 3, 8, 9, 10, 11])
-                    hi = shuffle(x0, x1, [4, 5, 6, 7, 12, 13, 14, 15])
-                    vec = builder.add(lo, hi)
+                x0, x1 = parts  # the sums: lanes 0-3 of both parts plus lanes 4-7 of both
+                lo = shuffle(x0, x1, [0, 1, 2, 3, 8, 9, 10, 11])
+                hi = shuffle(x0, x1, [4, 5, 6, 7, 12, 13, 14, 15])
+                vec = builder.add(lo, hi)
             else:
                 vec = llvm_ir.Constant(llvm_ir.VectorType(i16, n_pairs), None)
                 for q in range(n_pairs):
@@ -473,13 +470,13 @@ def column_layout(edges, cols):
 
 @njit(cache=True, nogil=True, boundscheck=False)
 def column_distances_sad(
-    s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post_scale, stack, swapped, with_swapped
+    s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post_scale, stack, swapped
 ):
     """:func:`column_distances` from the column-major layouts with ``vpsadbw`` (AVX2 only),
     written in search layout: ``stack[k, delta, res, q] = d_k(i, (i + delta) mod w)`` for
     ``i = res + step q`` (``stack`` (K, w, step, n_alpha) uint8).
 
-    With ``with_swapped``, ``swapped`` (same shape) receives the exchanged pair's stack as well,
+    Unless ``swapped`` is empty, it (same shape) receives the exchanged pair's stack as well,
     what :func:`swap_stack` derives: the normalized row of plane k and parallax delta, rotated by
     ``delta' = -delta mod w`` (one contiguous read from the row written twice), is row delta' of
     plane K-1-k there. Writing it while the row is in L1 replaces a second pass over the stack.
@@ -504,6 +501,7 @@ def column_distances_sad(
     sums = np.empty(SAD_PAIRS * w, np.uint16)
     row = np.empty(2 * w, np.uint8)  # the normalized row, twice (for the swapped rotation)
     flat_sw = swapped.ravel()
+    with_swapped = swapped.shape[0] > 0
     one = np.float32(1.0)
     half = np.float32(0.5)
     top = np.float32(255.0)

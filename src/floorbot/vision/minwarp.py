@@ -670,8 +670,7 @@ class MinWarping:
                 self._plane_c,
                 post_scale,
                 out,
-                out[:1, :1] if swapped is None else swapped,
-                swapped is not None,
+                out[:0] if swapped is None else swapped,  # empty: no exchanged pair's stack
             )
             return swapped is not None
         sps = np.empty((p.n_scale_planes, w, w), np.uint8)
