@@ -162,7 +162,7 @@ def _run(repeats: int) -> None:
         ),
         (
             "prepare one image (5 magnifications, edge filter, column layout)",
-            lambda: mw.prepare(current_img).columns,
+            lambda: mw.prepare(current_img).column_groups,
             None,
             "",
         ),

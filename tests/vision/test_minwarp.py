@@ -351,8 +351,13 @@ def test_prepare_matches_numpy_reference(kernel_cases, edge_first):
         e, sums = reference_prepare(mw, snap_img)
         np.testing.assert_array_equal(prep.edge_images, e)
         np.testing.assert_array_equal(prep.abs_sums, sums)
-        cols = prep.columns
-        assert cols.shape == (5, W, 160) and cols.dtype == np.uint8
+        groups = prep.column_groups
+        lanes = groups.shape[3]
+        assert groups.shape == (5, -(-W // lanes), 18, lanes, 8) and groups.dtype == np.uint8
+        # whole columns (M, L G, 144): word c of column L g + l is groups[m, g, c, l]
+        cols = groups.transpose(0, 1, 3, 2, 4).reshape(5, -1, 144)
+        assert not cols[:, W:].any()  # the padding columns of the last group
+        cols = cols[:, :W]
         r = H - 1
         np.testing.assert_array_equal(cols[:, :, :r], np.maximum(e, 0).transpose(0, 2, 1))
         np.testing.assert_array_equal(cols[:, :, r : 2 * r], np.maximum(-e, 0).transpose(0, 2, 1))
@@ -360,46 +365,53 @@ def test_prepare_matches_numpy_reference(kernel_cases, edge_first):
         assert not cols[:, :, 3 * r :].any()
 
 
-def _sad_runner(n_pairs: int, wide: bool) -> Any:
+def _sad_rows_runner(lanes: int) -> Any:
     from numba import njit
 
     from floorbot.vision import _minwarp_kernels as kernels
 
-    sad = kernels._sad_intrinsic(n_pairs, wide=wide)
+    sad_rows = kernels._sad_rows_intrinsic(lanes, kernels.COLUMN_WORDS)
 
     @njit
-    def run(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
-        width = kernels.COLUMN_BYTES
-        for i in range(a.shape[0] // width):
-            for j in range(b.shape[0] // width - n_pairs + 1):
-                sad(a, i * width, b, j * width, out, (i * (b.shape[0] // width) + j) * 8)
+    def run(a: np.ndarray, b: np.ndarray, n_a: int, g0: int, n_g: int, out: np.ndarray) -> None:
+        group = kernels.COLUMN_WORDS * lanes * 8
+        for i in range(n_a):
+            ia = (i // lanes) * group + (i % lanes) * 8
+            sad_rows(a, ia, b, g0 * group, n_g, out, i * out.shape[0] // n_a + g0 * lanes)
 
     return run
 
 
-@pytest.mark.parametrize("wide", [False, True], ids=["avx2", "avx512bw"])
-@pytest.mark.parametrize("n_pairs", [1, 8])
-def test_sad_intrinsic_forms_match_numpy(wide: bool, n_pairs: int) -> None:
-    """Every form of the vpsadbw intrinsic (AVX2 / AVX-512BW, the packed reduction of 8 pairs,
-    the per-pair one) sums absolute differences of whole 160-byte columns exactly, up to
-    the largest sum (all 160 bytes 255 against 0)."""
+@pytest.mark.parametrize("lanes", [4, 8], ids=["avx2", "avx512bw"])
+def test_sad_rows_intrinsic_matches_numpy(lanes: int) -> None:
+    """Both forms of the vpsadbw intrinsic (4 lanes of AVX2, 8 of AVX-512BW) sum the absolute
+    differences of whole 144-byte columns exactly, up to the largest sum (all 144 bytes 255
+    against 0), for any run of groups."""
     from floorbot.vision import _minwarp_kernels as kernels
 
-    if not kernels.sad_kernel_available() or (wide and not kernels.wide_sad_available()):
+    if not kernels.sad_kernel_available() or (lanes == 8 and not kernels.wide_sad_available()):
         pytest.skip("no AVX2 / AVX-512BW on this machine")
-    width = kernels.COLUMN_BYTES
-    rng = np.random.default_rng(n_pairs)
-    a = rng.integers(0, 256, (6, width), dtype=np.uint8)
-    b = rng.integers(0, 256, (12, width), dtype=np.uint8)
-    a[0], b[3], b[4] = 255, 0, 255  # the extreme sums 40 800 and 0
-    out = np.zeros(6 * 12 * 8, np.uint16)
-    _sad_runner(n_pairs, wide)(a.ravel(), b.ravel(), out)
-    got = out.reshape(6, 12, 8)
+    width = 8 * kernels.COLUMN_WORDS
+    n_groups = 5
+    rng = np.random.default_rng(lanes)
+    a = rng.integers(0, 256, (n_groups * lanes, width), dtype=np.uint8)
+    b = rng.integers(0, 256, (n_groups * lanes, width), dtype=np.uint8)
+    a[0], b[3], b[4] = 255, 0, 255  # the extreme sums 36 720 and 0
+
+    def grouped(x: np.ndarray) -> np.ndarray:
+        g = x.reshape(n_groups, lanes, kernels.COLUMN_WORDS, 8).transpose(0, 2, 1, 3)
+        return np.ascontiguousarray(g).ravel()
+
     ref = np.abs(a[:, None, :].astype(np.int64) - b[None, :, :]).sum(axis=2)
-    for j in range(12 - n_pairs + 1):
-        for q in range(n_pairs):
-            np.testing.assert_array_equal(got[:, j, q], ref[:, j + q])
-    assert ref.max() == 160 * 255
+    assert ref.max() == width * 255
+    run = _sad_rows_runner(lanes)
+    for g0, n_g in [(0, n_groups), (2, 2), (4, 1)]:
+        out = np.zeros(a.shape[0] * b.shape[0], np.uint16)
+        run(grouped(a), grouped(b), a.shape[0], g0, n_g, out)
+        got = out.reshape(a.shape[0], b.shape[0])
+        cols = slice(g0 * lanes, (g0 + n_g) * lanes)
+        np.testing.assert_array_equal(got[:, cols], ref[:, cols])
+        assert not got[:, : g0 * lanes].any() and not got[:, (g0 + n_g) * lanes :].any()
 
 
 def test_vector_forms_follow_numbas_target(monkeypatch) -> None:
@@ -426,16 +438,16 @@ def test_vector_forms_follow_numbas_target(monkeypatch) -> None:
 def test_kernel_buffers_are_cache_line_aligned(mw) -> None:
     from floorbot.vision import _minwarp_kernels as kernels
 
-    for shape in [(3,), (5, 288, 160), (36, 288, 3, 96)]:
+    for shape in [(3,), (5, 36, 18, 8, 8), (36, 288, 3, 96)]:
         x = kernels.aligned_empty(shape, np.uint8)
         assert x.shape == shape and x.flags.c_contiguous and x.ctypes.data % 64 == 0
     assert kernels.aligned_empty((7, 3), np.int32).ctypes.data % 64 == 0
     image = mw.prepare(np.random.default_rng(0).integers(0, 256, (48, 288), dtype=np.uint8))
     stack = mw.scale_plane_stack(image, image)
-    assert image.columns.ctypes.data % 64 == 0 and stack.shuffled.ctypes.data % 64 == 0
+    assert image.column_groups.ctypes.data % 64 == 0 and stack.shuffled.ctypes.data % 64 == 0
 
 
-@pytest.mark.parametrize("sad_kernel", [True, False], ids=["avx2-psadbw", "portable"])
+@pytest.mark.parametrize("sad_kernel", [True, False], ids=["psadbw", "portable"])
 def test_column_distance_kernels_match_numpy_reference(mw, kernel_cases, sad_kernel):
     """Both column-distance kernels reproduce the definition bit for bit, in both layouts."""
     if sad_kernel and not mw._sad_kernel:
@@ -617,7 +629,7 @@ def test_swapped_pair_gives_inverse(mw, pairs):
     assert max(eo) <= 7.5
 
 
-@pytest.mark.parametrize("sad_kernel", [True, False], ids=["avx2-fused", "portable-swap_stack"])
+@pytest.mark.parametrize("sad_kernel", [True, False], ids=["psadbw-fused", "portable-swap_stack"])
 def test_swapped_stack_is_the_exchanged_pairs_stack(kernel_cases, sad_kernel):
     """The double search's stack, derived from the pair's own (written by the AVX2 distance
     kernel beside it, or by ``swap_stack`` after the portable one), equals the stack computed
@@ -632,6 +644,26 @@ def test_swapped_stack_is_the_exchanged_pairs_stack(kernel_cases, sad_kernel):
         assert fwd.swapped is not None
         np.testing.assert_array_equal(fwd.swapped, back.distances)
         np.testing.assert_array_equal(fwd.swapped_shuffled, back.shuffled)
+
+
+@pytest.mark.parametrize("size", [(180, 36, 30), (100, 50, 20)], ids=["w180", "w100"])
+def test_psadbw_kernel_equals_portable_kernel_on_other_geometries(size):
+    """Widths that are no multiple of 16 or of the lane count (scalar transposes, a padded
+    last group), other bearing steps (5 and 2 columns) and fewer rows: the vpsadbw kernel and
+    the portable one give the same stacks, and the same exchanged pair's stacks."""
+    w, n_alpha, h = size
+    params = MinWarpingParams(image_width_px=w, image_height_px=h, n_alpha=n_alpha, n_psi=n_alpha)
+    fast, portable = MinWarping(params), MinWarping(params)
+    if not fast._sad_kernel:
+        pytest.skip("no AVX2 on this machine")
+    portable._sad_kernel = False
+    rng = np.random.default_rng(w)
+    imgs = [rng.integers(0, 256, (h, w), dtype=np.uint8) for _ in range(2)]
+    imgs[1][:, : w // 3] = 0  # edge-free columns: the normalization's zero denominators
+    a, b = (fast.prepare(x) for x in imgs)
+    got, ref = fast.scale_plane_stack(a, b), portable.scale_plane_stack(a, b)
+    np.testing.assert_array_equal(got.shuffled, ref.shuffled)
+    np.testing.assert_array_equal(got.swapped_shuffled, ref.swapped_shuffled)
 
 
 def test_double_search_is_exactly_symmetric(pairs):

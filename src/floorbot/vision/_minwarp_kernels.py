@@ -5,7 +5,7 @@ All kernels are ``@njit(cache=True, nogil=True)`` single-threaded loops (no ``pa
 innermost loops (contiguous arrays, indices numba knows to be non-negative, no slice assignments
 in hot loops). Where LLVM cannot find the vector code by itself, small numba intrinsics emit it:
 
-* ``_sad_intrinsic`` -- ``vpsadbw`` (``llvm.x86.avx2.psad.bw``, x86-64 with AVX2 only; on
+* ``_sad_rows_intrinsic`` -- ``vpsadbw`` (``llvm.x86.avx2.psad.bw``, x86-64 with AVX2 only; on
   64-byte vectors, ``llvm.x86.avx512.psad.bw.512``, where the target has AVX-512BW) for the
   column distances, :func:`column_distances_sad`. :func:`column_distances` is the portable
   row-major kernel with bit-identical results, used where AVX2 is missing;
@@ -24,9 +24,11 @@ Index conventions (shared with ``minwarp.py``):
   columns ``i = x + step a`` of all bearings ``a`` of a template column x form one contiguous row
   (rotated by ``x // step``); planes ``j K + k`` hold minima over windows of ``2**j``
   consecutive deltas. :func:`column_distances_sad` writes planes ``k < K`` directly.
-* Column-major edge layout (``PreparedImage.columns``): ``cols[m, j]`` holds the ``R`` values
-  ``e+`` of column j, then its ``R`` values ``e-``, then its ``R`` values ``|e| = e+ + e-``, then
-  zeros up to ``COLUMN_BYTES`` (``3 R <= COLUMN_BYTES``).
+* Grouped column layout (``PreparedImage.column_groups``, :func:`column_groups`): a column j
+  holds the ``R`` values ``e+`` of column j, then its ``R`` values ``e-``, then its ``R`` values
+  ``|e| = e+ + e-``, then zeros up to ``COLUMN_WORDS`` 8-byte words (``3 R <= 8 COLUMN_WORDS``);
+  ``L = SAD_LANES`` consecutive columns form a group ``groups[m, j // L, c, j % L]`` in which
+  word c of all L columns is contiguous (one vector of ``8 L`` bytes).
 * Template in CSR form: entries ``t_start[x] .. t_start[x] + t_len[x] - 1`` of ``t_y`` (parallax in
   columns, signed) and ``t_k`` (scale plane) for relative column ``x = (i - j_alpha) mod w``.
 """
@@ -46,8 +48,8 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 UINT8_MAX = 255
-COLUMN_BYTES = 160  # bytes per column in the column-major layout: 5 AVX2 vectors, 3 R <= 160
-SAD_PAIRS = 8  # column pairs per call of the SAD intrinsic (one snapshot column, 8 deltas)
+COLUMN_WORDS = 18  # 8-byte words per column in the grouped column layout: 3 R <= 144
+SAD_CHUNK_BYTES = 9216  # current-view bytes compared with every snapshot column per pass (L1)
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
@@ -141,128 +143,92 @@ def wide_sad_available() -> bool:
     return sad_kernel_available() and _target_has("avx512bw")
 
 
-def _sad_intrinsic(n_pairs: int, wide: bool = False) -> Any:
-    """Numba intrinsic ``f(a, ia, b, ib, out, io)`` for ``n_pairs`` column pairs.
+def sad_lanes() -> int:
+    """Columns per group of the grouped column layout: 8 (one 64-byte ``vpsadbw`` per group and
+    8-byte word) where the target has AVX-512BW, else 4 (32-byte vectors, AVX2)."""
+    return 8 if wide_sad_available() else 4
 
-    ``a`` and ``b`` are flat uint8 arrays of ``COLUMN_BYTES``-byte columns, ``ia`` / ``ib`` the
-    offsets of the first byte of snapshot column i and of current column j. Writes the sums of
-    absolute differences ``SAD(a_i, b_{j + q})`` over all ``COLUMN_BYTES`` bytes, as uint16, to
-    ``out[io + q]`` for ``q < n_pairs`` (current columns ``j + q`` are consecutive in ``b``; one
-    vector store).
 
-    ``vpsadbw`` sums 8 byte differences into each 64-bit lane: one ``llvm.x86.avx2.psad.bw`` per
-    32 bytes, or with ``wide`` (AVX-512BW) one ``llvm.x86.avx512.psad.bw.512`` per 64 bytes for
-    the first 128 bytes of a column and the AVX2 form for the last 32. ``vpsadbw`` is the
-    bottleneck (Intel issues it on one port only), so the reduction avoids the shuffles that
-    share its port: the lanes of 4 pairs are packed into one
-    vector by 64-bit shifts (pair q at bit ``16 q`` of every lane; a lane holds at most
-    ``COLUMN_BYTES * 255 < 2**16``) and then summed as uint16, which leaves one 128-bit
-    extraction per 4 pairs (``n_pairs`` 8, ``SAD_PAIRS``). Other ``n_pairs`` extract and add the
-    lanes of each pair.
+def _sad_rows_intrinsic(lanes: int, n_words: int) -> Any:
+    """Numba intrinsic ``f(a, ia, b, ib, n_groups, out, io)``: sums of absolute differences of
+    one snapshot column against ``n_groups`` groups of ``lanes`` current-view columns.
+
+    ``a`` and ``b`` are flat uint8 arrays in the grouped layout of :func:`column_groups` (a group
+    is ``n_words`` rows of ``lanes`` 8-byte words, word c of its ``lanes`` columns side by side).
+    ``ia`` is the offset of word 0 of the snapshot column (its words are ``8 lanes`` bytes
+    apart), ``ib`` the offset of the first group. Writes ``SAD(a, column l of group g)`` as
+    uint16 to ``out[io + lanes g + l]``.
+
+    Each word of the snapshot column is broadcast to all lanes once, into a register; then
+    one ``vpsadbw`` per word sums the 8 byte differences of all ``lanes`` columns of a group at
+    once (``llvm.x86.avx512.psad.bw.512`` for 8 lanes, ``llvm.x86.avx2.psad.bw`` for 4), and
+    the ``n_words`` partial sums are added lane by lane: no horizontal reduction, one
+    truncating store per group. A column holds at most ``8 n_words * 255 < 2**16``.
     """
-    n_vec = COLUMN_BYTES // 32
-    n_wide = 2 if wide else 0  # 64-byte chunks at the start of a column
-    if wide and COLUMN_BYTES != 160:
-        raise ValueError("the wide SAD intrinsic is written for 160-byte columns")
+    if lanes not in (4, 8):
+        raise ValueError(f"lanes must be 4 or 8, got {lanes}")
+    name = "llvm.x86.avx512.psad.bw.512" if lanes == 8 else "llvm.x86.avx2.psad.bw"
+    group_bytes = 8 * lanes * n_words
 
     @intrinsic
-    def sad(typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, out: Any, io: Any) -> Any:
-        sig = types.void(a, ia, b, ib, out, io)
+    def sad_rows(
+        typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, n_groups: Any, out: Any, io: Any
+    ) -> Any:
+        sig = types.void(a, ia, b, ib, n_groups, out, io)
 
         def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
             i8, i16, i32, i64 = (llvm_ir.IntType(n) for n in (8, 16, 32, 64))
-            v32x8, v64x8 = llvm_ir.VectorType(i8, 32), llvm_ir.VectorType(i8, 64)
-            v4x64, v8x64 = llvm_ir.VectorType(i64, 4), llvm_ir.VectorType(i64, 8)
+            v_bytes = llvm_ir.VectorType(i8, 8 * lanes)
+            v_words = llvm_ir.VectorType(i64, lanes)
             psad = cgutils.get_or_insert_function(
-                builder.module, llvm_ir.FunctionType(v4x64, [v32x8, v32x8]), "llvm.x86.avx2.psad.bw"
-            )
-            psad512 = (
-                cgutils.get_or_insert_function(
-                    builder.module,
-                    llvm_ir.FunctionType(v8x64, [v64x8, v64x8]),
-                    "llvm.x86.avx512.psad.bw.512",
-                )
-                if wide
-                else None
+                builder.module, llvm_ir.FunctionType(v_words, [v_bytes, v_bytes]), name
             )
 
             def data(k: int) -> Any:
                 arr = context.make_array(signature.args[k])(context, builder, args[k])
                 return builder.gep(arr.data, [args[k + 1]])
 
-            def load(ptr: Any, offset: int, vt: Any) -> Any:
-                p = builder.gep(ptr, [llvm_ir.Constant(i64, offset)])
-                return builder.load(builder.bitcast(p, vt.as_pointer()), align=1)
+            def const(x: int) -> Any:
+                return llvm_ir.Constant(i64, x)
 
-            def shuffle(x: Any, y: Any, mask: list[int]) -> Any:
-                m = llvm_ir.Constant(llvm_ir.VectorType(i32, len(mask)), mask)
-                return builder.shuffle_vector(x, y, m)
-
-            def halves_added(x: Any, n: int) -> Any:  # x (n lanes) -> lo + hi (n / 2 lanes)
-                return builder.add(
-                    shuffle(x, x, list(range(n // 2))), shuffle(x, x, list(range(n // 2, n)))
+            pa, pb, po = data(0), data(2), data(5)
+            splat = llvm_ir.Constant(llvm_ir.VectorType(i32, lanes), [0] * lanes)
+            words = []  # the snapshot column's words, each broadcast to all lanes
+            for c in range(n_words):
+                p = builder.bitcast(builder.gep(pa, [const(8 * lanes * c)]), i64.as_pointer())
+                v = builder.insert_element(
+                    llvm_ir.Constant(v_words, None), builder.load(p, align=1), const(0)
                 )
-
-            def shl(x: Any, vt: Any, bits: int) -> Any:
-                return builder.shl(x, llvm_ir.Constant(vt, [bits] * vt.count))
-
-            pa, pb, po = data(0), data(2), data(4)
-            a_wide = [load(pa, 64 * c, v64x8) for c in range(n_wide)]
-            a_vec = [load(pa, 32 * c, v32x8) for c in range(2 * n_wide, n_vec)]
-            wide_sums, sums = [], []  # per pair: v8x64 (or None), v4x64
-            for q in range(n_pairs):
-                o = q * COLUMN_BYTES
-                acc = None
-                for c, av in enumerate(a_wide):
-                    s = builder.call(psad512, [av, load(pb, o + 64 * c, v64x8)])
-                    acc = s if acc is None else builder.add(acc, s)
-                wide_sums.append(acc)
-                acc = None
-                for c, av in enumerate(a_vec):
-                    s = builder.call(psad, [av, load(pb, o + 32 * (2 * n_wide + c), v32x8)])
-                    acc = s if acc is None else builder.add(acc, s)
-                sums.append(acc)
-            if n_pairs == 8:
-                parts = []  # per group of 4 pairs: v8x16, lanes 0-3 + lanes 4-7 = the 4 sums
-                for g in range(0, n_pairs, 4):
-                    packed = sums[g]
-                    for q in range(1, 4):
-                        packed = builder.or_(packed, shl(sums[g + q], v4x64, 16 * q))
-                    p16 = builder.bitcast(packed, llvm_ir.VectorType(i16, 16))
-                    if wide:
-                        wp = wide_sums[g]
-                        for q in range(1, 4):
-                            wp = builder.or_(wp, shl(wide_sums[g + q], v8x64, 16 * q))
-                        w16 = builder.bitcast(wp, llvm_ir.VectorType(i16, 32))
-                        p16 = builder.add(p16, halves_added(w16, 32))
-                    parts.append(halves_added(p16, 16))
-                x0, x1 = parts  # the sums: lanes 0-3 of both parts plus lanes 4-7 of both
-                lo = shuffle(x0, x1, [0, 1, 2, 3, 8, 9, 10, 11])
-                hi = shuffle(x0, x1, [4, 5, 6, 7, 12, 13, 14, 15])
-                vec = builder.add(lo, hi)
-            else:
-                vec = llvm_ir.Constant(llvm_ir.VectorType(i16, n_pairs), None)
-                for q in range(n_pairs):
-                    lanes = sums[q]
-                    if wide:
-                        lanes = builder.add(lanes, halves_added(wide_sums[q], 8))
-                    e = [builder.extract_element(lanes, llvm_ir.Constant(i32, x)) for x in range(4)]
-                    total = builder.add(builder.add(e[0], e[1]), builder.add(e[2], e[3]))
-                    vec = builder.insert_element(
-                        vec, builder.trunc(total, i16), llvm_ir.Constant(i32, q)
+                words.append(builder.bitcast(builder.shuffle_vector(v, v, splat), v_bytes))
+            with cgutils.for_range(builder, args[4]) as loop:
+                base = builder.gep(pb, [builder.mul(loop.index, const(group_bytes))])
+                parts = []
+                for c in range(n_words):
+                    p = builder.bitcast(
+                        builder.gep(base, [const(8 * lanes * c)]), v_bytes.as_pointer()
                     )
-            builder.store(vec, builder.bitcast(po, vec.type.as_pointer()), align=2)
+                    parts.append(builder.call(psad, [words[c], builder.load(p, align=1)]))
+                while len(parts) > 1:  # a balanced tree of lane-wise adds
+                    pairs = [
+                        builder.add(x, y) for x, y in zip(parts[::2], parts[1::2], strict=False)
+                    ]
+                    parts = pairs + ([parts[-1]] if len(parts) % 2 else [])
+                q = builder.gep(po, [builder.mul(loop.index, const(lanes))])
+                v16 = llvm_ir.VectorType(i16, lanes)
+                builder.store(
+                    builder.trunc(parts[0], v16), builder.bitcast(q, v16.as_pointer()), align=2
+                )
             return context.get_dummy_value()
 
         return sig, codegen
 
-    return sad
+    return sad_rows
 
 
+SAD_LANES = sad_lanes()
 # numba's cache is keyed by the target CPU and its features, so a cached kernel compiled with
-# the wide form is never loaded on a CPU without AVX-512BW
-_sad_block = _sad_intrinsic(SAD_PAIRS, wide=wide_sad_available())
-_sad_one = _sad_intrinsic(1)
+# 8 lanes (AVX-512BW) is never loaded on a CPU without AVX-512BW
+_sad_rows = _sad_rows_intrinsic(SAD_LANES, COLUMN_WORDS)
 
 
 def _min_rows_intrinsic(lanes: int) -> Any:
@@ -366,7 +332,6 @@ def _transpose_intrinsic(n: int, bits: int) -> Any:
 
 
 _transpose16 = _transpose_intrinsic(16, 8)  # 16 x 16 uint8
-_transpose8 = _transpose_intrinsic(8, 16)  # 8 x 8 uint16
 
 
 def _deinterleave3_typer(
@@ -426,21 +391,30 @@ def magnified_edges(src, rows, edges, abs_sums):
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def column_layout(edges, cols):
-    """Column-major layout ``cols`` (M, w, COLUMN_BYTES) uint8 of ``edges`` (M, 2R, w) uint8
-    (see the module docstring): ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows, zero padding.
+def column_groups(edges, groups):
+    """Grouped column layout ``groups`` (M, G, COLUMN_WORDS, L, 8) uint8 of ``edges`` (M, 2R, w)
+    uint8 (see the module docstring): column ``j = L g + l`` of magnification m is
+    ``groups[m, g, :, l, :]``, its ``e+`` rows, ``e-`` rows, ``|e| = e+ + e-`` rows and zero
+    padding, as ``COLUMN_WORDS`` words of 8 bytes; columns ``w <= j < L G`` are zero.
 
-    The rows are first stacked row-major (padded to a multiple of 16), then transposed in
-    16 x 16 byte blocks (``_transpose16``; a scalar loop if w is not a multiple of 16).
+    The rows are stacked row-major, transposed in 16 x 16 byte blocks (``_transpose16``; a
+    scalar loop if w is not a multiple of 16) into whole columns, and the columns' words are
+    then interleaved group by group.
     """
     n_mag = edges.shape[0]
     rows = edges.shape[1] // 2
     w = edges.shape[2]
-    width = cols.shape[2]
-    n_t = min((3 * rows + 15) // 16 * 16, width)
+    n_groups = groups.shape[1]
+    n_words = groups.shape[2]
+    lanes = groups.shape[3]
+    width = 8 * n_words  # bytes per column
+    n_t = (3 * rows + 15) // 16 * 16
     stacked = np.zeros((n_t, w), np.uint8)
+    cols = np.zeros((lanes * n_groups, max(width, n_t)), np.uint8)
     flat_t = stacked.ravel()
     flat_cols = cols.ravel()
+    words_in = cols.view(np.uint64)  # (L G, width / 8 or more) words of each column
+    words_out = groups.reshape(n_mag, n_groups, n_words, lanes * 8).view(np.uint64)
     for m in range(n_mag):
         for r in range(rows):
             pos = edges[m, r]
@@ -454,99 +428,114 @@ def column_layout(edges, cols):
                 t_pos[j] = p
                 t_neg[j] = n
                 t_abs[j] = p + n
-        if w % 16 == 0 and n_t % 16 == 0:
+        if w % 16 == 0:
             for r0 in range(0, n_t, 16):
                 for j0 in range(0, w, 16):
                     _transpose16(
-                        flat_t, r0 * w + j0, w, flat_cols, (m * w + j0) * width + r0, width
+                        flat_t, r0 * w + j0, w, flat_cols, j0 * cols.shape[1] + r0, cols.shape[1]
                     )
         else:
             for j in range(w):
                 for r in range(n_t):
-                    cols[m, j, r] = stacked[r, j]
-        for j in range(w):
-            cols[m, j, n_t:] = 0
+                    cols[j, r] = stacked[r, j]
+        for g in range(n_groups):
+            for c in range(n_words):
+                out = words_out[m, g, c]
+                for lane in range(lanes):
+                    out[lane] = words_in[lanes * g + lane, c]
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
 def column_distances_sad(
-    s_cols, s_sums, c_cols, c_sums2, plane_s, plane_c, post_scale, stack, swapped
+    s_groups, s_sums, c_groups, c_sums, plane_s, plane_c, post_scale, stack, swapped
 ):
-    """:func:`column_distances` from the column-major layouts with ``vpsadbw`` (AVX2 only),
-    written in search layout: ``stack[k, delta, res, q] = d_k(i, (i + delta) mod w)`` for
-    ``i = res + step q`` (``stack`` (K, w, step, n_alpha) uint8).
+    """:func:`column_distances` from the grouped column layouts with ``vpsadbw`` (x86-64 with
+    AVX2; 8 lanes with AVX-512BW), written in search layout: ``stack[k, delta, res, q] =
+    d_k(i, (i + delta) mod w)`` for ``i = res + step q`` (``stack`` (K, w, step, n_alpha) uint8).
 
     Unless ``swapped`` is empty, it (same shape) receives the exchanged pair's stack as well,
-    what :func:`swap_stack` derives: the normalized row of plane k and parallax delta, rotated by
+    what :func:`swap_stack` derives: the row of plane k and parallax delta, rotated by
     ``delta' = -delta mod w`` (one contiguous read from the row written twice), is row delta' of
-    plane K-1-k there. Writing it while the row is in L1 replaces a second pass over the stack.
+    plane K-1-k there.
 
-    ``s_cols`` / ``c_cols`` (M, w, COLUMN_BYTES) uint8 are the layouts of :func:`column_layout`,
-    ``s_sums`` (M, w) and ``c_sums2`` (M, 2w) float32 the column sums of ``|e|`` (the current
-    view's repeated twice). The SAD of two columns in this layout is
-    ``sum_r |a+ - b+| + |a- - b-| + ||a| - |b||`` = SAD + SADA of the signed edges (e+ and e-
-    are never both non-zero, so ``|a+ - b+| + |a- - b-| = |a - b|``), i.e. twice the uint16 sum
-    of :func:`column_distances`; the normalization is the same float32 expression, so the values
-    are bit-identical. One snapshot column is compared with ``SAD_PAIRS`` consecutive deltas per
-    call; the deltas of a block are normalized (and re-ordered into the search layout) while
-    their sums are in L1.
+    ``s_groups`` / ``c_groups`` (M, G, COLUMN_WORDS, L, 8) uint8 are the layouts of
+    :func:`column_groups`, ``s_sums`` / ``c_sums`` (M, w) float32 the column sums of ``|e|``.
+    The SAD of two columns in this layout is ``sum_r |a+ - b+| + |a- - b-| + ||a| - |b||`` =
+    SAD + SADA of the signed edges (e+ and e- are never both non-zero, so ``|a+ - b+| + |a- -
+    b-| = |a - b|``), i.e. twice the uint16 sum of :func:`column_distances`; the normalization is
+    the same float32 expression, so the values are bit-identical.
+
+    Per plane: the sums of every snapshot column i against all current-view columns j, in
+    blocks of ``SAD_CHUNK_BYTES`` of the current view (which stay in L1 while all i pass);
+    then per i the normalized row, rotated to ``E[i, delta] = d(i, i + delta)``; then E is
+    transposed (16 x 16 byte blocks) to the rows of constant delta that the search layout
+    splits by residue.
     """
+    if s_groups.shape[3] != SAD_LANES or c_groups.shape[3] != SAD_LANES:
+        raise ValueError("column groups of another lane count than the SAD kernel's")
     n_planes = plane_s.shape[0]
-    w = s_cols.shape[1]
-    width = s_cols.shape[2]
-    flat_s = s_cols.ravel()
-    flat_c = c_cols.ravel()
+    n_groups = s_groups.shape[1]
+    lanes = s_groups.shape[3]
+    w = stack.shape[1]
+    group_bytes = s_groups.shape[2] * lanes * 8
+    mag_bytes = n_groups * group_bytes
+    chunk = max(1, SAD_CHUNK_BYTES // group_bytes)
+    n_j = n_groups * lanes  # current-view columns with the padding of the last group
+    flat_s = s_groups.ravel()
+    flat_c = c_groups.ravel()
     flat_out = stack.ravel()
-    sums_t = np.empty(SAD_PAIRS * w, np.uint16)
-    sums = np.empty(SAD_PAIRS * w, np.uint16)
-    row = np.empty(2 * w, np.uint8)  # the normalized row, twice (for the swapped rotation)
     flat_sw = swapped.ravel()
     with_swapped = swapped.shape[0] > 0
+    sums = np.empty(w * n_j, np.uint16)  # sums[i, j]
+    rotated = np.empty(w * w, np.uint8)  # E[i, delta]
+    by_delta = np.empty(w * w, np.uint8)  # E transposed: [delta, i]
+    row = np.empty(2 * w, np.uint8)  # a row of by_delta, twice (for the swapped rotation)
     one = np.float32(1.0)
     half = np.float32(0.5)
     top = np.float32(255.0)
     for k in range(n_planes):
-        a0 = plane_s[k] * w * width
-        b0 = plane_c[k] * w * width
+        a0 = plane_s[k] * mag_bytes
+        b0 = plane_c[k] * mag_bytes
         sa = s_sums[plane_s[k]]
-        sb = c_sums2[plane_c[k]]
-        for d0 in range(0, w, SAD_PAIRS):
-            n_d = min(SAD_PAIRS, w - d0)
-            for i in range(w):  # sums_t[i, d]: the deltas of one column are contiguous
-                j = i + d0
-                if j >= w:
-                    j -= w
-                ia = a0 + i * width
-                o = i * SAD_PAIRS
-                if n_d == SAD_PAIRS and j + SAD_PAIRS <= w:
-                    _sad_block(flat_s, ia, flat_c, b0 + j * width, sums_t, o)
-                else:  # the deltas of this block wrap around the current view
-                    for d in range(n_d):
-                        jd = j + d
-                        if jd >= w:
-                            jd -= w
-                        _sad_one(flat_s, ia, flat_c, b0 + jd * width, sums_t, o + d)
-            if w % SAD_PAIRS == 0:  # sums[d, i] = sums_t[i, d] in 8 x 8 blocks
-                for i0 in range(0, w, SAD_PAIRS):
-                    _transpose8(sums_t, i0 * SAD_PAIRS, SAD_PAIRS, sums, i0, w)
-            else:
+        sb = c_sums[plane_c[k]]
+        for g0 in range(0, n_groups, chunk):
+            n_g = min(chunk, n_groups - g0)
+            for i in range(w):
+                ia = a0 + (i // lanes) * group_bytes + (i % lanes) * 8
+                _sad_rows(
+                    flat_s, ia, flat_c, b0 + g0 * group_bytes, n_g, sums, i * n_j + g0 * lanes
+                )
+        for i in range(w):
+            acc = sums[i * n_j : i * n_j + w]
+            e = rotated[i * w : (i + 1) * w]
+            sai = sa[i]
+            for j in range(w):  # the normalized row in current-view order
+                den = max(sai + sb[j], one)
+                val = np.float32(np.uint16(acc[j] >> 1)) * post_scale / den + half
+                row[j] = np.uint8(min(val, top))
+            n_hi = w - i  # rotated: E[i, delta] = row[(i + delta) mod w]
+            for d in range(n_hi):
+                e[d] = row[i + d]
+            e_lo = e[n_hi:]
+            for d in range(i):
+                e_lo[d] = row[d]
+        if w % 16 == 0:
+            for i0 in range(0, w, 16):
+                for d0 in range(0, w, 16):
+                    _transpose16(rotated, i0 * w + d0, w, by_delta, d0 * w + i0, w)
+        else:
+            for i in range(w):
+                for delta in range(w):
+                    by_delta[delta * w + i] = rotated[i * w + delta]
+        for delta in range(w):
+            _search_layout_row(by_delta, delta * w, stack, flat_out, k, delta)
+            if with_swapped:
+                src = by_delta[delta * w : (delta + 1) * w]
                 for i in range(w):
-                    for d in range(n_d):
-                        sums[d * w + i] = sums_t[i * SAD_PAIRS + d]
-            for d in range(n_d):
-                delta = d0 + d
-                acc = sums[d * w : (d + 1) * w]
-                sbd = sb[delta : delta + w]
-                for i in range(w):
-                    den = max(sa[i] + sbd[i], one)
-                    val = np.float32(np.uint16(acc[i] >> 1)) * post_scale / den + half
-                    row[i] = np.uint8(min(val, top))
-                _search_layout_row(row, 0, stack, flat_out, k, delta)
-                if with_swapped:
-                    for i in range(w):
-                        row[w + i] = row[i]
-                    dp = w - delta if delta > 0 else 0
-                    _search_layout_row(row, dp, swapped, flat_sw, n_planes - 1 - k, dp)
+                    row[i] = src[i]
+                    row[w + i] = src[i]
+                dp = w - delta if delta > 0 else 0
+                _search_layout_row(row, dp, swapped, flat_sw, n_planes - 1 - k, dp)
 
 
 @njit(cache=True, nogil=True, boundscheck=False, inline="always")

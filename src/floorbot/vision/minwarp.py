@@ -249,21 +249,25 @@ class PreparedImage:
         return self.edges[:, :rows].astype(np.int16) - self.edges[:, rows:].astype(np.int16)
 
     @cached_property
-    def columns(self) -> NDArray[np.uint8]:
-        """(M, w, 160) uint8 column-major copy of the edges, computed once on first use.
+    def column_groups(self) -> NDArray[np.uint8]:
+        """(M, G, 18, L, 8) uint8 grouped column layout of the edges, computed once on first use.
 
         Column j of magnification m holds its H-1 values ``e+``, its H-1 values ``e-`` and its
-        H-1 values ``|e|``, then zeros (the layout of the AVX2 column-distance kernel; for
-        images of at most 54 rows).
+        H-1 values ``|e|``, then zeros, as 18 words of 8 bytes; ``L`` consecutive columns (8
+        where numba targets AVX-512BW, else 4) form a group, in which word c of all L columns is
+        contiguous (the layout of the ``vpsadbw`` column-distance kernel; for images of at most
+        49 rows; ``G = ceil(w / L)``, padding columns zero).
         """
         m, rows2, w = self.edges.shape
-        if 3 * (rows2 // 2) > _k.COLUMN_BYTES:
+        if 3 * (rows2 // 2) > 8 * _k.COLUMN_WORDS:
             raise ImageFormatError(
-                "PreparedImage", f"column layout holds at most 54 rows, got {rows2 // 2 + 1}"
+                "PreparedImage",
+                f"grouped column layout holds at most 49 rows, got {rows2 // 2 + 1}",
             )
-        cols = _k.aligned_empty((m, w, _k.COLUMN_BYTES), np.uint8)
-        _k.column_layout(self.edges, cols)
-        return cols
+        lanes = _k.SAD_LANES
+        groups = _k.aligned_empty((m, -(-w // lanes), _k.COLUMN_WORDS, lanes, 8), np.uint8)
+        _k.column_groups(self.edges, groups)
+        return groups
 
 
 @dataclass(frozen=True, eq=False)
@@ -494,7 +498,7 @@ class MinWarping:
         self._scratch = threading.local()
         # the AVX2 kernel where it compiles and the column fits its layout (bit-identical results)
         self._sad_kernel = (
-            _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= _k.COLUMN_BYTES
+            _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= 8 * _k.COLUMN_WORDS
         )
 
     def __getstate__(self) -> dict[str, object]:
@@ -651,21 +655,21 @@ class MinWarping:
     ) -> bool:
         """Fill ``out`` (K, w, step, n_alpha) with the distances in search layout.
 
-        The AVX2 kernel also fills ``swapped`` (same shape) with the exchanged pair's distances,
-        if given, and returns True; the portable kernel leaves that to ``swap_stack`` (False).
+        The ``vpsadbw`` kernel also fills ``swapped`` (same shape) with the exchanged pair's
+        distances, if given, and returns True; the portable kernel leaves that to ``swap_stack``
+        (False).
         """
         p = self.params
         w, step, n_a = p.image_width_px, p.alpha_step_cols, p.n_alpha
         post_scale = np.float32(p.post_scale)
         s_sums = snapshot.abs_sums.astype(np.float32)
         c_sums = current.abs_sums.astype(np.float32)
-        c_sums2 = np.concatenate([c_sums, c_sums], axis=1)
         if self._sad_kernel:
             _k.column_distances_sad(
-                snapshot.columns,
+                snapshot.column_groups,
                 s_sums,
-                current.columns,
-                c_sums2,
+                current.column_groups,
+                c_sums,
                 self._plane_s,
                 self._plane_c,
                 post_scale,
@@ -678,7 +682,7 @@ class MinWarping:
             snapshot.edges,
             s_sums,
             np.concatenate([current.edges, current.edges], axis=2),
-            c_sums2,
+            np.concatenate([c_sums, c_sums], axis=1),
             self._plane_s,
             self._plane_c,
             post_scale,
