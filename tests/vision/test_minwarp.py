@@ -373,45 +373,60 @@ def _sad_rows_runner(lanes: int) -> Any:
     sad_rows = kernels._sad_rows_intrinsic(lanes, kernels.COLUMN_WORDS)
 
     @njit
-    def run(a: np.ndarray, b: np.ndarray, n_a: int, g0: int, n_g: int, out: np.ndarray) -> None:
+    def run(a, b, n_a, g0, n_g, sb, sa, post_scale, out):
         group = kernels.COLUMN_WORDS * lanes * 8
+        n_b = out.shape[0] // n_a
         for i in range(n_a):
             ia = (i // lanes) * group + (i % lanes) * 8
-            sad_rows(a, ia, b, g0 * group, n_g, out, i * out.shape[0] // n_a + g0 * lanes)
+            io = i * n_b + g0 * lanes
+            sad_rows(a, ia, b, g0 * group, n_g, sb, g0 * lanes, sa[i], post_scale, out, io)
 
     return run
 
 
 @pytest.mark.parametrize("lanes", [4, 8], ids=["avx2", "avx512bw"])
 def test_sad_rows_intrinsic_matches_numpy(lanes: int) -> None:
-    """Both forms of the vpsadbw intrinsic (4 lanes of AVX2, 8 of AVX-512BW) sum the absolute
-    differences of whole 144-byte columns exactly, up to the largest sum (all 144 bytes 255
-    against 0), for any run of groups."""
+    """Both forms of the vpsadbw intrinsic (4 lanes of AVX2, 8 of AVX-512BW) give, for any run
+    of groups, the float32 normalization of the exact sums of absolute differences of whole
+    144-byte columns: with unit denominators and small bytes the sums themselves (halved),
+    with the full byte range (up to all 144 bytes 255 against 0) and random column sums the
+    same bytes as NumPy's float32 arithmetic."""
     from floorbot.vision import _minwarp_kernels as kernels
 
     if not kernels.sad_kernel_available() or (lanes == 8 and not kernels.wide_sad_available()):
         pytest.skip("no AVX2 / AVX-512BW on this machine")
     width = 8 * kernels.COLUMN_WORDS
     n_groups = 5
+    n = n_groups * lanes
     rng = np.random.default_rng(lanes)
-    a = rng.integers(0, 256, (n_groups * lanes, width), dtype=np.uint8)
-    b = rng.integers(0, 256, (n_groups * lanes, width), dtype=np.uint8)
-    a[0], b[3], b[4] = 255, 0, 255  # the extreme sums 36 720 and 0
 
     def grouped(x: np.ndarray) -> np.ndarray:
         g = x.reshape(n_groups, lanes, kernels.COLUMN_WORDS, 8).transpose(0, 2, 1, 3)
         return np.ascontiguousarray(g).ravel()
 
-    ref = np.abs(a[:, None, :].astype(np.int64) - b[None, :, :]).sum(axis=2)
-    assert ref.max() == width * 255
     run = _sad_rows_runner(lanes)
-    for g0, n_g in [(0, n_groups), (2, 2), (4, 1)]:
-        out = np.zeros(a.shape[0] * b.shape[0], np.uint16)
-        run(grouped(a), grouped(b), a.shape[0], g0, n_g, out)
-        got = out.reshape(a.shape[0], b.shape[0])
-        cols = slice(g0 * lanes, (g0 + n_g) * lanes)
-        np.testing.assert_array_equal(got[:, cols], ref[:, cols])
-        assert not got[:, : g0 * lanes].any() and not got[:, (g0 + n_g) * lanes :].any()
+    for top, post_scale, sums_max in [(4, 1.0, 0.0), (256, 255.0, 12000.0)]:
+        a = rng.integers(0, top, (n, width), dtype=np.uint8)
+        b = rng.integers(0, top, (n, width), dtype=np.uint8)
+        if top == 256:
+            a[0], b[3], b[4] = 255, 0, 255  # the extreme sums 36 720 and 0
+        sa = rng.uniform(0.0, sums_max, n).astype(np.float32)
+        sb = rng.uniform(0.0, sums_max, n).astype(np.float32)
+        sad = np.abs(a[:, None, :].astype(np.int64) - b[None, :, :]).sum(axis=2)
+        assert top == 4 or sad.max() == width * 255
+        scale = np.float32(post_scale)
+        den = np.maximum(sa[:, None] + sb[None, :], np.float32(1.0))
+        val = (sad >> 1).astype(np.float32) * scale / den + np.float32(0.5)
+        ref = np.minimum(val, np.float32(255.0)).astype(np.uint8)
+        if top == 4:
+            np.testing.assert_array_equal(ref, sad >> 1)  # small sums pass unchanged
+        for g0, n_g in [(0, n_groups), (2, 2), (4, 1)]:
+            out = np.zeros(n * n, np.uint8)
+            run(grouped(a), grouped(b), n, g0, n_g, sb, sa, scale, out)
+            got = out.reshape(n, n)
+            cols = slice(g0 * lanes, (g0 + n_g) * lanes)
+            np.testing.assert_array_equal(got[:, cols], ref[:, cols])
+            assert not got[:, : g0 * lanes].any() and not got[:, (g0 + n_g) * lanes :].any()
 
 
 def test_vector_forms_follow_numbas_target(monkeypatch) -> None:

@@ -150,20 +150,25 @@ def sad_lanes() -> int:
 
 
 def _sad_rows_intrinsic(lanes: int, n_words: int) -> Any:
-    """Numba intrinsic ``f(a, ia, b, ib, n_groups, out, io)``: sums of absolute differences of
-    one snapshot column against ``n_groups`` groups of ``lanes`` current-view columns.
+    """Numba intrinsic ``f(a, ia, b, ib, n_groups, sb, jb, sa, post_scale, out, io)``: the
+    normalized column distances of one snapshot column against ``n_groups`` groups of
+    ``lanes`` current-view columns.
 
     ``a`` and ``b`` are flat uint8 arrays in the grouped layout of :func:`column_groups` (a group
     is ``n_words`` rows of ``lanes`` 8-byte words, word c of its ``lanes`` columns side by side).
     ``ia`` is the offset of word 0 of the snapshot column (its words are ``8 lanes`` bytes
-    apart), ``ib`` the offset of the first group. Writes ``SAD(a, column l of group g)`` as
-    uint16 to ``out[io + lanes g + l]``.
+    apart), ``ib`` the offset of the first group. With ``S`` the sum of absolute differences of
+    the snapshot column and column ``j = jb + lanes g + l`` (group g, lane l), writes
+    ``min(255, float32(S >> 1) * post_scale / max(sa + sb[j], 1) + 0.5)`` as uint8 to
+    ``out[io + lanes g + l]``: :func:`column_distances`' float32 expression, operation by
+    operation (no fast-math flags, no contraction), so the bytes are the same.
 
     Each word of the snapshot column is broadcast to all lanes once, into a register; then
     one ``vpsadbw`` per word sums the 8 byte differences of all ``lanes`` columns of a group at
     once (``llvm.x86.avx512.psad.bw.512`` for 8 lanes, ``llvm.x86.avx2.psad.bw`` for 4), and
-    the ``n_words`` partial sums are added lane by lane: no horizontal reduction, one
-    truncating store per group. A column holds at most ``8 n_words * 255 < 2**16``.
+    the ``n_words`` partial sums are added lane by lane: no horizontal reduction; the
+    normalization of the group's ``lanes`` sums runs in vector registers too. A column holds
+    at most ``8 n_words * 255 < 2**16``.
     """
     if lanes not in (4, 8):
         raise ValueError(f"lanes must be 4 or 8, got {lanes}")
@@ -172,14 +177,29 @@ def _sad_rows_intrinsic(lanes: int, n_words: int) -> Any:
 
     @intrinsic
     def sad_rows(
-        typingctx: Any, a: Any, ia: Any, b: Any, ib: Any, n_groups: Any, out: Any, io: Any
+        typingctx: Any,
+        a: Any,
+        ia: Any,
+        b: Any,
+        ib: Any,
+        n_groups: Any,
+        sb: Any,
+        jb: Any,
+        sa: Any,
+        post_scale: Any,
+        out: Any,
+        io: Any,
     ) -> Any:
-        sig = types.void(a, ia, b, ib, n_groups, out, io)
+        sig = types.void(a, ia, b, ib, n_groups, sb, jb, sa, post_scale, out, io)
 
         def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
-            i8, i16, i32, i64 = (llvm_ir.IntType(n) for n in (8, 16, 32, 64))
+            i8, i32, i64 = (llvm_ir.IntType(n) for n in (8, 32, 64))
+            f32 = llvm_ir.FloatType()
             v_bytes = llvm_ir.VectorType(i8, 8 * lanes)
             v_words = llvm_ir.VectorType(i64, lanes)
+            v_i32 = llvm_ir.VectorType(i32, lanes)
+            v_f32 = llvm_ir.VectorType(f32, lanes)
+            v_u8 = llvm_ir.VectorType(i8, lanes)
             psad = cgutils.get_or_insert_function(
                 builder.module, llvm_ir.FunctionType(v_words, [v_bytes, v_bytes]), name
             )
@@ -191,15 +211,22 @@ def _sad_rows_intrinsic(lanes: int, n_words: int) -> Any:
             def const(x: int) -> Any:
                 return llvm_ir.Constant(i64, x)
 
-            pa, pb, po = data(0), data(2), data(5)
-            splat = llvm_ir.Constant(llvm_ir.VectorType(i32, lanes), [0] * lanes)
+            zeros = llvm_ir.Constant(llvm_ir.VectorType(i32, lanes), [0] * lanes)
+
+            def splat(x: Any, vt: Any) -> Any:
+                v = builder.insert_element(llvm_ir.Constant(vt, None), x, const(0))
+                return builder.shuffle_vector(v, v, zeros)
+
+            pa, pb, p_sb, po = data(0), data(2), data(5), data(9)
             words = []  # the snapshot column's words, each broadcast to all lanes
             for c in range(n_words):
                 p = builder.bitcast(builder.gep(pa, [const(8 * lanes * c)]), i64.as_pointer())
-                v = builder.insert_element(
-                    llvm_ir.Constant(v_words, None), builder.load(p, align=1), const(0)
-                )
-                words.append(builder.bitcast(builder.shuffle_vector(v, v, splat), v_bytes))
+                words.append(builder.bitcast(splat(builder.load(p, align=1), v_words), v_bytes))
+            sa_v = splat(args[7], v_f32)
+            scale_v = splat(args[8], v_f32)
+            one = llvm_ir.Constant(v_f32, [1.0] * lanes)
+            half = llvm_ir.Constant(v_f32, [0.5] * lanes)
+            top = llvm_ir.Constant(v_f32, [255.0] * lanes)
             with cgutils.for_range(builder, args[4]) as loop:
                 base = builder.gep(pb, [builder.mul(loop.index, const(group_bytes))])
                 parts = []
@@ -213,11 +240,19 @@ def _sad_rows_intrinsic(lanes: int, n_words: int) -> Any:
                         builder.add(x, y) for x, y in zip(parts[::2], parts[1::2], strict=False)
                     ]
                     parts = pairs + ([parts[-1]] if len(parts) % 2 else [])
-                q = builder.gep(po, [builder.mul(loop.index, const(lanes))])
-                v16 = llvm_ir.VectorType(i16, lanes)
-                builder.store(
-                    builder.trunc(parts[0], v16), builder.bitcast(q, v16.as_pointer()), align=2
+                offset = builder.mul(loop.index, const(lanes))
+                half_sums = builder.lshr(
+                    builder.trunc(parts[0], v_i32), llvm_ir.Constant(v_i32, [1] * lanes)
                 )
+                num = builder.fmul(builder.sitofp(half_sums, v_f32), scale_v)
+                sb_p = builder.bitcast(builder.gep(p_sb, [offset]), v_f32.as_pointer())
+                den = builder.fadd(sa_v, builder.load(sb_p, align=4))
+                den = builder.select(builder.fcmp_ordered(">", den, one), den, one)
+                val = builder.fadd(builder.fdiv(num, den), half)
+                val = builder.select(builder.fcmp_ordered("<", val, top), val, top)
+                u8 = builder.trunc(builder.fptosi(val, v_i32), v_u8)
+                q = builder.bitcast(builder.gep(po, [offset]), v_u8.as_pointer())
+                builder.store(u8, q, align=1)
             return context.get_dummy_value()
 
         return sig, codegen
@@ -451,7 +486,9 @@ def column_distances_sad(
 ):
     """:func:`column_distances` from the grouped column layouts with ``vpsadbw`` (x86-64 with
     AVX2; 8 lanes with AVX-512BW), written in search layout: ``stack[k, delta, res, q] =
-    d_k(i, (i + delta) mod w)`` for ``i = res + step q`` (``stack`` (K, w, step, n_alpha) uint8).
+    d_k(i, (i + delta) mod w)`` for ``i = res + step q`` (``stack`` (J K, w, step, n_alpha)
+    uint8), with the window-minima levels ``j K + k`` of :func:`window_minima`, computed plane by
+    plane while the plane is in L2.
 
     Unless ``swapped`` is empty, it (same shape) receives the exchanged pair's stack as well,
     what :func:`swap_stack` derives: the row of plane k and parallax delta, rotated by
@@ -486,47 +523,50 @@ def column_distances_sad(
     flat_out = stack.ravel()
     flat_sw = swapped.ravel()
     with_swapped = swapped.shape[0] > 0
-    sums = np.empty(w * n_j, np.uint16)  # sums[i, j]
-    rotated = np.empty(w * w, np.uint8)  # E[i, delta]
-    by_delta = np.empty(w * w, np.uint8)  # E transposed: [delta, i]
+    planes = stack.reshape(stack.shape[0], w * stack.shape[2] * stack.shape[3])
+    planes_sw = swapped.reshape(swapped.shape[0], w * stack.shape[2] * stack.shape[3])
+    rows2 = np.empty(w * (2 * w + lanes), np.uint8)  # D[i, j] twice per row, i.e. j mod w
+    by_delta = np.empty(w * w, np.uint8)  # [delta, i] = D[i, i + delta]
     row = np.empty(2 * w, np.uint8)  # a row of by_delta, twice (for the swapped rotation)
-    one = np.float32(1.0)
-    half = np.float32(0.5)
-    top = np.float32(255.0)
+    sb = np.zeros(n_j, np.float32)  # the current view's sums, padded to whole groups
+    stride = 2 * w + lanes
     for k in range(n_planes):
         a0 = plane_s[k] * mag_bytes
         b0 = plane_c[k] * mag_bytes
         sa = s_sums[plane_s[k]]
-        sb = c_sums[plane_c[k]]
+        sb[:w] = c_sums[plane_c[k]]
         for g0 in range(0, n_groups, chunk):
             n_g = min(chunk, n_groups - g0)
             for i in range(w):
                 ia = a0 + (i // lanes) * group_bytes + (i % lanes) * 8
                 _sad_rows(
-                    flat_s, ia, flat_c, b0 + g0 * group_bytes, n_g, sums, i * n_j + g0 * lanes
+                    flat_s,
+                    ia,
+                    flat_c,
+                    b0 + g0 * group_bytes,
+                    n_g,
+                    sb,
+                    g0 * lanes,
+                    sa[i],
+                    post_scale,
+                    rows2,
+                    i * stride + g0 * lanes,
                 )
-        for i in range(w):
-            acc = sums[i * n_j : i * n_j + w]
-            e = rotated[i * w : (i + 1) * w]
-            sai = sa[i]
-            for j in range(w):  # the normalized row in current-view order
-                den = max(sai + sb[j], one)
-                val = np.float32(np.uint16(acc[j] >> 1)) * post_scale / den + half
-                row[j] = np.uint8(min(val, top))
-            n_hi = w - i  # rotated: E[i, delta] = row[(i + delta) mod w]
-            for d in range(n_hi):
-                e[d] = row[i + d]
-            e_lo = e[n_hi:]
-            for d in range(i):
-                e_lo[d] = row[d]
+        for i in range(w):  # the second copy (over the padding columns of the last group)
+            d_row = rows2[i * stride : i * stride + 2 * w]
+            for j in range(w):
+                d_row[w + j] = d_row[j]
+        # by_delta[delta, i] = rows2[i, i + delta]: a transpose of rows read with stride + 1
         if w % 16 == 0:
             for i0 in range(0, w, 16):
                 for d0 in range(0, w, 16):
-                    _transpose16(rotated, i0 * w + d0, w, by_delta, d0 * w + i0, w)
+                    _transpose16(
+                        rows2, i0 * (stride + 1) + d0, stride + 1, by_delta, d0 * w + i0, w
+                    )
         else:
             for i in range(w):
                 for delta in range(w):
-                    by_delta[delta * w + i] = rotated[i * w + delta]
+                    by_delta[delta * w + i] = rows2[i * (stride + 1) + delta]
         for delta in range(w):
             _search_layout_row(by_delta, delta * w, stack, flat_out, k, delta)
             if with_swapped:
@@ -536,6 +576,10 @@ def column_distances_sad(
                     row[w + i] = src[i]
                 dp = w - delta if delta > 0 else 0
                 _search_layout_row(row, dp, swapped, flat_sw, n_planes - 1 - k, dp)
+        # the plane's window minima while its rows are in L2
+        _plane_window_minima(planes, k, n_planes, w)
+        if with_swapped:
+            _plane_window_minima(planes_sw, n_planes - 1 - k, n_planes, w)
 
 
 @njit(cache=True, nogil=True, boundscheck=False, inline="always")
@@ -561,23 +605,29 @@ def window_minima(shuf, n_planes):
     """Fill planes ``j K + k`` (j >= 1) of ``shuf`` (J K, w, step, n_alpha) uint8 with the minima
     of plane k over ``2**j`` consecutive deltas: ``min(shuf[(j-1) K + k, delta],
     shuf[(j-1) K + k, (delta + 2**(j-1)) mod w])``."""
-    n_levels = shuf.shape[0] // n_planes
-    w = shuf.shape[1]
-    flat = shuf.reshape(shuf.shape[0], w, shuf.shape[2] * shuf.shape[3])
+    flat = shuf.reshape(shuf.shape[0], shuf.shape[1] * shuf.shape[2] * shuf.shape[3])
     for k in range(n_planes):  # plane by plane: its levels (249 KB) stay in L2
-        for j in range(1, n_levels):
-            h = 1 << (j - 1)
-            src = flat[(j - 1) * n_planes + k]
-            dst = flat[j * n_planes + k]
-            for delta in range(w):
-                d2 = delta + h
-                if d2 >= w:
-                    d2 -= w
-                row_a = src[delta]
-                row_b = src[d2]
-                out = dst[delta]
-                for i in range(out.shape[0]):
-                    out[i] = min(row_a[i], row_b[i])
+        _plane_window_minima(flat, k, n_planes, shuf.shape[1])
+
+
+@njit(cache=True, nogil=True, boundscheck=False, inline="always")
+def _plane_window_minima(flat, k, n_planes, w):
+    """The window-minima levels of plane k (:func:`window_minima`) of a stack ``flat`` (J K,
+    w * row): per level one loop over the rows delta < w - h (partner row delta + h) and one
+    over the rest (partner (delta + h) mod w), no slice per row."""
+    n_levels = flat.shape[0] // n_planes
+    row = flat.shape[1] // w
+    for j in range(1, n_levels):
+        h = min(1 << (j - 1), w)
+        src = flat[(j - 1) * n_planes + k]
+        dst = flat[j * n_planes + k]
+        n_lo = (w - h) * row
+        a, b, out = src[:n_lo], src[h * row :], dst[:n_lo]
+        for t in range(n_lo):
+            out[t] = min(a[t], b[t])
+        a, b, out = src[n_lo:], src[: h * row], dst[n_lo:]
+        for t in range(h * row):
+            out[t] = min(a[t], b[t])
 
 
 @njit(cache=True, nogil=True, boundscheck=False)

@@ -636,14 +636,11 @@ class MinWarping:
                 raise InputError("out", "stack of an estimator with other parameters")
             shuffled, swapped = out.shuffled, out.swapped_shuffled
             out._forget_natural_order()
-        fused_swap = self._distances(
-            current, snapshot, shuffled[:n_k], None if swapped is None else swapped[:n_k]
-        )
-        _k.window_minima(shuffled, n_k)
-        if swapped is not None:
-            if not fused_swap:
+        if not self._distances(current, snapshot, shuffled, swapped):
+            _k.window_minima(shuffled, n_k)
+            if swapped is not None:
                 _k.swap_stack(shuffled[:n_k], swapped[:n_k])
-            _k.window_minima(swapped, n_k)
+                _k.window_minima(swapped, n_k)
         return out if out is not None else ScalePlaneStack(shuffled, swapped)
 
     def _distances(
@@ -653,14 +650,15 @@ class MinWarping:
         out: NDArray[np.uint8],
         swapped: NDArray[np.uint8] | None = None,
     ) -> bool:
-        """Fill ``out`` (K, w, step, n_alpha) with the distances in search layout.
+        """Fill the stack ``out`` (J K, w, step, n_alpha) with the distances in search layout.
 
-        The ``vpsadbw`` kernel also fills ``swapped`` (same shape) with the exchanged pair's
-        distances, if given, and returns True; the portable kernel leaves that to ``swap_stack``
-        (False).
+        The ``vpsadbw`` kernel fills all of it (its window minima too) and ``swapped`` (same
+        shape), if given, with the exchanged pair's, and returns True. The portable kernel fills
+        planes k < K of ``out`` only and returns False: the caller adds the window minima and
+        the exchanged pair's stack (``window_minima``, ``swap_stack``).
         """
         p = self.params
-        w, step, n_a = p.image_width_px, p.alpha_step_cols, p.n_alpha
+        w, step, n_a, n_k = p.image_width_px, p.alpha_step_cols, p.n_alpha, p.n_scale_planes
         post_scale = np.float32(p.post_scale)
         s_sums = snapshot.abs_sums.astype(np.float32)
         c_sums = current.abs_sums.astype(np.float32)
@@ -676,8 +674,8 @@ class MinWarping:
                 out,
                 out[:0] if swapped is None else swapped,  # empty: no exchanged pair's stack
             )
-            return swapped is not None
-        sps = np.empty((p.n_scale_planes, w, w), np.uint8)
+            return True
+        sps = np.empty((n_k, w, w), np.uint8)
         _k.column_distances(
             snapshot.edges,
             s_sums,
@@ -688,7 +686,7 @@ class MinWarping:
             post_scale,
             sps,
         )
-        out[:] = sps.reshape(p.n_scale_planes, w, n_a, step).transpose(0, 1, 3, 2)
+        out[:n_k] = sps.reshape(n_k, w, n_a, step).transpose(0, 1, 3, 2)
         return False
 
     # ------------------------------------------------------------------ search
