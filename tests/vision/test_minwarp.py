@@ -853,3 +853,49 @@ def test_restricted_double_search_is_the_window_minimum(mw, pairs):
         }
         best = min(values.values())
         assert 2 * res.match_raw == best == values[(res.alpha_col, res.psi_col)]
+
+
+_AVX2_ONLY_CHECK = """
+import numpy as np
+from floorbot.vision import _minwarp_kernels as kernels
+from floorbot.vision.minwarp import MinWarping
+
+assert kernels.sad_kernel_available() and kernels.SAD_LANES == 4, kernels.SAD_LANES
+fast, portable = MinWarping(), MinWarping()
+portable._sad_kernel = False
+rng = np.random.default_rng(4)
+for _ in range(2):
+    a, b = (fast.prepare(rng.integers(0, 256, (48, 288), dtype=np.uint8)) for _ in range(2))
+    got, ref = fast.scale_plane_stack(a, b), portable.scale_plane_stack(a, b)
+    assert a.column_groups.shape[3] == 4
+    assert (got.shuffled == ref.shuffled).all()
+    assert (got.swapped_shuffled == ref.swapped_shuffled).all()
+print("ok")
+"""
+
+
+@pytest.mark.slow
+def test_avx2_form_of_the_distance_kernel_on_an_avx512_machine(tmp_path):
+    """The 4-lane (AVX2) form of the vpsadbw kernel, which CPUs without AVX-512BW run, compiled
+    here for a target without AVX-512 (NUMBA_CPU_FEATURES, its own numba cache) in a
+    subprocess: the same stacks as the portable kernel."""
+    import os
+    import subprocess
+    import sys
+
+    import llvmlite.binding as llvm
+
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    if not kernels.wide_sad_available():
+        pytest.skip("the AVX2 form is the default kernel here (no AVX-512BW)")
+    features = llvm.get_host_cpu_features()
+    flags = ",".join(
+        ("-" if name.startswith("avx512") or not on else "+") + name
+        for name, on in sorted(features.items())
+    )
+    env = {**os.environ, "NUMBA_CPU_FEATURES": flags, "NUMBA_CACHE_DIR": str(tmp_path)}
+    run = subprocess.run(
+        [sys.executable, "-c", _AVX2_ONLY_CHECK], env=env, capture_output=True, text=True
+    )
+    assert run.returncode == 0 and run.stdout.strip() == "ok", run.stderr[-2000:]
