@@ -899,3 +899,18 @@ def test_avx2_form_of_the_distance_kernel_on_an_avx512_machine(tmp_path):
         [sys.executable, "-c", _AVX2_ONLY_CHECK], env=env, capture_output=True, text=True
     )
     assert run.returncode == 0 and run.stdout.strip() == "ok", run.stderr[-2000:]
+
+
+def test_tall_images_use_the_portable_kernel():
+    """Images of more than 49 rows do not fit the grouped layout's 144-byte columns: the
+    estimator falls back to the portable kernel (same definition), and asking for the layout is
+    a clear error naming the limit."""
+    params = MinWarpingParams(image_height_px=60)
+    mw = MinWarping(params)
+    assert not mw._sad_kernel
+    rng = np.random.default_rng(60)
+    a, b = (mw.prepare(rng.integers(0, 256, (60, 288), dtype=np.uint8)) for _ in range(2))
+    stack = mw.scale_plane_stack(a, b)
+    assert stack.shuffled.shape == (9 * 3, 288, 3, 96)
+    with pytest.raises(ImageFormatError, match="at most 49 rows, got 60"):
+        _ = a.column_groups
