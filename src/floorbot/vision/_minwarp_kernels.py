@@ -107,7 +107,7 @@ def aligned_empty(shape: tuple[int, ...], dtype: Any, align: int = 64) -> np.nda
 
     NumPy's large arrays start 16 bytes past a page boundary (glibc's ``mmap`` chunks), so the
     32- and 64-byte vector loads of the kernels would straddle two cache lines in every other
-    column or row; aligned, none does (columns of 160 bytes, rows of 96 bytes).
+    word row or stack row; aligned, none does (groups of 64-byte word rows, rows of 96 bytes).
     """
     dt = np.dtype(dtype)
     n_bytes = int(np.prod(shape, dtype=np.int64)) * dt.itemsize
@@ -139,7 +139,7 @@ def sad_kernel_available() -> bool:
 @functools.cache
 def wide_sad_available() -> bool:
     """Whether the code generator targets AVX-512BW (``vpsadbw`` on 64-byte vectors), which
-    :func:`column_distances_sad` then uses for the first 128 bytes of each column."""
+    :func:`column_distances_sad` then uses on groups of 8 columns (:func:`sad_lanes`)."""
     return sad_kernel_available() and _target_has("avx512bw")
 
 
@@ -502,11 +502,12 @@ def column_distances_sad(
     b-| = |a - b|``), i.e. twice the uint16 sum of :func:`column_distances`; the normalization is
     the same float32 expression, so the values are bit-identical.
 
-    Per plane: the sums of every snapshot column i against all current-view columns j, in
-    blocks of ``SAD_CHUNK_BYTES`` of the current view (which stay in L1 while all i pass);
-    then per i the normalized row, rotated to ``E[i, delta] = d(i, i + delta)``; then E is
-    transposed (16 x 16 byte blocks) to the rows of constant delta that the search layout
-    splits by residue.
+    Per plane: the normalized distances ``D[i, j]`` of every snapshot column i against all
+    current-view columns j (``_sad_rows``), in blocks of ``SAD_CHUNK_BYTES`` of the current view
+    (which stay in L1 while all i pass), each row stored twice (j mod w); a 16 x 16 byte
+    transpose that reads these rows with a stride of one more byte gives the rows of constant
+    delta, ``D[i, i + delta]``, which the search layout splits by residue; then the plane's
+    window minima, while it is in L2.
     """
     if s_groups.shape[3] != SAD_LANES or c_groups.shape[3] != SAD_LANES:
         raise ValueError("column groups of another lane count than the SAD kernel's")

@@ -496,7 +496,7 @@ class MinWarping:
         )
         # per-thread scale-plane stack reused by estimate() (no page faults per call)
         self._scratch = threading.local()
-        # the AVX2 kernel where it compiles and the column fits its layout (bit-identical results)
+        # the vpsadbw kernel where it compiles and a column fits the grouped layout (bit-identical)
         self._sad_kernel = (
             _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= 8 * _k.COLUMN_WORDS
         )
@@ -636,11 +636,7 @@ class MinWarping:
                 raise InputError("out", "stack of an estimator with other parameters")
             shuffled, swapped = out.shuffled, out.swapped_shuffled
             out._forget_natural_order()
-        if not self._distances(current, snapshot, shuffled, swapped):
-            _k.window_minima(shuffled, n_k)
-            if swapped is not None:
-                _k.swap_stack(shuffled[:n_k], swapped[:n_k])
-                _k.window_minima(swapped, n_k)
+        self._distances(current, snapshot, shuffled, swapped)
         return out if out is not None else ScalePlaneStack(shuffled, swapped)
 
     def _distances(
@@ -649,13 +645,12 @@ class MinWarping:
         snapshot: PreparedImage,
         out: NDArray[np.uint8],
         swapped: NDArray[np.uint8] | None = None,
-    ) -> bool:
-        """Fill the stack ``out`` (J K, w, step, n_alpha) with the distances in search layout.
+    ) -> None:
+        """Fill the stack ``out`` (J K, w, step, n_alpha) in search layout, window minima
+        included, and ``swapped`` (same shape), if given, with the exchanged pair's stack.
 
-        The ``vpsadbw`` kernel fills all of it (its window minima too) and ``swapped`` (same
-        shape), if given, with the exchanged pair's, and returns True. The portable kernel fills
-        planes k < K of ``out`` only and returns False: the caller adds the window minima and
-        the exchanged pair's stack (``window_minima``, ``swap_stack``).
+        The ``vpsadbw`` kernel writes everything in one pass; after the portable kernel,
+        ``window_minima`` and ``swap_stack`` complete the stacks.
         """
         p = self.params
         w, step, n_a, n_k = p.image_width_px, p.alpha_step_cols, p.n_alpha, p.n_scale_planes
@@ -674,7 +669,7 @@ class MinWarping:
                 out,
                 out[:0] if swapped is None else swapped,  # empty: no exchanged pair's stack
             )
-            return True
+            return
         sps = np.empty((n_k, w, w), np.uint8)
         _k.column_distances(
             snapshot.edges,
@@ -687,7 +682,10 @@ class MinWarping:
             sps,
         )
         out[:n_k] = sps.reshape(n_k, w, n_a, step).transpose(0, 1, 3, 2)
-        return False
+        _k.window_minima(out, n_k)
+        if swapped is not None:
+            _k.swap_stack(out[:n_k], swapped[:n_k])
+            _k.window_minima(swapped, n_k)
 
     # ------------------------------------------------------------------ search
     def _window(self, center_rad: float, n: int, step_rad: float) -> tuple[int, int]:
