@@ -616,23 +616,25 @@ def _mutual_hamming(
     row_min = np.empty(nq, np.int32)
     col_arg = np.full(nt, -1, np.int64)
     col_min = np.full(nt, np.int32(2**30), np.int32)
-    dist = np.empty(nt, np.int32)
+    # uint64 sums of the uint64 popcounts: the j loops vectorize (a popcount per 64-bit lane);
+    # an int32 buffer made LLVM keep them scalar, 1.4 times slower on 64-byte descriptors
+    dist = np.empty(nt, np.uint64)
     for i in range(nq):
         dist[:] = 0
         for k in range(n_words):
             word = query[i, k]
             for j in range(nt):
-                dist[j] += np.int32(_popcount64(word ^ train_t[k, j]))
-        best = np.int32(2**30)
+                dist[j] += _popcount64(word ^ train_t[k, j])
+        best = np.uint64(2**30)
         for j in range(nt):
             best = min(best, dist[j])
         first = 0
         while dist[first] != best:
             first += 1
         row_arg[i] = first
-        row_min[i] = best
+        row_min[i] = np.int32(best)
         for j in range(nt):  # strict <: the first query at the minimum keeps the column
-            dj = dist[j]
+            dj = np.int32(dist[j])
             closer = dj < col_min[j]
             col_min[j] = dj if closer else col_min[j]
             col_arg[j] = i if closer else col_arg[j]
