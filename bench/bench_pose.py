@@ -31,14 +31,14 @@ beside the desktop figures (Core i7-4790K) of Tables 3.10 / 3.11. CPU time (``pr
 printed too: on the shared development machine other processes inflate wall-clock times.
 
 A second table is evidence for the feature *counts*: our renderer yields more BRISK features than
-the real images (Table 3.3), and matching cost grows with the product of the counts. It repeats
-the BRISK and SIFT homing with both images' features cut to the Table 3.3 mean count (the
-highest detector responses, ties in detection order, before description; detection cost is
-unchanged), and BRISK with the detection threshold raised until the mean count is near Table
-3.3's (so detection does less work too), and ``"BRISK-2.4"``: BRISK with the detector of
-OpenCV 2.4, the dissertation's (Table A.1), emulated by :mod:`floorbot.vision.brisk_legacy` in
-numba, with this OpenCV's orientation and descriptor (2.4's wrapped corner scores keep far fewer
-keypoints).
+the real images (Table 3.3), and matching cost grows with the product of the counts. It repeats the
+BRISK and SIFT homing with both images' features cut to the Table 3.3 mean count (the highest
+detector responses before description: SIFT's own ``n_features`` cap, for BRISK ties in detection
+order; detection cost is unchanged), and BRISK with the detection threshold raised until the mean
+count is near Table 3.3's (so detection does less work too), and ``"BRISK-2.4"``: BRISK with the
+detector of OpenCV 2.4, the dissertation's (Table A.1), emulated by
+:mod:`floorbot.vision.brisk_legacy` in numba, with this OpenCV's orientation and descriptor (2.4's
+wrapped corner scores keep far fewer keypoints).
 These are measurement aids only; the detectors keep their Table A.3 parameters everywhere else.
 """
 
@@ -148,8 +148,15 @@ def _half_res_counts() -> dict[str, float]:
 def _capped_extractor(method: str, mask: FeatureMask, n_keep: int) -> Callable[[Any], Features]:
     """Detection, then only the ``n_keep`` strongest keypoints described (measurement aid).
 
-    Both images of a pair are cut, as both would have had fewer features."""
+    Both images of a pair are cut, as both would have had fewer features. A detector with a
+    feature cap (SIFT's ``n_features``) cuts inside its one ``detectAndCompute`` pass: OpenCV's
+    SIFT builds its scale space again in ``compute``, so detecting and then describing would
+    time two pyramids. BRISK has no cap; its ``compute`` does not repeat the detection, so it
+    detects, keeps the strongest and describes those."""
     fm = get_feature_method(method)
+    if hasattr(fm.params, "n_features"):
+        capped = replace(fm, params=replace(fm.params, n_features=n_keep))
+        return lambda image: extract_features(image, capped, mask)
     detector = fm.create()
     crop_mask = np.ascontiguousarray(
         mask.mask[mask.row0 : mask.row1, mask.col0 : mask.col1], dtype=np.uint8
