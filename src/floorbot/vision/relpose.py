@@ -699,15 +699,26 @@ def _five_point_finish(
     n_e = essentials.shape[0]
     rots = np.empty((4 * n_e, 3, 3))
     trans = np.empty((4 * n_e, 3))
+    e = np.empty((3, 3))  # work arrays, allocated once per sample (not per essential matrix)
+    t = np.empty(3)
+    cof = np.empty((3, 3))
+    te = np.empty((3, 3))  # [t]x E
     m = 0
     for i in range(n_e):
-        e = essentials[i]
-        fro = math.sqrt(np.sum(e * e))
+        ei = essentials[i]
+        sq = 0.0
+        for r in range(3):
+            for c in range(3):
+                sq += ei[r, c] * ei[r, c]
+        fro = math.sqrt(sq)
         if not fro > 0.0:
             continue
-        e = e * (math.sqrt(2.0) / fro)
+        scale = math.sqrt(2.0) / fro
+        for r in range(3):
+            for c in range(3):
+                e[r, c] = ei[r, c] * scale
         best_n = -1.0
-        t = np.zeros(3)
+        t[0], t[1], t[2] = 0.0, 0.0, 0.0
         for a in range(3):
             b = (a + 1) % 3
             cx = e[1, a] * e[2, b] - e[2, a] * e[1, b]
@@ -719,28 +730,30 @@ def _five_point_finish(
                 t[0], t[1], t[2] = cx, cy, cz
         if not best_n > 0.0:
             continue
-        t = t / best_n
-        cof = np.empty((3, 3))
+        for c in range(3):
+            t[c] = t[c] / best_n
         for r in range(3):
             r1, r2 = (r + 1) % 3, (r + 2) % 3
             for c in range(3):
                 c1, c2 = (c + 1) % 3, (c + 2) % 3
                 cof[r, c] = e[r1, c1] * e[r2, c2] - e[r1, c2] * e[r2, c1]
-        te = np.empty((3, 3))  # [t]x E
         for c in range(3):
             te[0, c] = t[1] * e[2, c] - t[2] * e[1, c]
             te[1, c] = t[2] * e[0, c] - t[0] * e[2, c]
             te[2, c] = t[0] * e[1, c] - t[1] * e[0, c]
-        ra = cof - te
-        rb = cof + te
-        rots[m] = ra
-        trans[m] = t
-        rots[m + 1] = rb
-        trans[m + 1] = t
-        rots[m + 2] = ra
-        trans[m + 2] = -t
-        rots[m + 3] = rb
-        trans[m + 3] = -t
+        for r in range(3):
+            for c in range(3):
+                ra = cof[r, c] - te[r, c]
+                rb = cof[r, c] + te[r, c]
+                rots[m, r, c] = ra
+                rots[m + 1, r, c] = rb
+                rots[m + 2, r, c] = ra
+                rots[m + 3, r, c] = rb
+        for c in range(3):
+            trans[m, c] = t[c]
+            trans[m + 1, c] = t[c]
+            trans[m + 2, c] = -t[c]
+            trans[m + 3, c] = -t[c]
         m += 4
     if m == 0:
         return False, np.eye(3), np.zeros(3)
