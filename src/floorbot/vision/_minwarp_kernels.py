@@ -52,6 +52,12 @@ COLUMN_WORDS = 18  # 8-byte words per column in the grouped column layout: 3 R <
 SAD_CHUNK_BYTES = 9216  # current-view bytes compared with every snapshot column per pass (L1)
 
 
+def fits_column_groups(edge_rows: int) -> bool:
+    """Whether a column of ``edge_rows`` edge rows (image rows - 1) fits the grouped layout:
+    its ``e+``, ``e-`` and ``|e|`` values, ``3 edge_rows`` bytes, in ``COLUMN_WORDS`` words."""
+    return 3 * edge_rows <= 8 * COLUMN_WORDS
+
+
 @njit(cache=True, nogil=True, boundscheck=False)
 def column_distances(s_pm, s_sums, c_pm2, c_sums2, plane_s, plane_c, post_scale, sps):
     """Fill the scale-plane stack ``sps`` (K, w, w) uint8 in diagonal layout.

@@ -259,7 +259,7 @@ class PreparedImage:
         49 rows; ``G = ceil(w / L)``, padding columns zero).
         """
         m, rows2, w = self.edges.shape
-        if 3 * (rows2 // 2) > 8 * _k.COLUMN_WORDS:
+        if not _k.fits_column_groups(rows2 // 2):
             raise ImageFormatError(
                 "PreparedImage",
                 f"grouped column layout holds at most 49 rows, got {rows2 // 2 + 1}",
@@ -497,8 +497,8 @@ class MinWarping:
         # per-thread scale-plane stack reused by estimate() (no page faults per call)
         self._scratch = threading.local()
         # the vpsadbw kernel where it compiles and a column fits the grouped layout (bit-identical)
-        self._sad_kernel = (
-            _k.sad_kernel_available() and 3 * (p.image_height_px - 1) <= 8 * _k.COLUMN_WORDS
+        self._sad_kernel = _k.sad_kernel_available() and _k.fits_column_groups(
+            p.image_height_px - 1
         )
 
     def __getstate__(self) -> dict[str, object]:
