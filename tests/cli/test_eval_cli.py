@@ -173,6 +173,8 @@ def test_eval_pose_min_warping_settings(monkeypatch, tmp_path, capsys):
     assert old == MinWarpingParams(double_search=False, edge_filter_first=False)
     assert min_warping_params("n_alpha=48,n_psi=48,post_scale=200").n_alpha == 48
     assert min_warping_params("") == MinWarpingParams()
+    assert min_warping_params("compass_quantile=0.2").compass_quantile == 0.2
+    assert min_warping_params("compass_quantile=None").compass_quantile is None
 
     seen = []
 
@@ -195,6 +197,8 @@ def test_eval_pose_min_warping_settings(monkeypatch, tmp_path, capsys):
         ("double_search=maybe", ("--min-warping", "true or false")),
         ("n_alpha=4.5", ("--min-warping", "n_alpha must be int")),
         ("n_alpha=97", ("--min-warping", "n_alpha", "divide")),
+        ("compass_quantile=1.5", ("--min-warping", "compass_quantile", "(0, 1)")),
+        ("compass_quantile=x", ("--min-warping", "compass_quantile must be float")),
         ("double_search", ("--min-warping", "FIELD=VALUE")),
     ):
         line = _one_line_error(capsys, ["eval", "pose", "--min-warping", bad, "--out", out])

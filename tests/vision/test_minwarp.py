@@ -151,6 +151,8 @@ def test_params_defaults_are_table_a2():
         ({"n_alpha": 97}, "n_alpha"),
         ({"n_psi": 0}, "n_psi"),
         ({"compass_search_fraction": 0.0}, "compass_search_fraction"),
+        ({"compass_quantile": 1.0}, "compass_quantile"),
+        ({"compass_quantile": "0.2"}, "compass_quantile"),
         ({"restricted_search_fraction": 1.5}, "restricted_search_fraction"),
         ({"n_scale_planes": 8}, "n_scale_planes"),
         ({"max_threshold": 1.5}, "max_threshold"),
@@ -506,9 +508,12 @@ def test_search_kernel_matches_numpy_reference(mw, kernel_cases):
     comp = np.empty(96, np.int32)
     from floorbot.vision import _minwarp_kernels as kernels
 
-    kernels.compass(stack.shuffled, 9, 3 * np.arange(96), comp)
-    want = [ref[:, (-3 * p) % W].min(axis=0).sum() for p in range(96)]
-    np.testing.assert_array_equal(comp, want)
+    kernels.compass(stack.shuffled, 9, 3 * np.arange(96), -1, comp)
+    minima = [ref[:, (-3 * p) % W].min(axis=0) for p in range(96)]
+    np.testing.assert_array_equal(comp, [m.sum() for m in minima])
+    for rank in (0, 57, W - 1):  # the quantile compass: the rank-th smallest column minimum
+        kernels.compass(stack.shuffled, 9, 3 * np.arange(96), rank, comp)
+        np.testing.assert_array_equal(comp, [np.sort(m)[rank] for m in minima])
 
 
 def test_kernels_on_a_narrow_image_match_reference():
@@ -725,6 +730,34 @@ def test_compass_acceleration_searches_30_percent(mw, pairs):
     snap_img, cur_img, _ = pairs[0]
     res = mw.estimate(mw.prepare(cur_img), mw.prepare(snap_img))
     assert res.n_hypotheses == 29 * 96
+
+
+def test_quantile_compass_keeps_every_tie_at_the_cut(pairs):
+    """The quantile compass (8-bit values, so ties are common) searches every orientation whose
+    value is at most the 29th smallest, as WarpingSIMD's getCompassIndices does, and the
+    result is the full search's best hypothesis among those orientations."""
+    from floorbot.vision import _minwarp_kernels as kernels
+
+    mw_q = MinWarping(MinWarpingParams(compass_quantile=0.2))
+    mw_full = MinWarping(MinWarpingParams(compass_search_fraction=1.0))
+    rank = int(0.2 * (W - 1))
+    for snap_img, cur_img, _ in pairs[:3]:
+        stack = mw_q.scale_plane_stack(mw_q.prepare(cur_img), mw_q.prepare(snap_img))
+        comp = np.empty(96, np.int32)
+        kernels.compass(stack.shuffled, 9, 3 * np.arange(96), rank, comp)
+        kept = np.flatnonzero(comp <= np.sort(comp)[28])
+        res = mw_q.search(stack)
+        assert res.n_hypotheses == len(kept) * 96 >= 29 * 96
+        assert res.psi_col // 3 in kept
+        assert res.match_raw == mw_q.match_at(stack, res.alpha_col, res.psi_col)
+        full = mw_full.search(stack)
+        assert res.match_raw >= full.match_raw
+        if full.psi_col // 3 in kept:
+            assert (res.alpha_col, res.psi_col, res.match_raw) == (
+                full.alpha_col,
+                full.psi_col,
+                full.match_raw,
+            )
 
 
 def test_search_value_equals_direct_match(mw, pairs):

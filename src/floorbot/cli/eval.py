@@ -25,7 +25,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import time
-from typing import Any
+from typing import Any, get_args, get_type_hints
 
 import numpy as np
 
@@ -38,7 +38,8 @@ _FALSE = ("0", "false", "no", "off")
 
 def min_warping_params(text: str) -> Any:
     """:class:`~floorbot.vision.minwarp.MinWarpingParams` with the ``FIELD=VALUE,...`` of
-    ``--min-warping`` (values parsed by the field's type: bool, int or float).
+    ``--min-warping`` (values parsed by the field's type: bool, int or float; ``none`` for a
+    field that may be None, e.g. ``compass_quantile``).
 
     Raises
     ------
@@ -49,7 +50,16 @@ def min_warping_params(text: str) -> Any:
     from floorbot.vision.minwarp import MinWarpingParams
 
     defaults = MinWarpingParams()
-    known = {f.name: type(getattr(defaults, f.name)) for f in dataclasses.fields(defaults)}
+    hints = get_type_hints(MinWarpingParams)
+    known: dict[str, Any] = {}
+    optional: set[str] = set()  # fields typed ``X | None``: "none" gives None
+    for f in dataclasses.fields(defaults):
+        members = [t for t in get_args(hints[f.name]) if t is not type(None)]
+        if members:
+            optional.add(f.name)
+            known[f.name] = members[0]
+        else:
+            known[f.name] = hints[f.name]
     changes: dict[str, Any] = {}
     for item in (t.strip() for t in text.split(",") if t.strip()):
         name, sep, raw = (x.strip() for x in item.partition("="))
@@ -60,7 +70,9 @@ def min_warping_params(text: str) -> Any:
             )
         kind = known[name]
         value: Any
-        if kind is bool:
+        if name in optional and raw.lower() == "none":
+            value = None
+        elif kind is bool:
             if raw.lower() not in (*_TRUE, *_FALSE):
                 raise InputError("--min-warping", f"{name} must be true or false, got {raw!r}")
             value = raw.lower() in _TRUE

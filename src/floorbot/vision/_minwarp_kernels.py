@@ -677,12 +677,18 @@ def swap_stack(shuf, shuf_swapped):
 
 
 @njit(cache=True, nogil=True, boundscheck=False)
-def compass(shuf, n_planes, psi_cols, out):
-    """Visual compass: ``out[p] = sum_i min_k d_k(i, i - psi_cols[p])`` (zero parallax), from
-    the first ``n_planes`` planes of the search layout (the order of i does not matter)."""
+def compass(shuf, n_planes, psi_cols, rank, out):
+    """Visual compass from the zero-parallax minima ``m_i = min_k d_k(i, i - psi_cols[p])`` of
+    the first ``n_planes`` planes of the search layout (the order of i does not matter).
+
+    ``rank < 0``: ``out[p] = sum_i m_i`` (the sum compass). ``0 <= rank < w``: ``out[p]`` is the
+    ``rank``-th smallest of the w minima (0-based; the quantile compass), found from a 256-bin
+    histogram of the 8-bit minima.
+    """
     w = shuf.shape[1]
     flat = shuf.reshape(shuf.shape[0], w, shuf.shape[2] * shuf.shape[3])
     col_min = np.empty(flat.shape[2], np.uint8)
+    hist = np.empty(256, np.int32)
     for p in range(psi_cols.shape[0]):
         delta = (w - psi_cols[p] % w) % w
         col_min[:] = UINT8_MAX
@@ -690,10 +696,21 @@ def compass(shuf, n_planes, psi_cols, out):
             row = flat[k, delta]
             for i in range(col_min.shape[0]):
                 col_min[i] = min(col_min[i], row[i])
-        total = 0
-        for i in range(col_min.shape[0]):
-            total += int(col_min[i])
-        out[p] = total
+        if rank < 0:
+            total = 0
+            for i in range(col_min.shape[0]):
+                total += int(col_min[i])
+            out[p] = total
+        else:
+            hist[:] = 0
+            for i in range(col_min.shape[0]):
+                hist[col_min[i]] += 1
+            seen = 0
+            for v in range(256):
+                seen += hist[v]
+                if seen > rank:
+                    out[p] = v
+                    break
 
 
 @njit(cache=True, nogil=True, boundscheck=False)

@@ -86,6 +86,8 @@ class MinWarpingParams:
     n_alpha: int = 96  # bearing steps n_alpha (Table A.2)
     n_psi: int = 96  # orientation steps n_psi (Table A.2)
     compass_search_fraction: float = 0.3  # n_psi search fraction (Table A.2); 1.0 = compass off
+    # None: the sum compass [102]; q in (0, 1): WarpingSIMD's quantile compass (its default 0.2)
+    compass_quantile: float | None = None
     restricted_search_fraction: float = 0.25  # alpha and psi range searched around a prediction
     post_scale: float = 227.552  # column distance in [0, 1] -> uint8 (Table A.2 "Post scale")
     n_scale_planes: int = 9  # Table A.2
@@ -115,6 +117,9 @@ class MinWarpingParams:
             f = getattr(self, name)
             if not 0.0 < f <= 1.0:
                 raise InputError(src, f"must be in (0, 1], got {f}", field=name)
+        q = self.compass_quantile
+        if q is not None and not (isinstance(q, (int, float)) and 0.0 < q < 1.0):
+            raise InputError(src, f"must be None or in (0, 1), got {q!r}", field="compass_quantile")
         if self.n_scale_planes < 1 or self.n_scale_planes % 2 != 1:
             raise InputError(
                 src, f"must be odd and >= 1, got {self.n_scale_planes}", field="n_scale_planes"
@@ -494,6 +499,10 @@ class MinWarping:
         self._edge_rows = np.arange(len(self._row_tables) * (p.image_height_px - 1)).reshape(
             len(self._row_tables), p.image_height_px - 1
         )
+        # compass kernel's rank: -1 for the sum compass, else WarpingSIMD's quantile element
+        # int(q (w - 1)) of the w zero-parallax column minima
+        q = p.compass_quantile
+        self._compass_rank = -1 if q is None else int(q * (p.image_width_px - 1))
         # per-thread scale-plane stack reused by estimate() (no page faults per call)
         self._scratch = threading.local()
         # the vpsadbw kernel where it compiles and a column fits the grouped layout (bit-identical)
@@ -734,7 +743,9 @@ class MinWarping:
 
         Without ``prediction`` all ``n_alpha`` bearings are searched for the fraction
         ``compass_search_fraction`` of the ``n_psi`` orientations with the lowest visual-compass
-        value ``sum_i min_k d_k(i, i - psi)`` (compass acceleration). With ``prediction`` (the
+        value ``sum_i min_k d_k(i, i - psi)`` (compass acceleration; orientations tied with the
+        last one kept are searched too; ``compass_quantile`` q replaces the sum by the
+        ``int(q (w - 1))``-th smallest column minimum). With ``prediction`` (the
         expected relative pose, from the particle filter) the compass is not used and only
         ``restricted_search_fraction`` of the bearing and of the orientation range, centred on the
         prediction, is searched (Section 3.2.2.1, the cleaning robot's variant).
@@ -754,8 +765,11 @@ class MinWarping:
             n_keep = math.ceil(p.compass_search_fraction * p.n_psi - 1e-9)
             if n_keep < p.n_psi:
                 comp = np.empty(p.n_psi, np.int32)
-                _k.compass(stack.shuffled, p.n_scale_planes, psi_idx * sp, comp)
-                psi_idx = np.sort(np.argsort(comp, kind="stable")[:n_keep])
+                _k.compass(stack.shuffled, p.n_scale_planes, psi_idx * sp, self._compass_rank, comp)
+                # WarpingSIMD's getCompassIndices: every orientation whose compass value is at
+                # most the n_keep-th smallest, so ties at the cut are all searched
+                cut = np.partition(comp, n_keep - 1)[n_keep - 1]
+                psi_idx = np.flatnonzero(comp <= cut).astype(np.int64)
         else:
             if not isinstance(prediction, RelativePose):
                 raise InputError(
