@@ -54,10 +54,10 @@ def min_warping_params(text: str) -> Any:
     known: dict[str, Any] = {}
     optional: set[str] = set()  # fields typed ``X | None``: "none" gives None
     for f in dataclasses.fields(defaults):
-        members = [t for t in get_args(hints[f.name]) if t is not type(None)]
-        if members:
+        members = get_args(hints[f.name])
+        if type(None) in members:
             optional.add(f.name)
-            known[f.name] = members[0]
+            known[f.name] = next(t for t in members if t is not type(None))
         else:
             known[f.name] = hints[f.name]
     changes: dict[str, Any] = {}

@@ -769,7 +769,7 @@ class MinWarping:
                 # WarpingSIMD's getCompassIndices: every orientation whose compass value is at
                 # most the n_keep-th smallest, so ties at the cut are all searched
                 cut = np.partition(comp, n_keep - 1)[n_keep - 1]
-                psi_idx = np.flatnonzero(comp <= cut).astype(np.int64)
+                psi_idx = np.flatnonzero(comp <= cut).astype(np.int64, copy=False)
         else:
             if not isinstance(prediction, RelativePose):
                 raise InputError(
