@@ -30,15 +30,22 @@ as the dissertation measured), and the table gives the median and 95th percentil
 beside the desktop figures (Core i7-4790K) of Tables 3.10 / 3.11. CPU time (``process_time``) is
 printed too: on the shared development machine other processes inflate wall-clock times.
 
-A second table is evidence for the feature *counts*: our renderer yields more BRISK features than
-the real images (Table 3.3), and matching cost grows with the product of the counts. It repeats the
+BRISK runs through floorbot's compiled port of OpenCV's BRISK, as
+:func:`~floorbot.vision.features.extract_features` does (the same keypoints and descriptors as
+OpenCV's); the second table repeats BRISK homing with OpenCV's own ``detectAndCompute`` to show
+what the port saves.
+
+The second table is also evidence for the feature *counts*: our renderer yields more BRISK
+features than the real images (Table 3.3), and matching cost grows with the product of the
+counts. It repeats the
 BRISK and SIFT homing with both images' features cut to the Table 3.3 mean count (the highest
 detector responses before description: SIFT's own ``n_features`` cap, for BRISK ties in detection
 order; detection cost is unchanged), and BRISK with the detection threshold raised until the mean
 count is near Table 3.3's (so detection does less work too), and ``"BRISK-2.4"``: BRISK with the
 detector of OpenCV 2.4, the dissertation's (Table A.1), emulated by
-:mod:`floorbot.vision.brisk_legacy` in numba, with this OpenCV's orientation and descriptor (2.4's
-wrapped corner scores keep far fewer keypoints).
+:mod:`floorbot.vision.brisk_legacy` in numba, with this OpenCV's orientation and descriptor
+(compiled, :mod:`floorbot.vision.brisk_descriptor`; 2.4's wrapped corner scores keep far fewer
+keypoints).
 These are measurement aids only; the detectors keep their Table A.3 parameters everywhere else.
 """
 
@@ -157,19 +164,33 @@ def _capped_extractor(method: str, mask: FeatureMask, n_keep: int) -> Callable[[
     if hasattr(fm.params, "n_features"):
         capped = replace(fm, params=replace(fm.params, n_features=n_keep))
         return lambda image: extract_features(image, capped, mask)
-    detector = fm.create()
-    crop_mask = np.ascontiguousarray(
-        mask.mask[mask.row0 : mask.row1, mask.col0 : mask.col1], dtype=np.uint8
-    )
+    detector = fm.extractor()  # BRISK: the compiled port, as extract_features runs it
 
     def extract(image: Any) -> Features:
         crop = np.ascontiguousarray(image[mask.row0 : mask.row1, mask.col0 : mask.col1])
-        kps = detector.detect(crop, crop_mask)
-        order = np.argsort([-kp.response for kp in kps], kind="stable")[:n_keep]
-        kps, desc = detector.compute(crop, [kps[int(k)] for k in order])
-        pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
+        rows = detector.detect(crop, mask.crop_u8)
+        order = np.argsort(-rows[:, 4], kind="stable")[:n_keep]
+        pts, desc = detector.describe(crop, rows[order])
         pts += (mask.col0, mask.row0)
         return Features(fm.name, pts, desc, image.shape[:2])
+
+    return extract
+
+
+def _opencv_extractor(mask: FeatureMask) -> Callable[[str, Any], Features]:
+    """Extraction by the method's OpenCV ``Feature2D`` (:meth:`FeatureMethod.create`) even where
+    :func:`extract_features` runs floorbot's compiled port (BRISK): the same features, OpenCV's
+    time (evidence row)."""
+    detectors: dict[str, Any] = {}
+
+    def extract(method: str, image: Any) -> Features:
+        if method not in detectors:
+            detectors[method] = get_feature_method(method).create()
+        crop = np.ascontiguousarray(image[mask.row0 : mask.row1, mask.col0 : mask.col1])
+        kps, desc = detectors[method].detectAndCompute(crop, mask.crop_u8)
+        pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
+        pts += (mask.col0, mask.row0)
+        return Features(method, pts, desc, image.shape[:2])
 
     return extract
 
@@ -378,6 +399,12 @@ def _main(repeats: int) -> None:
                 )
                 for name, rec in part.items():
                     capped[f"{name}, capped to {n_keep} features"] = rec
+            if "BRISK" in methods:
+                part = _feature_rows(
+                    res, images[res], pairs, repeats, _opencv_extractor(mask), ["BRISK"]
+                )
+                for name, rec in part.items():
+                    capped[f"{name}, OpenCV's implementation (the same features)"] = rec
             if "BRISK" in methods and "BRISK" in counts:
                 fm, mean_count = _brisk_with_count(images[res], mask, counts["BRISK"])
                 part = _feature_rows(
@@ -398,9 +425,9 @@ def _main(repeats: int) -> None:
                     capped[f"BRISK {estimator}, OpenCV 2.4's detector (emulated)"] = rec
             if capped:
                 title = (
-                    f"Evidence: {res} resolution with about the Table 3.3 feature counts (cut to"
-                    " the strongest, a higher BRISK detection threshold, or OpenCV 2.4's BRISK"
-                    " detector)"
+                    f"Evidence: {res} resolution, BRISK by OpenCV's own implementation, and with"
+                    " about the Table 3.3 feature counts (cut to the strongest, a higher BRISK"
+                    " detection threshold, or OpenCV 2.4's BRISK detector)"
                 )
                 print(_table(title, capped, reference, lambda name: name.split(",")[0]))
                 print()

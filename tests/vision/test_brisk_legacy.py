@@ -14,13 +14,28 @@ from floorbot.vision.brisk_legacy import (
     _SCORE_FAST_SCALAR,
     _SCORE_FAST_SSE2,
     POLICIES,
-    _agast,
+    _arc8,
+    _arc16_layer,
+    _detect_corners,
+    _pyramid,
+    _resize,
     _score16,
     _subpixel2d,
     detect_brisk,
 )
 
 _cv: Any = cv2
+
+# the Bresenham circle of radius 3 in FAST's order and the 3 x 3 ring, as (dx, dy)
+_CIRCLE16 = [(0, 3), (1, 3), (2, 2), (3, 1), (3, 0), (3, -1), (2, -2), (1, -3)]
+_CIRCLE16 += [(-dx, -dy) for dx, dy in _CIRCLE16]
+_RING8 = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)]
+
+
+def _agast(threshold: int) -> Any:
+    """OpenCV's AGAST OAST_9_16 without non-maximum suppression (what OpenCV 3+'s BRISK uses)."""
+    mod = _cv if hasattr(_cv, "AgastFeatureDetector_create") else _cv.xfeatures2d
+    return mod.AgastFeatureDetector_create(threshold, False, mod.AgastFeatureDetector_OAST_9_16)
 
 
 def _texture(seed: int, shape: tuple[int, int] = (480, 640)) -> np.ndarray:
@@ -141,11 +156,14 @@ def test_subpixel2d_boundary_branch_has_the_24_bug():
 def _ring_image(centre: int, ring: list[int]) -> np.ndarray:
     """9 x 9 image of ``centre`` with the radius-3 FAST circle around (4, 4) set to ``ring``."""
     img = np.full((9, 9), centre, np.uint8)
-    offsets = [(0, 3), (1, 3), (2, 2), (3, 1), (3, 0), (3, -1), (2, -2), (1, -3)]
-    offsets += [(-dx, -dy) for dx, dy in offsets]
-    for (dx, dy), value in zip(offsets, ring, strict=True):
+    for (dx, dy), value in zip(_CIRCLE16, ring, strict=True):
         img[4 + dy, 4 + dx] = value
     return img
+
+
+def _arc_map(maps: np.ndarray) -> np.ndarray:
+    """The signed best-arc values from the (3, N) maps (rows max(v, 0), max(-v, 0), scores)."""
+    return maps[0].astype(np.int64) - maps[1].astype(np.int64)
 
 
 @pytest.mark.parametrize(
@@ -158,14 +176,107 @@ def _ring_image(centre: int, ring: list[int]) -> np.ndarray:
 )
 def test_lazy_score_of_each_policy(ring, agast, fast_sse2, fast_scalar):
     img = _ring_image(100, ring)
-    d = np.empty(32, np.int64)
-    for mode, want in [(_SCORE_AGAST, agast), (_SCORE_FAST_SSE2, fast_sse2)]:
-        scores = np.zeros(81, np.uint8)
-        assert _score16(img.ravel(), scores, 0, 9, 9, 4, 4, 1, mode, d) == want
-        assert scores[4 * 9 + 4] == want  # written into the score map
-    scores = np.zeros(81, np.uint8)
-    assert _score16(img.ravel(), scores, 0, 9, 9, 4, 4, 1, _SCORE_FAST_SCALAR, d) == fast_scalar
-    assert _score16(img.ravel(), scores, 0, 9, 9, 2, 4, 1, _SCORE_AGAST, d) == 0  # border
+    for mode, want in [
+        (_SCORE_AGAST, agast),
+        (_SCORE_FAST_SSE2, fast_sse2),
+        (_SCORE_FAST_SCALAR, fast_scalar),
+    ]:
+        maps = np.zeros((3, 81), np.uint8)
+        _arc16_layer(img.ravel(), 0, 9, 9, maps)
+        assert _score16(maps, 0, 9, 9, 4, 4, 1, mode) == want
+        assert maps[2, 4 * 9 + 4] == want  # written into the score map
+        maps[2, 4 * 9 + 4] = 77
+        assert _score16(maps, 0, 9, 9, 4, 4, 1, mode) == 77  # a stored score above 2 is kept
+    assert _score16(maps, 0, 9, 9, 2, 4, 1, _SCORE_AGAST) == 0  # border
+
+
+def _best_arc_reference(img: np.ndarray, ring: list[tuple[int, int]], arc: int) -> np.ndarray:
+    """Per pixel (NumPy): max over the ring's arcs of ``arc`` contiguous pixels of
+    ``max(min d, -max d)``, d = centre - ring pixel; 0 within the ring's radius of the border."""
+    r = max(max(abs(dx), abs(dy)) for dx, dy in ring)
+    h, w = img.shape
+    centre = img[r : h - r, r : w - r].astype(np.int64)
+    d = np.stack([centre - img[r + dy : h - r + dy, r + dx : w - r + dx] for dx, dy in ring])
+    best = np.full(centre.shape, -1000, np.int64)
+    for k in range(len(ring)):
+        window = d[[(k + j) % len(ring) for j in range(arc)]]
+        best = np.maximum(best, np.maximum(window.min(axis=0), -window.max(axis=0)))
+    out = np.zeros(img.shape, np.int64)
+    out[r : h - r, r : w - r] = best
+    return out
+
+
+def _test_images() -> list[np.ndarray]:
+    rng = np.random.default_rng(7)
+    images = [_texture(s, shape) for s, shape in enumerate([(97, 131), (131, 97), (64, 200)])]
+    images += [_checkerboard(2, (120, 90)), rng.integers(0, 256, (41, 53), dtype=np.uint8)]
+    images += [rng.integers(100, 104, (30, 30), dtype=np.uint8)]  # many ties, negative arcs
+    images += [rng.integers(0, 256, shape, dtype=np.uint8) for shape in [(7, 7), (7, 12), (6, 9)]]
+    return images
+
+
+@pytest.mark.parametrize("k", range(9))
+def test_dense_arc_map_equals_the_per_pixel_definition(k):
+    img = _test_images()[k]
+    h, w = img.shape
+    maps = np.zeros((3, img.size), np.uint8)
+    _arc16_layer(img.ravel(), 0, h, w, maps)
+    want = _best_arc_reference(img, _CIRCLE16, 9)
+    np.testing.assert_array_equal(_arc_map(maps).reshape(h, w), want)
+    assert not maps[2].any()  # the score map is left alone
+    if min(h, w) > 20 and img.std() > 20:
+        assert (want < 0).any() and (want > 30).any()  # both signs exercised
+    # the same layer embedded in a longer buffer, as a pyramid layer
+    buf = np.concatenate([np.full(50, 255, np.uint8), img.ravel(), np.zeros(50, np.uint8)])
+    maps = np.zeros((3, buf.size), np.uint8)
+    _arc16_layer(buf, 50, h, w, maps)
+    np.testing.assert_array_equal(_arc_map(maps)[50:-50].reshape(h, w), want)
+    assert not maps[:, :50].any() and not maps[:, -50:].any()
+    # the 5-of-8 arc of the 3 x 3 ring, computed per pixel
+    want8 = _best_arc_reference(img, _RING8, 5)
+    for y in range(1, h - 1):
+        for x in range(1, w - 1):
+            assert _arc8(img.ravel(), y * w + x, w) == want8[y, x]
+
+
+@pytest.mark.parametrize("name", [*IMAGES, "odd"])
+@pytest.mark.parametrize("threshold", [10, 30, 70])
+def test_corners_and_scores_equal_opencv_agast_and_fast(name, threshold):
+    img = IMAGES[name] if name in IMAGES else _texture(5, (97, 131))
+    n_corners = 0
+    for layer in _pyramid(img, 4 if name == "odd" else 6):
+        h, w = layer.shape
+        geometry = (np.array([0]), np.array([h]), np.array([w]))
+        maps, kx, ky, _ = _detect_corners(layer.ravel(), *geometry, threshold, _SCORE_AGAST)
+        cells = ky * w + kx
+        ours = np.column_stack([kx, ky, _arc_map(maps)[cells] - 1])
+        kps = _agast(threshold).detect(layer, None)
+        ref = np.array([(k.pt[0], k.pt[1], k.response) for k in kps]).reshape(-1, 3)
+        n_corners += len(ref)
+        np.testing.assert_array_equal(ours, ref)  # same corners, same order, same responses
+        np.testing.assert_array_equal(maps[2][cells], ref[:, 2])  # the responses are stored
+        assert np.count_nonzero(maps[2]) == len(ref)
+        # 2.4's base layer: FAST 9_16 with non-maximum suppression, its responses stored
+        maps, kx, ky, _ = _detect_corners(layer.ravel(), *geometry, threshold, _SCORE_FAST_SSE2)
+        fast = _cv.FastFeatureDetector_create(threshold, True, cv2.FastFeatureDetector_TYPE_9_16)
+        ref = np.array([(k.pt[0], k.pt[1], k.response) for k in fast.detect(layer, None)])
+        ref = ref.reshape(-1, 3)
+        np.testing.assert_array_equal(np.column_stack([kx, ky, maps[2][ky * w + kx]]), ref)
+    assert n_corners > 100
+
+
+def test_pyramid_resize_equals_opencv_inter_area():
+    rng = np.random.default_rng(11)
+    for trial in range(60):
+        shape = (int(rng.integers(1, 300)), int(rng.integers(1, 300)))
+        img = rng.integers(0, 256, shape, dtype=np.uint8)
+        if trial % 2:
+            img = cv2.GaussianBlur(img, (0, 0), 1.5)
+        r, c = shape
+        for rows, cols in [(2 * (r // 3), 2 * (c // 3)), (r // 2, c // 2), (r // 3 + 1, c // 2)]:
+            if rows >= 1 and cols >= 1:
+                ref = cv2.resize(img, (cols, rows), interpolation=cv2.INTER_AREA)
+                np.testing.assert_array_equal(_resize(img, rows, cols), ref)
 
 
 @pytest.mark.parametrize("policy", POLICIES)

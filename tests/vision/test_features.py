@@ -282,3 +282,45 @@ def test_detectors_are_reused_and_give_the_same_features(textured):
         assert np.array_equal(a.descriptors, b.descriptors)
     assert fm.crop_u8 is fm.crop_u8  # converted once
     assert fm.crop_u8.shape == (fm.row1 - fm.row0, fm.col1 - fm.col0)
+
+
+def _opencv_features(fm, img, mask):
+    """``fm``'s OpenCV reference (:meth:`FeatureMethod.create`) run the way extract_features
+    crops and masks."""
+    fmask = FeatureMask.from_array(mask)
+    crop = np.ascontiguousarray(img[fmask.row0 : fmask.row1, fmask.col0 : fmask.col1])
+    kps, desc = fm.create().detectAndCompute(crop, fmask.crop_u8)
+    pts = np.asarray(cv2.KeyPoint_convert(kps), np.float64).reshape(-1, 2)
+    pts += np.array([fmask.col0, fmask.row0], np.float64)
+    return pts, desc
+
+
+@pytest.mark.parametrize("name", ["BRISK", "BRISK-2.4"])
+def test_compiled_brisk_equals_its_opencv_reference(textured, name):
+    # extract_features runs floorbot's compiled BRISK; it must give the OpenCV reference's
+    # keypoints and descriptors exactly, in the same order
+    from floorbot.vision.features import LEGACY_FEATURE_METHODS, _CompiledBrisk
+
+    fm = FEATURE_METHODS.get(name) or LEGACY_FEATURE_METHODS[name]
+    assert isinstance(fm.extractor(), _CompiledBrisk)
+    img, mask = textured
+    for image in (img, np.ascontiguousarray(img[::-1, ::2].repeat(2, axis=1))):
+        pts, desc = _opencv_features(fm, image, mask)
+        ours = extract_features(image, fm, mask)
+        assert len(ours) > 100
+        np.testing.assert_array_equal(ours.keypoints_px, pts)
+        np.testing.assert_array_equal(ours.descriptors, desc)
+
+
+def test_compiled_brisk_only_where_it_is_exact():
+    from dataclasses import replace
+
+    from floorbot.vision.features import _CompiledBrisk
+
+    base = FEATURE_METHODS["BRISK"]
+    other_scale = replace(base, params=replace(base.params, pattern_scale=1.5))
+    assert not isinstance(other_scale.extractor(), _CompiledBrisk)
+    assert other_scale.extractor().getPatternScale() == 1.5
+    # a flat image has no keypoints: empty, well-formed features
+    flat = extract_features(np.full((64, 80), 128, np.uint8), "BRISK")
+    assert len(flat) == 0 and flat.descriptors.shape == (0, 64)

@@ -19,9 +19,9 @@ with its integer and float32 arithmetic, followed by what ``detect`` does after 
 (``KeyPointsFilter::runByPixelsMask``) and the removal of keypoints too close to the border for
 the descriptor pattern (``computeDescriptorsAndOrOrientation``). The pyramid is the same in
 both versions: layer 0 is the image, layer 1 its two-thirds sample, and layers ``2k`` / ``2k+1``
-the half samples of layers ``2k-2`` / ``2k-1`` (``cv2.resize``, ``INTER_AREA``). Corners are
-detected with OpenCV itself (AGAST or FAST, see below), their scores are written into each
-layer's uint8 score map, and the rest is a port, compiled with numba: the non-maximum test
+the half samples of layers ``2k-2`` / ``2k-1`` (``cv::resize``, ``INTER_AREA``). Each layer's
+corners are detected (AGAST or FAST, see below) and their scores written into the layer's uint8
+score map; then come the non-maximum test
 (``isMax2D``), the 3-D refinement (``refine3D`` with ``getScoreMaxAbove`` / ``getScoreMaxBelow``,
 ``subpixel2D``, ``refine1D`` / ``refine1D_1`` / ``refine1D_2``), the single-layer path
 (``octaves == 0``) and the top-layer path. Scores are lazy as in OpenCV: ``getAgastScore(x, y,
@@ -32,7 +32,8 @@ this layer and in the layers above and below) filled, exactly as in OpenCV. ``ge
 ``getScoreBelow``, the area-smoothed ``getAgastScore(x, y, t, scale > 1)`` and ``value()``
 exist in both versions' source but are never called, so they are not ported. Keypoint angles
 are not computed (the ``angle`` column is -1; OpenCV's ``detect`` fills in the orientation,
-which does not change which keypoints are found).
+which does not change which keypoints are found). Everything is a port compiled with numba,
+except the pyramid's exact halvings, which ``cv2.resize`` does (see How).
 
 The policies
 ------------
@@ -66,6 +67,30 @@ darker than centre - threshold, 3-pixel image border) in the same row-major orde
 threshold at which the pixel is still a corner); likewise ``AGAST_5_8`` / ``cornerScore<8>`` for
 the layer-0 "intra octave below" guess, which is the same in both versions.
 
+How
+---
+Corners and scores come from one quantity, a pixel's best-arc value ``v``: the largest
+``max(min d, -max d)`` over the arcs of 9 contiguous pixels of the 16-pixel circle, ``d`` =
+centre minus circle pixel. A pixel (3 px from the border) is an ``OAST_9_16`` / FAST 9_16 corner
+at threshold ``t`` iff ``v > t``, and the largest threshold at which it still is one, AGAST's
+response and FAST's ``cornerScore``, is ``v - 1``. So each layer gets one dense numba pass
+computing ``v`` of every pixel, written as uint8 minima and maxima over the circle (``min d =
+c - max p``, ``-max d = min p - c``; arcs by doubling: minima of 2, 4, 8, then with the 9th) in
+one loop over the layer that LLVM vectorizes 32 pixels wide, stored as ``max(v, 0)`` and
+``max(-v, 0)``. The corners are the pixels with ``v > t`` in row-major order (on 2.4's base
+layer, those whose ``v - 1`` is above all 8 neighbours', non-corners counting 0: FAST's
+suppression), the score map gets ``v - 1`` of each (0 on 2.4's derived layers), and every lazy
+score reads ``v`` from the map instead of evaluating the circle: the same score-map writes, so
+the same result. The 5_8 scores (5 of the 8 pixels around, layer 0 only, 9 per refinement that
+gets that far) are computed when asked. The corners, their order and responses equal OpenCV
+5.1's ``AgastFeatureDetector`` (and FAST's, with and without suppression) on every pyramid layer
+of the rendered images, textures and odd sizes at thresholds 1 to 70. The pyramid's other
+resamplings (two-thirds, and halving an odd size) are a port of OpenCV's ``resizeArea_``: per
+axis the same taps and float32 weights (``computeResizeAreaTab``), each source row summed
+horizontally, the sums of each destination row's source rows weighted and added, rounded half
+to even, the same float32 operations in the same order, hence the same bytes as
+``cv2.resize`` (checked on some 15 000 random sizes and images).
+
 Validation
 ----------
 ``"opencv3"`` reproduces ``cv2.xfeatures2d.BRISK_create(30, 3).detect`` of OpenCV 5.1 exactly:
@@ -73,9 +98,13 @@ the same keypoints in the same order, per layer, with identical float32 position
 responses, on the rendered database images 0, 100, ..., 700 of LabD / LabN / OfficeD / OfficeN
 (32 images at full and 32 at half resolution, ``octaves`` 0 to 4) and on images 0, 128, ...,
 640 (24 per resolution) both whole and cropped and masked as :func:`~floorbot.vision.features.
-extract_features` does. The tests check this on seeded synthetic textures. ``"opencv2.4"``
-cannot be checked against OpenCV 2.4 here (no build for Python 3.11); it differs from
-``"opencv3"`` only in the three points above, each read from the 2.4 source.
+extract_features` does. Since the move to dense arc values (see How) it was checked again on
+the 8 renders of ``bench/bench_pose.py`` per resolution (cropped and masked, and whole), on
+textures and odd sizes, ``octaves`` 0 to 4, thresholds 10 / 30 / 70: equal to OpenCV's BRISK,
+and all three policies' keypoints unchanged bit for bit. The tests check this on seeded
+synthetic textures. ``"opencv2.4"`` cannot be checked against OpenCV 2.4 here (no build for
+Python 3.11); it differs from ``"opencv3"`` only in the three points above, each read from the
+2.4 source.
 
 Result
 ------
@@ -95,10 +124,22 @@ One change at a time (full resolution): 2.4's detection and score writing alone 
 ``subpixel2D`` bug alone 1372, its wrapped lazy scores alone 372. The wrapped scores are the
 change that matters: the detector change explains more than the gap, 2.4 finding 0.23 (full) /
 0.20 (half) times the keypoints of 5.1 where Table 3.3 has 0.45 / 0.31 times our 5.1 counts.
+
+Speed
+-----
+Median single-core times (:func:`floorbot.benchmarking.single_core`, ``threshold`` 30, 3
+octaves, mask) on the 8 renders of ``bench/bench_pose.py``, cropped as floorbot's BRISK sees
+them: 3.5 ms for the 440 x 440 half-resolution crop (about 0.4 ms pyramid, 0.8 ms arc values and
+corners, 2.5 ms refinement) and 9.5 ms for the 881 x 881 full-resolution one (2.9, 2.9, 3.6 ms;
+its two-thirds sample and the halving of the odd 881 take the generic area resampling). Before
+the dense arc values (OpenCV's AGAST, its keypoints converted in Python, each lazy score
+evaluating the circle) it took 14.8 / 30 ms; OpenCV's own BRISK ``detect``, orientation
+included, takes 16.8 / 33 ms. ``"opencv2.4"`` takes 2.2 / 7.5 ms (fewer refinements).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -124,12 +165,6 @@ _SCORE_MODE = {
 
 _BASIC_SIZE = np.float32(12.0)  # BriskScaleSpace::basicSize_
 
-# Bresenham circle of radius 3 (FAST makeOffsets order) and the 3 x 3 ring, as (dx, dy)
-_RING16_DX = np.array([0, 1, 2, 3, 3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1], np.int64)
-_RING16_DY = np.array([3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1, 0, 1, 2, 3], np.int64)
-_RING8_DX = np.array([0, 1, 1, 1, 0, -1, -1, -1], np.int64)
-_RING8_DY = np.array([1, 1, 0, -1, -1, -1, 0, 1], np.int64)
-
 _F0 = np.float32(0.0)
 _F05 = np.float32(0.5)
 _F1 = np.float32(1.0)
@@ -150,25 +185,193 @@ _F_TWO_THIRDS = np.float32(2.0 / 3.0)
 _F_FOUR_THIRDS = np.float32(4.0 / 3.0)
 
 
-# --- corner scores ----------------------------------------------------------------------------
+# --- arc values, corners and corner scores ----------------------------------------------------
+# A pixel's "best arc" value v is the largest max(min d, -max d) over the ring's arcs (9 of the
+# 16 circle pixels, 5 of the 8 around), d = centre minus ring pixel: the pixel is a corner at
+# threshold t iff v > t. With d = c - p, min d = c - max p and -max d = min p - c, so
+# v = max(c - min_arcs(max p), max_arcs(min p) - c): only uint8 min / max over the ring, which
+# LLVM vectorizes (many pixels per instruction) when the ring pixels are loads at fixed offsets.
 @njit(cache=True, error_model="numpy")
-def _best_arc(img, p, cols, ring_dx, ring_dy, arc, d):
-    """``max`` over the ring's arcs of ``arc`` pixels of ``max(min d, -max d)``, d = c - pixel."""
-    n = ring_dx.shape[0]
-    c = np.int64(img[p])
-    for k in range(n):
-        d[k] = c - np.int64(img[p + ring_dy[k] * cols + ring_dx[k]])
-        d[k + n] = d[k]
-    best = -1000
-    for k in range(n):
-        lo = 1000
-        hi = -1000
-        for j in range(arc):
-            v = d[k + j]
-            lo = min(lo, v)
-            hi = max(hi, v)
-        best = max(best, max(lo, -hi))
-    return best
+def _max_of_min9(p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13, p14, p15):
+    """``max`` over the 16 cyclic arcs of 9 of ``p0 .. p15`` of the arc's ``min`` (doubling:
+    minima of 2, 4, 8, then with the 9th)."""
+    a0, a1, a2, a3 = min(p0, p1), min(p1, p2), min(p2, p3), min(p3, p4)
+    a4, a5, a6, a7 = min(p4, p5), min(p5, p6), min(p6, p7), min(p7, p8)
+    a8, a9, a10, a11 = min(p8, p9), min(p9, p10), min(p10, p11), min(p11, p12)
+    a12, a13, a14, a15 = min(p12, p13), min(p13, p14), min(p14, p15), min(p15, p0)
+    b0, b1, b2, b3 = min(a0, a2), min(a1, a3), min(a2, a4), min(a3, a5)
+    b4, b5, b6, b7 = min(a4, a6), min(a5, a7), min(a6, a8), min(a7, a9)
+    b8, b9, b10, b11 = min(a8, a10), min(a9, a11), min(a10, a12), min(a11, a13)
+    b12, b13, b14, b15 = min(a12, a14), min(a13, a15), min(a14, a0), min(a15, a1)
+    m = max(min(b0, b4, p8), min(b1, b5, p9), min(b2, b6, p10), min(b3, b7, p11))
+    m = max(m, min(b4, b8, p12), min(b5, b9, p13), min(b6, b10, p14), min(b7, b11, p15))
+    m = max(m, min(b8, b12, p0), min(b9, b13, p1), min(b10, b14, p2), min(b11, b15, p3))
+    return max(m, min(b12, b0, p4), min(b13, b1, p5), min(b14, b2, p6), min(b15, b3, p7))
+
+
+@njit(cache=True, error_model="numpy")
+def _inv(p):
+    """``255 - p`` as uint8."""
+    return np.uint8(np.uint8(255) - p)
+
+
+@njit(cache=True, error_model="numpy")
+def _shifted(a, start, n, cols, dx, dy):
+    """The ``n`` elements of ``a`` from ``start`` moved by ``(dx, dy)`` in an image of ``cols``
+    columns (a view)."""
+    k = start + dy * cols + dx
+    return a[k : k + n]
+
+
+@njit(cache=True, error_model="numpy")
+def _arc16_layer(img, base, rows, cols, maps):
+    """Best 9-of-16 arc value v of every pixel of one layer (``img[base:]``, raveled) into
+    ``maps[0]`` = max(v, 0) and ``maps[1]`` = max(-v, 0) (same layout, uint8); 0 within 3 px of
+    the border, where no corner is detected.
+
+    One pass over the interior as a single 1-D loop (the pixels near the left / right border
+    get meaningless values from the rows' ends, overwritten afterwards), the 17 pixels read
+    through views at the ring's offsets and all arithmetic in uint8, so that the loop
+    vectorizes 32 pixels wide.
+    """
+    if rows < 7 or cols < 7:
+        return
+    n = (rows - 6) * cols - 6  # (3, 3) .. (rows - 4, cols - 4)
+    s = base + 3 * cols + 3
+    ctr = img[s : s + n]
+    # the Bresenham circle of radius 3, as (dx, dy) in FAST's order
+    q0, q1 = _shifted(img, s, n, cols, 0, 3), _shifted(img, s, n, cols, 1, 3)
+    q2, q3 = _shifted(img, s, n, cols, 2, 2), _shifted(img, s, n, cols, 3, 1)
+    q4, q5 = _shifted(img, s, n, cols, 3, 0), _shifted(img, s, n, cols, 3, -1)
+    q6, q7 = _shifted(img, s, n, cols, 2, -2), _shifted(img, s, n, cols, 1, -3)
+    q8, q9 = _shifted(img, s, n, cols, 0, -3), _shifted(img, s, n, cols, -1, -3)
+    q10, q11 = _shifted(img, s, n, cols, -2, -2), _shifted(img, s, n, cols, -3, -1)
+    q12, q13 = _shifted(img, s, n, cols, -3, 0), _shifted(img, s, n, cols, -3, 1)
+    q14, q15 = _shifted(img, s, n, cols, -2, 2), _shifted(img, s, n, cols, -1, 3)
+    pos = maps[0, s : s + n]
+    neg = maps[1, s : s + n]
+    for j in range(n):
+        i = np.uint64(j)  # an unsigned index: no negative-index wrap-around, the loop vectorizes
+        p0, p1, p2, p3, p4, p5, p6, p7 = q0[i], q1[i], q2[i], q3[i], q4[i], q5[i], q6[i], q7[i]
+        p8, p9, p10, p11 = q8[i], q9[i], q10[i], q11[i]
+        p12, p13, p14, p15 = q12[i], q13[i], q14[i], q15[i]
+        lo = _max_of_min9(p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13, p14, p15)
+        # min over arcs of max p = 255 - (max over arcs of min (255 - p)): the same kernel on
+        # the inverted pixels
+        r0, r1, r2, r3 = _inv(p0), _inv(p1), _inv(p2), _inv(p3)
+        r4, r5, r6, r7 = _inv(p4), _inv(p5), _inv(p6), _inv(p7)
+        r8, r9, r10, r11 = _inv(p8), _inv(p9), _inv(p10), _inv(p11)
+        r12, r13, r14, r15 = _inv(p12), _inv(p13), _inv(p14), _inv(p15)
+        hi = _inv(
+            _max_of_min9(r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11, r12, r13, r14, r15)
+        )
+        c = ctr[i]
+        # v = max(c - hi, lo - c), -v = min(hi - c, c - lo); max(a, b) - b is a - b clamped at 0
+        pos[i] = max(np.uint8(max(c, hi) - hi), np.uint8(max(c, lo) - c))
+        neg[i] = min(np.uint8(max(c, hi) - c), np.uint8(max(c, lo) - lo))
+    for y in range(3, rows - 3):
+        row = base + y * cols
+        for x in range(3):
+            for k in range(2):
+                maps[k, row + x] = 0
+                maps[k, row + cols - 1 - x] = 0
+
+
+@njit(cache=True, error_model="numpy")
+def _arc8(img, p, cols):
+    """Best 5-of-8 arc value of the pixel ``img[p]`` (at least 1 px from the border)."""
+    c = np.int64(img[p])  # the 3 x 3 ring from (0, 1) round
+    p0, p1, p2 = np.int64(img[p + cols]), np.int64(img[p + cols + 1]), np.int64(img[p + 1])
+    p3, p4 = np.int64(img[p - cols + 1]), np.int64(img[p - cols])
+    p5, p6, p7 = np.int64(img[p - cols - 1]), np.int64(img[p - 1]), np.int64(img[p + cols - 1])
+    # minima / maxima of 2, then 4 consecutive ring pixels, then with the 5th
+    a0, a1, a2, a3 = min(p0, p1), min(p1, p2), min(p2, p3), min(p3, p4)
+    a4, a5, a6, a7 = min(p4, p5), min(p5, p6), min(p6, p7), min(p7, p0)
+    lo = max(min(a0, a2, p4), min(a1, a3, p5), min(a2, a4, p6), min(a3, a5, p7))
+    lo = max(lo, min(a4, a6, p0), min(a5, a7, p1), min(a6, a0, p2), min(a7, a1, p3))
+    a0, a1, a2, a3 = max(p0, p1), max(p1, p2), max(p2, p3), max(p3, p4)
+    a4, a5, a6, a7 = max(p4, p5), max(p5, p6), max(p6, p7), max(p7, p0)
+    hi = min(max(a0, a2, p4), max(a1, a3, p5), max(a2, a4, p6), max(a3, a5, p7))
+    hi = min(hi, max(a4, a6, p0), max(a5, a7, p1), max(a6, a0, p2), max(a7, a1, p3))
+    return max(c - hi, lo - c)
+
+
+@njit(cache=True, error_model="numpy")
+def _fast_score(pos, p, threshold):
+    """FAST's score of pixel ``p`` (``pos`` = max(v, 0)) as its non-maximum suppression
+    compares it: ``cornerScore = v - 1`` for a corner (``v > threshold``), 0 for any other."""
+    v = np.int64(pos[p])
+    return v - 1 if v > threshold else 0
+
+
+@njit(cache=True, error_model="numpy")
+def _detect_corners(imgs, offs, rows, cols, threshold, mode):
+    """``BriskLayer::getAgastPoints`` of every layer, from the arc values.
+
+    ``imgs`` holds the layers (raveled, concatenated at ``offs``). Corners are the pixels with
+    ``v > threshold`` (3 px from the border) in row-major order, on 2.4's base layer only those
+    whose FAST score is strictly above all 8 neighbours'. The score map gets the detector's
+    response: ``v - 1`` (AGAST's ``agast_cornerScore``, FAST's ``cornerScore`` with
+    suppression), 0 for 2.4's derived layers (FAST without suppression scores nothing).
+
+    Returns ``(maps, kx, ky, kstart)``: ``maps`` (3, N) uint8 in the layout of ``imgs``, rows 0
+    and 1 the arc values ``max(v, 0)`` and ``max(-v, 0)`` (:func:`_arc16_layer`), row 2 the
+    score maps (one array, so that the refinement passes one array reference around); the
+    corners' columns and rows (int64), those of layer ``i`` at ``kstart[i]:kstart[i + 1]``.
+    """
+    n_layers = offs.shape[0]
+    maps = np.zeros((3, imgs.shape[0]), np.uint8)
+    for i in range(n_layers):
+        _arc16_layer(imgs, offs[i], rows[i], cols[i], maps)
+    pos = maps[0]
+    scores = maps[2]
+    t8 = np.uint8(threshold)
+    n_max = np.int64(0)
+    for j in range(pos.shape[0]):
+        n_max += np.int64(pos[np.uint64(j)] > t8)
+    kx = np.empty(n_max, np.int64)
+    ky = np.empty(n_max, np.int64)
+    kstart = np.zeros(n_layers + 1, np.int64)
+    fast24 = mode != _SCORE_AGAST
+    n = 0
+    for i in range(n_layers):
+        b, r, c = offs[i], rows[i], cols[i]
+        suppress = fast24 and i == 0
+        write = not fast24 or i == 0
+        for y in range(3, r - 3):
+            row = pos[b + y * c : b + (y + 1) * c]
+            for x0 in range(0, c, 32):  # skip runs of 32 pixels without a corner, vectorized
+                x1 = min(x0 + 32, c)
+                hit = False
+                for x in range(x0, x1):
+                    hit |= row[np.uint64(x)] > t8
+                if not hit:
+                    continue
+                for x in range(x0, x1):
+                    v = np.int64(row[x])
+                    if v <= threshold:  # also every border pixel (0)
+                        continue
+                    p = b + y * c + x
+                    if suppress:
+                        s = v - 1
+                        if (
+                            s <= _fast_score(pos, p - c - 1, threshold)
+                            or s <= _fast_score(pos, p - c, threshold)
+                            or s <= _fast_score(pos, p - c + 1, threshold)
+                            or s <= _fast_score(pos, p - 1, threshold)
+                            or s <= _fast_score(pos, p + 1, threshold)
+                            or s <= _fast_score(pos, p + c - 1, threshold)
+                            or s <= _fast_score(pos, p + c, threshold)
+                            or s <= _fast_score(pos, p + c + 1, threshold)
+                        ):
+                            continue
+                    kx[n] = x
+                    ky[n] = y
+                    n += 1
+                    if write:
+                        scores[p] = v - 1  # saturate_cast<uchar>(response), v - 1 <= 254
+        kstart[i + 1] = n
+    return maps, kx[:n], ky[:n], kstart
 
 
 @njit(cache=True, error_model="numpy")
@@ -182,29 +385,30 @@ def _score_from_arc(v, threshold, mode):
 
 
 @njit(cache=True, error_model="numpy")
-def _score16(imgs, scores, base, rows, cols, x, y, threshold, mode, d):
-    """``BriskLayer::getAgastScore(int x, int y, int threshold)``: cached, writes the map."""
+def _score16(maps, base, rows, cols, x, y, threshold, mode):
+    """``BriskLayer::getAgastScore(int x, int y, int threshold)``: cached, writes the score map
+    (``maps[2]``); the corner score is computed from the pixel's arc value
+    ``v = maps[0, p] - maps[1, p]``."""
     if x < 3 or y < 3 or x >= cols - 3 or y >= rows - 3:
         return 0
     p = base + y * cols + x
-    stored = np.int64(scores[p])
+    stored = np.int64(maps[2, p])
     if stored > 2:
         return stored
-    v = _best_arc(imgs, p, cols, _RING16_DX, _RING16_DY, 9, d)
+    v = np.int64(maps[0, p]) - np.int64(maps[1, p])
     s = _score_from_arc(v, threshold - 1, mode) & 0xFF  # stored as uchar
     if s < threshold:
         s = 0
-    scores[p] = s
+    maps[2, p] = s
     return s
 
 
 @njit(cache=True, error_model="numpy")
-def _score58(imgs, base, rows, cols, x, y, threshold, mode, d):
-    """``BriskLayer::getAgastScore_5_8``: 5 of the 8 pixels around; not cached."""
+def _score58(img0, rows, cols, x, y, threshold, mode):
+    """``BriskLayer::getAgastScore_5_8`` on layer 0 (``img0``, raveled): not cached."""
     if x < 2 or y < 2 or x >= cols - 2 or y >= rows - 2:
         return 0
-    p = base + y * cols + x
-    v = _best_arc(imgs, p, cols, _RING8_DX, _RING8_DY, 5, d)
+    v = _arc8(img0, y * cols + x, cols)
     s = _score_from_arc(v, threshold - 1, mode)
     if s < threshold:
         s = 0
@@ -212,7 +416,7 @@ def _score58(imgs, base, rows, cols, x, y, threshold, mode, d):
 
 
 @njit(cache=True, error_model="numpy")
-def _score_f(imgs, scores, base, rows, cols, xf, yf, threshold, mode, d):
+def _score_f(maps, base, rows, cols, xf, yf, threshold, mode):
     """``getAgastScore(float xf, float yf, int threshold)``: bilinear, touches 4 cells."""
     x = int(xf)
     rx1 = xf - np.float32(x)
@@ -220,10 +424,10 @@ def _score_f(imgs, scores, base, rows, cols, xf, yf, threshold, mode, d):
     y = int(yf)
     ry1 = yf - np.float32(y)
     ry = _F1 - ry1
-    s00 = np.float32(_score16(imgs, scores, base, rows, cols, x, y, threshold, mode, d))
-    s10 = np.float32(_score16(imgs, scores, base, rows, cols, x + 1, y, threshold, mode, d))
-    s01 = np.float32(_score16(imgs, scores, base, rows, cols, x, y + 1, threshold, mode, d))
-    s11 = np.float32(_score16(imgs, scores, base, rows, cols, x + 1, y + 1, threshold, mode, d))
+    s00 = np.float32(_score16(maps, base, rows, cols, x, y, threshold, mode))
+    s10 = np.float32(_score16(maps, base, rows, cols, x + 1, y, threshold, mode))
+    s01 = np.float32(_score16(maps, base, rows, cols, x, y + 1, threshold, mode))
+    s11 = np.float32(_score16(maps, base, rows, cols, x + 1, y + 1, threshold, mode))
     val = rx * ry * s00 + rx1 * ry * s10 + rx * ry1 * s01 + rx1 * ry1 * s11
     return int(val) & 0xFF
 
@@ -441,51 +645,51 @@ def _is_max2d(scores, base, cols, x, y):
 
 
 @njit(cache=True, error_model="numpy")
-def _patch_subpixel(imgs, scores, base, rows, cols, x, y, mode, bug, d):
+def _patch_subpixel(maps, base, rows, cols, x, y, mode, bug):
     """subpixel2D of the 3 x 3 integer-indexed scores around (x, y) (int getAgastScore)."""
-    s_0_0 = _score16(imgs, scores, base, rows, cols, x - 1, y - 1, 1, mode, d)
-    s_1_0 = _score16(imgs, scores, base, rows, cols, x, y - 1, 1, mode, d)
-    s_2_0 = _score16(imgs, scores, base, rows, cols, x + 1, y - 1, 1, mode, d)
-    s_2_1 = _score16(imgs, scores, base, rows, cols, x + 1, y, 1, mode, d)
-    s_1_1 = _score16(imgs, scores, base, rows, cols, x, y, 1, mode, d)
-    s_0_1 = _score16(imgs, scores, base, rows, cols, x - 1, y, 1, mode, d)
-    s_0_2 = _score16(imgs, scores, base, rows, cols, x - 1, y + 1, 1, mode, d)
-    s_1_2 = _score16(imgs, scores, base, rows, cols, x, y + 1, 1, mode, d)
-    s_2_2 = _score16(imgs, scores, base, rows, cols, x + 1, y + 1, 1, mode, d)
+    s_0_0 = _score16(maps, base, rows, cols, x - 1, y - 1, 1, mode)
+    s_1_0 = _score16(maps, base, rows, cols, x, y - 1, 1, mode)
+    s_2_0 = _score16(maps, base, rows, cols, x + 1, y - 1, 1, mode)
+    s_2_1 = _score16(maps, base, rows, cols, x + 1, y, 1, mode)
+    s_1_1 = _score16(maps, base, rows, cols, x, y, 1, mode)
+    s_0_1 = _score16(maps, base, rows, cols, x - 1, y, 1, mode)
+    s_0_2 = _score16(maps, base, rows, cols, x - 1, y + 1, 1, mode)
+    s_1_2 = _score16(maps, base, rows, cols, x, y + 1, 1, mode)
+    s_2_2 = _score16(maps, base, rows, cols, x + 1, y + 1, 1, mode)
     return _subpixel2d(s_0_0, s_0_1, s_0_2, s_1_0, s_1_1, s_1_2, s_2_0, s_2_1, s_2_2, bug)
 
 
 @njit(cache=True, error_model="numpy")
-def _patch_subpixel_f(imgs, scores, base, rows, cols, px, py, mode, bug, d):
+def _patch_subpixel_f(maps, base, rows, cols, px, py, mode, bug):
     """As :func:`_patch_subpixel` through the float getAgastScore (integer-valued points)."""
     fx = np.float32(px)
     fy = np.float32(py)
-    s_0_0 = _score_f(imgs, scores, base, rows, cols, fx - _F1, fy - _F1, 1, mode, d)
-    s_1_0 = _score_f(imgs, scores, base, rows, cols, fx, fy - _F1, 1, mode, d)
-    s_2_0 = _score_f(imgs, scores, base, rows, cols, fx + _F1, fy - _F1, 1, mode, d)
-    s_2_1 = _score_f(imgs, scores, base, rows, cols, fx + _F1, fy, 1, mode, d)
-    s_1_1 = _score_f(imgs, scores, base, rows, cols, fx, fy, 1, mode, d)
-    s_0_1 = _score_f(imgs, scores, base, rows, cols, fx - _F1, fy, 1, mode, d)
-    s_0_2 = _score_f(imgs, scores, base, rows, cols, fx - _F1, fy + _F1, 1, mode, d)
-    s_1_2 = _score_f(imgs, scores, base, rows, cols, fx, fy + _F1, 1, mode, d)
-    s_2_2 = _score_f(imgs, scores, base, rows, cols, fx + _F1, fy + _F1, 1, mode, d)
+    s_0_0 = _score_f(maps, base, rows, cols, fx - _F1, fy - _F1, 1, mode)
+    s_1_0 = _score_f(maps, base, rows, cols, fx, fy - _F1, 1, mode)
+    s_2_0 = _score_f(maps, base, rows, cols, fx + _F1, fy - _F1, 1, mode)
+    s_2_1 = _score_f(maps, base, rows, cols, fx + _F1, fy, 1, mode)
+    s_1_1 = _score_f(maps, base, rows, cols, fx, fy, 1, mode)
+    s_0_1 = _score_f(maps, base, rows, cols, fx - _F1, fy, 1, mode)
+    s_0_2 = _score_f(maps, base, rows, cols, fx - _F1, fy + _F1, 1, mode)
+    s_1_2 = _score_f(maps, base, rows, cols, fx, fy + _F1, 1, mode)
+    s_2_2 = _score_f(maps, base, rows, cols, fx + _F1, fy + _F1, 1, mode)
     return _subpixel2d(s_0_0, s_0_1, s_0_2, s_1_0, s_1_1, s_1_2, s_2_0, s_2_1, s_2_2, bug)
 
 
 @njit(cache=True, error_model="numpy")
-def _ring_sum(imgs, scores, b, r, c, x, y, mode, d):
+def _ring_sum(maps, b, r, c, x, y, mode):
     """``2 * (4-neighbours) + (diagonals)`` of the int scores around (x, y)."""
     s4 = (
-        _score16(imgs, scores, b, r, c, x - 1, y, 1, mode, d)
-        + _score16(imgs, scores, b, r, c, x + 1, y, 1, mode, d)
-        + _score16(imgs, scores, b, r, c, x, y + 1, 1, mode, d)
-        + _score16(imgs, scores, b, r, c, x, y - 1, 1, mode, d)
+        _score16(maps, b, r, c, x - 1, y, 1, mode)
+        + _score16(maps, b, r, c, x + 1, y, 1, mode)
+        + _score16(maps, b, r, c, x, y + 1, 1, mode)
+        + _score16(maps, b, r, c, x, y - 1, 1, mode)
     )
     sd = (
-        _score16(imgs, scores, b, r, c, x + 1, y + 1, 1, mode, d)
-        + _score16(imgs, scores, b, r, c, x - 1, y + 1, 1, mode, d)
-        + _score16(imgs, scores, b, r, c, x + 1, y - 1, 1, mode, d)
-        + _score16(imgs, scores, b, r, c, x - 1, y - 1, 1, mode, d)
+        _score16(maps, b, r, c, x + 1, y + 1, 1, mode)
+        + _score16(maps, b, r, c, x - 1, y + 1, 1, mode)
+        + _score16(maps, b, r, c, x + 1, y - 1, 1, mode)
+        + _score16(maps, b, r, c, x - 1, y - 1, 1, mode)
     )
     return 2 * s4 + sd
 
@@ -504,7 +708,7 @@ def _window_sample(k, n, lo, hi):
 
 
 @njit(cache=True, error_model="numpy")
-def _scan_window(imgs, scores, b, r, c, x_1, x1, y_1, y1, threshold, tie_break, mode, d):
+def _scan_window(maps, b, r, c, x_1, x1, y_1, y1, threshold, tie_break, mode):
     """The maximum search of ``getScoreMaxAbove`` / ``getScoreMaxBelow`` -> (max, ok, x, y).
 
     Scans the window ``[x_1, x1] x [y_1, y1]`` of another layer row by row: its border samples
@@ -528,14 +732,14 @@ def _scan_window(imgs, scores, b, r, c, x_1, x1, y_1, y1, threshold, tie_break, 
             xf, ix = _window_sample(col, n_cols, x_1, x1)
             inner = 0 < row < n_rows - 1 and 0 < col < n_cols - 1
             if inner:
-                t = np.float32(_score16(imgs, scores, b, r, c, ix, y, 1, mode, d))
+                t = np.float32(_score16(maps, b, r, c, ix, y, 1, mode))
             else:
-                t = np.float32(_score_f(imgs, scores, b, r, c, xf, yf, 1, mode, d))
+                t = np.float32(_score_f(maps, b, r, c, xf, yf, 1, mode))
             if row < n_rows - 1 and t > thr:
                 return _F0, False, 0, 0
             if tie_break and inner and t == mx:
-                t1 = _ring_sum(imgs, scores, b, r, c, ix, y, mode, d)
-                t2 = _ring_sum(imgs, scores, b, r, c, max_x, max_y, mode, d)
+                t1 = _ring_sum(maps, b, r, c, ix, y, mode)
+                t2 = _ring_sum(maps, b, r, c, max_x, max_y, mode)
                 if t1 > t2:
                     max_x = ix
                     max_y = y
@@ -554,9 +758,7 @@ def _saturate_delta(dx, dy):
 
 
 @njit(cache=True, error_model="numpy")
-def _score_max_above(
-    imgs, scores, offs, rows, cols, layer, x_layer, y_layer, threshold, mode, bug, d
-):
+def _score_max_above(maps, offs, rows, cols, layer, x_layer, y_layer, threshold, mode, bug):
     """``getScoreMaxAbove`` -> ``(max, ismax, dx, dy)``."""
     la = layer + 1
     b, r, c = offs[la], rows[la], cols[la]
@@ -570,12 +772,10 @@ def _score_max_above(
         x1 = np.float32(6 * x_layer - 1 + 3) / _F8
         y_1 = np.float32(6 * y_layer - 1 - 3) / _F8
         y1 = np.float32(6 * y_layer - 1 + 3) / _F8
-    mx, ok, max_x, max_y = _scan_window(
-        imgs, scores, b, r, c, x_1, x1, y_1, y1, threshold, False, mode, d
-    )
+    mx, ok, max_x, max_y = _scan_window(maps, b, r, c, x_1, x1, y_1, y1, threshold, False, mode)
     if not ok:
         return _F0, False, _F0, _F0
-    refined, dx_1, dy_1 = _patch_subpixel(imgs, scores, b, r, c, max_x, max_y, mode, bug, d)
+    refined, dx_1, dy_1 = _patch_subpixel(maps, b, r, c, max_x, max_y, mode, bug)
     real_x = np.float32(max_x) + dx_1
     real_y = np.float32(max_y) + dy_1
     if layer % 2 == 0:
@@ -589,9 +789,7 @@ def _score_max_above(
 
 
 @njit(cache=True, error_model="numpy")
-def _score_max_below(
-    imgs, scores, offs, rows, cols, layer, x_layer, y_layer, threshold, mode, bug, d
-):
+def _score_max_below(maps, offs, rows, cols, layer, x_layer, y_layer, threshold, mode, bug):
     """``getScoreMaxBelow`` -> ``(max, ismax, dx, dy)``."""
     if layer % 2 == 0:  # octave
         x_1 = np.float32(8 * x_layer + 1 - 4) / _F6
@@ -605,12 +803,10 @@ def _score_max_below(
         y1 = np.float32(6 * y_layer + 1 + 3) / _F4
     lb = layer - 1
     b, r, c = offs[lb], rows[lb], cols[lb]
-    mx, ok, max_x, max_y = _scan_window(
-        imgs, scores, b, r, c, x_1, x1, y_1, y1, threshold, True, mode, d
-    )
+    mx, ok, max_x, max_y = _scan_window(maps, b, r, c, x_1, x1, y_1, y1, threshold, True, mode)
     if not ok:
         return _F0, False, _F0, _F0
-    refined, dx_1, dy_1 = _patch_subpixel(imgs, scores, b, r, c, max_x, max_y, mode, bug, d)
+    refined, dx_1, dy_1 = _patch_subpixel(maps, b, r, c, max_x, max_y, mode, bug)
     real_x = np.float64(np.float32(max_x) + dx_1)
     real_y = np.float64(np.float32(max_y) + dy_1)
     if layer % 2 == 0:  # computed in double, as in OpenCV
@@ -624,33 +820,32 @@ def _score_max_below(
 
 
 @njit(cache=True, error_model="numpy")
-def _refine3d(
-    imgs, scores, offs, rows, cols, scales, offsets, layer, x_layer, y_layer, mode, bug, d
-):
-    """``refine3D`` -> ``(score, ismax, x, y, scale)`` in image coordinates."""
+def _refine3d(img0, maps, offs, rows, cols, scales, offsets, layer, x_layer, y_layer, mode, bug):
+    """``refine3D`` -> ``(score, ismax, x, y, scale)`` in image coordinates; ``img0`` is the
+    image (layer 0, raveled), for the 5_8 scores."""
     b, r, c = offs[layer], rows[layer], cols[layer]
     lscale = scales[layer]
     loff = offsets[layer]
     fxl = np.float32(x_layer)
     fyl = np.float32(y_layer)
-    center = _score16(imgs, scores, b, r, c, x_layer, y_layer, 1, mode, d)
+    center = _score16(maps, b, r, c, x_layer, y_layer, 1, mode)
     max_above, ismax, dxa, dya = _score_max_above(
-        imgs, scores, offs, rows, cols, layer, x_layer, y_layer, center, mode, bug, d
+        maps, offs, rows, cols, layer, x_layer, y_layer, center, mode, bug
     )
     if not ismax:
         return _F0, False, _F0, _F0, _F0
 
     if layer % 2 == 0:  # octave
         if layer == 0:  # guess the lower intra-octave from the 5_8 scores
-            s_0_0 = _score58(imgs, b, r, c, x_layer - 1, y_layer - 1, 1, mode, d)
-            s_1_0 = _score58(imgs, b, r, c, x_layer, y_layer - 1, 1, mode, d)
-            s_2_0 = _score58(imgs, b, r, c, x_layer + 1, y_layer - 1, 1, mode, d)
-            s_2_1 = _score58(imgs, b, r, c, x_layer + 1, y_layer, 1, mode, d)
-            s_1_1 = _score58(imgs, b, r, c, x_layer, y_layer, 1, mode, d)
-            s_0_1 = _score58(imgs, b, r, c, x_layer - 1, y_layer, 1, mode, d)
-            s_0_2 = _score58(imgs, b, r, c, x_layer - 1, y_layer + 1, 1, mode, d)
-            s_1_2 = _score58(imgs, b, r, c, x_layer, y_layer + 1, 1, mode, d)
-            s_2_2 = _score58(imgs, b, r, c, x_layer + 1, y_layer + 1, 1, mode, d)
+            s_0_0 = _score58(img0, r, c, x_layer - 1, y_layer - 1, 1, mode)
+            s_1_0 = _score58(img0, r, c, x_layer, y_layer - 1, 1, mode)
+            s_2_0 = _score58(img0, r, c, x_layer + 1, y_layer - 1, 1, mode)
+            s_2_1 = _score58(img0, r, c, x_layer + 1, y_layer, 1, mode)
+            s_1_1 = _score58(img0, r, c, x_layer, y_layer, 1, mode)
+            s_0_1 = _score58(img0, r, c, x_layer - 1, y_layer, 1, mode)
+            s_0_2 = _score58(img0, r, c, x_layer - 1, y_layer + 1, 1, mode)
+            s_1_2 = _score58(img0, r, c, x_layer, y_layer + 1, 1, mode)
+            s_2_2 = _score58(img0, r, c, x_layer + 1, y_layer + 1, 1, mode)
             max_below = max(s_0_0, s_1_0, s_2_0, s_2_1, s_1_1, s_0_1, s_0_2, s_1_2, s_2_2)
             _, dxb, dyb = _subpixel2d(
                 s_0_0, s_0_1, s_0_2, s_1_0, s_1_1, s_1_2, s_2_0, s_2_1, s_2_2, bug
@@ -658,11 +853,11 @@ def _refine3d(
             max_below_f = np.float32(max_below)
         else:
             max_below_f, ismax, dxb, dyb = _score_max_below(
-                imgs, scores, offs, rows, cols, layer, x_layer, y_layer, center, mode, bug, d
+                maps, offs, rows, cols, layer, x_layer, y_layer, center, mode, bug
             )
             if not ismax:
                 return _F0, False, _F0, _F0, _F0
-        max_layer, dxl, dyl = _patch_subpixel(imgs, scores, b, r, c, x_layer, y_layer, mode, bug, d)
+        max_layer, dxl, dyl = _patch_subpixel(maps, b, r, c, x_layer, y_layer, mode, bug)
         s0 = _std_max(np.float32(center), max_layer)
         if layer == 0:
             scale, mx = _refine1d_2(max_below_f, s0, max_above)
@@ -679,11 +874,11 @@ def _refine3d(
             x, y = _blend(r0, dxl, dyl, dxb, dyb, fxl, fyl, lscale, loff)
     else:  # intra-octave
         max_below_f, ismax, dxb, dyb = _score_max_below(
-            imgs, scores, offs, rows, cols, layer, x_layer, y_layer, center, mode, bug, d
+            maps, offs, rows, cols, layer, x_layer, y_layer, center, mode, bug
         )
         if not ismax:
             return _F0, False, _F0, _F0, _F0
-        max_layer, dxl, dyl = _patch_subpixel(imgs, scores, b, r, c, x_layer, y_layer, mode, bug, d)
+        max_layer, dxl, dyl = _patch_subpixel(maps, b, r, c, x_layer, y_layer, mode, bug)
         s0 = _std_max(np.float32(center), max_layer)
         scale, mx = _refine1d_1(max_below_f, s0, max_above)
         if scale > 1.0:
@@ -708,12 +903,15 @@ def _blend(r0, dx0, dy0, dx1, dy1, fx, fy, scale, offset):
 
 @njit(cache=True, error_model="numpy")
 def _get_keypoints(
-    imgs, scores, offs, rows, cols, scales, offsets, kx, ky, kstart, threshold, mode, bug
+    img0, maps, offs, rows, cols, scales, offsets, kx, ky, kstart, threshold, mode, bug
 ):
-    """``BriskScaleSpace::getKeypoints`` after corner detection.
+    """``BriskScaleSpace::getKeypoints`` after corner detection: ``img0`` the image (raveled),
+    ``maps`` the layers' arc values and score maps (see :func:`_detect_corners`), ``kx`` /
+    ``ky`` the corners, those of layer ``i`` at ``kstart[i]:kstart[i + 1]``.
 
     Returns ``(x, y, size, response, layer)`` arrays (float32, int64) in OpenCV's order.
     """
+    scores = maps[2]
     n_layers = offs.shape[0]
     n_max = kx.shape[0]
     out_x = np.empty(n_max, np.float32)
@@ -721,7 +919,6 @@ def _get_keypoints(
     out_size = np.empty(n_max, np.float32)
     out_resp = np.empty(n_max, np.float32)
     out_layer = np.empty(n_max, np.int64)
-    d = np.empty(32, np.int64)  # circle differences, scratch
     n = 0
     for i in range(n_layers):
         b, r, c = offs[i], rows[i], cols[i]
@@ -733,14 +930,14 @@ def _get_keypoints(
             if n_layers == 1 or i == n_layers - 1:
                 if n_layers > 1:  # top layer: only check the layer below
                     center = _score_f(
-                        imgs, scores, b, r, c, np.float32(px), np.float32(py), threshold, mode, d
+                        maps, b, r, c, np.float32(px), np.float32(py), threshold, mode
                     )
                     _, ismax, _, _ = _score_max_below(
-                        imgs, scores, offs, rows, cols, i, px, py, center, mode, bug, d
+                        maps, offs, rows, cols, i, px, py, center, mode, bug
                     )
                     if not ismax:
                         continue
-                mx, dx, dy = _patch_subpixel_f(imgs, scores, b, r, c, px, py, mode, bug, d)
+                mx, dx, dy = _patch_subpixel_f(maps, b, r, c, px, py, mode, bug)
                 out_x[n] = (np.float32(px) + dx) * scales[i] + offsets[i]
                 out_y[n] = (np.float32(py) + dy) * scales[i] + offsets[i]
                 out_size[n] = _BASIC_SIZE * scales[i]
@@ -749,7 +946,7 @@ def _get_keypoints(
                 n += 1
                 continue
             score, ismax, x, y, scale = _refine3d(
-                imgs, scores, offs, rows, cols, scales, offsets, i, px, py, mode, bug, d
+                img0, maps, offs, rows, cols, scales, offsets, i, px, py, mode, bug
             )
             if not ismax:
                 continue
@@ -763,7 +960,93 @@ def _get_keypoints(
     return out_x[:n], out_y[:n], out_size[:n], out_resp[:n], out_layer[:n]
 
 
-# --- pyramid, corners, post-filters -----------------------------------------------------------
+# --- pyramid, post-filters --------------------------------------------------------------------
+@njit(cache=True, error_model="numpy")
+def _area_taps(ssize, dsize):
+    """``computeResizeAreaTab`` for one axis, as taps: destination pixel ``d`` is the sum over
+    ``k`` of ``w[k, d]`` times source pixel ``idx[k, d]``, in OpenCV's order (the left partial
+    pixel, the whole ones, the right partial one). Unused taps have weight 0 (adding 0.0 leaves
+    a float sum unchanged).
+
+    Returns ``(idx, w)``: (n_taps, dsize) uint64 and float32.
+    """
+    scale = 1.0 / (dsize / ssize)  # scale_x = 1. / inv_scale_x, inv_scale_x = dsize / ssize
+    n_max = math.ceil(scale) + 2
+    idx = np.empty((n_max, dsize), np.uint64)
+    w = np.zeros((n_max, dsize), np.float32)
+    n_taps = 1
+    for d in range(dsize):
+        fs1 = d * scale
+        fs2 = fs1 + scale
+        cell = min(scale, ssize - fs1)
+        s2 = min(math.floor(fs2), ssize - 1)
+        s1 = min(math.ceil(fs1), s2)
+        k = 0
+        first = s1
+        if s1 - fs1 > 1e-3:
+            w[0, d] = np.float32((s1 - fs1) / cell)
+            first = s1 - 1
+            k = 1
+        for _ in range(s1, s2):
+            w[k, d] = np.float32(1.0 / cell)
+            k += 1
+        if fs2 - s2 > 1e-3:
+            w[k, d] = np.float32(min(min(fs2 - s2, 1.0), cell) / cell)
+            k += 1
+        n_taps = max(n_taps, k)
+        for j in range(n_max):
+            idx[j, d] = min(first + j, ssize - 1)
+    return idx[:n_taps], w[:n_taps]
+
+
+@njit(cache=True, error_model="numpy")
+def _resize_area(src, rows, cols):
+    """``cv::resize(INTER_AREA)`` to ``(rows, cols)`` for a non-integer scale (OpenCV's
+    ``resizeArea_``): each source row summed horizontally in float32 (``buf``), the sums of each
+    destination row's source rows weighted and added (``sum``), rounded to uint8
+    (``saturate_cast``). The same float32 operations in the same order as OpenCV; each source
+    row is summed once (OpenCV sums it again for each destination row it feeds: the same
+    values), and the vertical pass runs over whole rows, which vectorizes."""
+    srows, scols = src.shape
+    xi, xw = _area_taps(scols, cols)
+    yi, yw = _area_taps(srows, rows)
+    hsum = np.empty((srows, cols), np.float32)  # each source row summed horizontally
+    rowf = np.empty(scols, np.float32)
+    for sy in range(srows):
+        row = src[sy]
+        for j in range(scols):
+            rowf[np.uint64(j)] = np.float32(row[np.uint64(j)])
+        h = hsum[sy]
+        i0, w0 = xi[0], xw[0]
+        for j in range(cols):
+            d = np.uint64(j)
+            h[d] = rowf[i0[d]] * w0[d]
+        for k in range(1, xi.shape[0]):
+            ik, wk = xi[k], xw[k]
+            for j in range(cols):
+                d = np.uint64(j)
+                h[d] = h[d] + rowf[ik[d]] * wk[d]
+    out = np.empty((rows, cols), np.uint8)
+    acc = np.empty(cols, np.float32)
+    for dy in range(rows):
+        beta = yw[0, dy]
+        h = hsum[yi[0, dy]]
+        for j in range(cols):
+            d = np.uint64(j)
+            acc[d] = beta * h[d]
+        for k in range(1, yi.shape[0]):
+            beta = yw[k, dy]
+            h = hsum[yi[k, dy]]
+            for j in range(cols):
+                d = np.uint64(j)
+                acc[d] = acc[d] + beta * h[d]
+        o = out[dy]
+        for j in range(cols):
+            d = np.uint64(j)
+            o[d] = np.uint8(min(max(np.rint(acc[d]), _F0), np.float32(255.0)))
+    return out
+
+
 def _pyramid(image: NDArray[np.uint8], n_layers: int) -> list[NDArray[np.uint8]]:
     """``BriskScaleSpace::constructPyramid``: full, 2/3, then half samples of the two."""
     layers = [image]
@@ -777,80 +1060,27 @@ def _pyramid(image: NDArray[np.uint8], n_layers: int) -> list[NDArray[np.uint8]]
 
 
 def _resize(src: NDArray[np.uint8], rows: int, cols: int) -> NDArray[np.uint8]:
+    """``cv::resize(src, Size(cols, rows), 0, 0, INTER_AREA)``: OpenCV's integer averaging for
+    integer scales (``resizeAreaFast_``), else its port :func:`_resize_area`."""
     if rows < 1 or cols < 1:
         raise InputError(
             "octaves", f"too many octaves for a {src.shape} layer: the next layer would be empty"
         )
-    out = _cv.resize(src, (cols, rows), interpolation=cv2.INTER_AREA)
-    return np.ascontiguousarray(out, dtype=np.uint8)
+    scale_x = 1.0 / (cols / src.shape[1])
+    scale_y = 1.0 / (rows / src.shape[0])
+    eps = np.finfo(np.float64).eps
+    if abs(scale_x - round(scale_x)) < eps and abs(scale_y - round(scale_y)) < eps:
+        out = _cv.resize(src, (cols, rows), interpolation=cv2.INTER_AREA)
+        return np.ascontiguousarray(out, dtype=np.uint8)
+    return _resize_area(src, rows, cols)
 
 
-def _agast(threshold: int) -> Any:
-    # OpenCV 5 moved AGAST to the contrib module xfeatures2d; OpenCV 3 / 4 have it at top level.
-    mod = _cv if hasattr(_cv, "AgastFeatureDetector_create") else _cv.xfeatures2d
-    return mod.AgastFeatureDetector_create(threshold, False, mod.AgastFeatureDetector_OAST_9_16)
+@functools.cache
+def _default_pattern() -> Any:
+    """The default BRISK pattern (scale 1.0), whose border removal ``detect`` applies."""
+    from floorbot.vision.brisk_descriptor import BriskDescriptor
 
-
-def _corners(
-    layer: NDArray[np.uint8], threshold: int, policy: str, base_layer: bool
-) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float32]]:
-    """``BriskLayer::getAgastPoints``: corner positions (row-major) and the scores it writes."""
-    if policy == "opencv3":
-        detector = _agast(threshold)
-    else:  # 2.4: FAST 9_16, with non-max suppression on the base layer only
-        detector = _cv.FastFeatureDetector_create(
-            threshold, base_layer, cv2.FastFeatureDetector_TYPE_9_16
-        )
-    kps = detector.detect(layer, None)
-    n = len(kps)
-    pts = np.asarray(_cv.KeyPoint_convert(kps), np.float32).reshape(n, 2)
-    resp = np.fromiter((k.response for k in kps), np.float32, n)
-    return pts[:, 0].astype(np.int64), pts[:, 1].astype(np.int64), resp
-
-
-def _pattern_border_px(pattern_scale: float = 1.0) -> NDArray[np.int64]:
-    """``BRISK::sizeList_``: border (px) that each of the 64 pattern scales needs."""
-    f = 0.85 * pattern_scale
-    radii = [np.float32(f * r) for r in (0.0, 2.9, 4.9, 7.4, 10.8)]
-    numbers = (1, 10, 14, 15, 20)
-    lb_scale = np.float32(math.log(float(np.float32(30.0))) / math.log(2.0))
-    lb_step = np.float32(lb_scale / np.float32(64))
-    sizes = np.zeros(64, np.int64)
-    sigma_scale = np.float32(1.3)
-    for s in range(64):
-        scale = np.float32(math.pow(2.0, float(np.float32(np.float32(s) * lb_step))))
-        for ring, (radius, number) in enumerate(zip(radii, numbers, strict=True)):
-            if ring == 0:
-                sigma = sigma_scale * scale * np.float32(0.5)
-            else:
-                sigma = np.float32(
-                    float(sigma_scale * scale) * float(radius) * math.sin(math.pi / number)
-                )
-            size = math.ceil(float(np.float32(scale * radius) + sigma)) + 1
-            sizes[s] = max(sizes[s], size)
-    return sizes
-
-
-_BORDER_PX = _pattern_border_px()
-
-
-def _inside_pattern_border(
-    x: NDArray[np.float32],
-    y: NDArray[np.float32],
-    size: NDArray[np.float32],
-    shape: tuple[int, int],
-) -> NDArray[np.bool_]:
-    """Keypoints that ``computeDescriptorsAndOrOrientation`` keeps (pattern inside the image)."""
-    log2 = np.float32(0.693147180559945)
-    lb_scalerange = np.float32(np.log(np.float32(30.0)) / log2)
-    basic_size06 = np.float32(12.0) * np.float32(0.6)
-    ratio = np.float32(64) / lb_scalerange
-    lg = np.log((size / basic_size06).astype(np.float32)) / log2
-    scale = np.trunc((ratio * lg).astype(np.float32).astype(np.float64) + 0.5).astype(np.int64)
-    scale = np.clip(scale, 0, 63)
-    border = _BORDER_PX[scale].astype(np.float32)
-    rows, cols = shape
-    return (x >= border) & (x < cols - border) & (y >= border) & (y < rows - border)
+    return BriskDescriptor(1.0)
 
 
 def detect_brisk(
@@ -927,36 +1157,30 @@ def detect_brisk(
         scales.append(scales[i - 2] * np.float32(2.0))
     offsets = [np.float32(0.0)] + [np.float32(0.5) * s - np.float32(0.5) for s in scales[1:]]
 
-    sizes = [lay.size for lay in layers]
-    offs = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+    rows = np.array([lay.shape[0] for lay in layers], np.int64)
+    cols = np.array([lay.shape[1] for lay in layers], np.int64)
+    offs = np.concatenate([[0], np.cumsum(rows * cols)[:-1]]).astype(np.int64)
     flat_imgs = np.concatenate([lay.ravel() for lay in layers])
-    flat_scores = np.zeros(flat_imgs.shape[0], np.uint8)
-    kxs, kys = [], []
-    for i, lay in enumerate(layers):
-        kx, ky, resp = _corners(lay, threshold, policy, base_layer=(i == 0))
-        # scores_(y, x) = saturate_cast<uchar>(response); 0 for 2.4's unsuppressed FAST
-        cells = offs[i] + ky * lay.shape[1] + kx
-        flat_scores[cells] = np.clip(np.rint(resp), 0, 255).astype(np.uint8)
-        kxs.append(kx)
-        kys.append(ky)
-    kstart = np.concatenate([[0], np.cumsum([k.size for k in kxs])]).astype(np.int64)
-
+    mode = _SCORE_MODE[policy]
+    maps, kx, ky, kstart = _detect_corners(flat_imgs, offs, rows, cols, threshold, mode)
     x, y, size, resp, layer = _get_keypoints(
         flat_imgs,
-        flat_scores,
+        maps,
         offs,
-        np.array([lay.shape[0] for lay in layers], np.int64),
-        np.array([lay.shape[1] for lay in layers], np.int64),
+        rows,
+        cols,
         np.array(scales, np.float32),
         np.array(offsets, np.float32),
-        np.concatenate(kxs),
-        np.concatenate(kys),
+        kx,
+        ky,
         kstart,
         threshold,
-        _SCORE_MODE[policy],
+        mode,
         policy != "opencv3",
     )
-    keep = _inside_pattern_border(x, y, size, img.shape)
+    # computeDescriptorsAndOrOrientation's border removal: the pattern must fit in the image
+    keep = np.zeros(x.shape[0], np.bool_)
+    keep[_default_pattern().border_kept(x, y, size, img.shape)] = True
     if keep_mask is not None:
         r = np.clip((y + np.float32(0.5)).astype(np.int64), 0, img.shape[0] - 1)
         c = np.clip((x + np.float32(0.5)).astype(np.int64), 0, img.shape[1] - 1)

@@ -5,9 +5,13 @@ most 500 or 1500 features: "ORB-500", "ORB-1500") and BRISK. Their parameters ar
 defaults of Table A.3 (only the ORB feature limit and the SURF threshold differ), recorded here
 as one frozen dataclass per detector. SURF is patented and the OpenCV wheels are built without the
 non-free module; asking for it raises :class:`FeatureMethodUnavailableError` unless the installed
-OpenCV can create it. The detectors are this OpenCV's: the dissertation's OpenCV 2.4.9 detected
-BRISK keypoints differently and kept about a quarter as many on the same images
-(:mod:`floorbot.vision.brisk_legacy` emulates it; ``docs/experiments-pose.md``).
+OpenCV can create it. The detectors are this OpenCV's. BRISK runs through floorbot's compiled
+port of OpenCV's BRISK (:mod:`floorbot.vision.brisk_legacy` detects,
+:mod:`floorbot.vision.brisk_descriptor` describes), which gives OpenCV's keypoints and
+descriptors bit for bit in less time (:meth:`FeatureMethod.extractor`);
+:meth:`FeatureMethod.create` still gives OpenCV's detector, the reference the tests compare
+with. The dissertation's OpenCV 2.4.9 detected BRISK keypoints differently and kept about a
+quarter as many on the same images (``"BRISK-2.4"`` emulates it; ``docs/experiments-pose.md``).
 
 Features are detected on the raw fisheye image (no reprojection): the image is cropped to the
 bounding box of the usable area and the pixels outside it (unexposed by the lens, chassis, below
@@ -24,9 +28,10 @@ of ``cv2.BFMatcher(norm, crossCheck=True)``, computed faster (see :func:`match_f
 
 Speed
 -----
-The OpenCV detector objects are created once per thread and feature method and then reused
-(creating a BRISK detector builds its sampling pattern, ~15 ms, more than detecting half-resolution
-features takes), and the crop of the mask is converted once per :class:`FeatureMask`. Matching
+The detector objects are created once per thread and feature method and then reused
+(creating a BRISK detector builds its sampling pattern, ~15 ms for OpenCV's, more than detecting
+half-resolution features takes), and the crop of the mask is converted once per
+:class:`FeatureMask`. Matching
 computes every descriptor distance once and takes both nearest-neighbour directions from it,
 where OpenCV's cross-check computes the distance matrix twice (``batchDistance`` in both
 directions): binary descriptors through a compiled XOR/popcount kernel (numba, AVX2 where the
@@ -194,10 +199,22 @@ class FeatureMethod:
     params: FeatureParams
     norm: int
     _factory: Callable[[Any], Any] = field(repr=False)
+    _compiled: Callable[[Any], Any] | None = field(default=None, repr=False)
 
     def create(self) -> Any:
         """A new OpenCV ``Feature2D`` instance (raises for unavailable methods)."""
         return self._factory(self.params)
+
+    def extractor(self) -> Any:
+        """What :func:`extract_features` runs: floorbot's compiled port of the detector where
+        the method has one for these parameters (BRISK: the same keypoints and descriptors as
+        :meth:`create`'s OpenCV detector, faster; see :class:`_CompiledBrisk`), else
+        :meth:`create`'s detector."""
+        if self._compiled is not None:
+            compiled = self._compiled(self.params)
+            if compiled is not None:
+                return compiled
+        return self.create()
 
     @property
     def available(self) -> bool:
@@ -209,10 +226,69 @@ class FeatureMethod:
         return True
 
 
+class _CompiledBrisk:
+    """BRISK detection and description by floorbot's compiled ports of OpenCV's code:
+    keypoints of :func:`~floorbot.vision.brisk_legacy.detect_brisk` (``policy``), orientation
+    and descriptor of :class:`~floorbot.vision.brisk_descriptor.BriskDescriptor`.
+
+    With policy ``"opencv3"`` the keypoints and descriptors equal those of this OpenCV's
+    ``BRISK_create(threshold, octaves).detectAndCompute`` bit for bit (both ports are checked
+    against OpenCV on the rendered database images and in the tests), in a fraction of its time
+    and without one ``cv2.KeyPoint`` object per keypoint (``docs/experiments-pose.md``, "Homing
+    times"). Only for the default pattern scale 1.0: the detector's border removal is that of
+    pattern scale 1.0, so other scales use OpenCV's BRISK (:func:`_compiled_brisk`)."""
+
+    def __init__(self, params: BriskParams, policy: str) -> None:
+        from floorbot.vision.brisk_descriptor import BriskDescriptor
+
+        self._params = params
+        self._policy = policy
+        self._describer = BriskDescriptor(params.pattern_scale)
+
+    def detect(self, image: NDArray[np.uint8], mask: NDArray[np.uint8] | None) -> NDArray[Any]:
+        """Keypoint rows ``x, y, size, angle, response, layer`` of
+        :func:`~floorbot.vision.brisk_legacy.detect_brisk` (angle not computed)."""
+        from floorbot.vision.brisk_legacy import detect_brisk
+
+        p = self._params
+        return detect_brisk(image, p.threshold, p.n_octaves, self._policy, mask)
+
+    def describe(
+        self, image: NDArray[np.uint8], rows: NDArray[Any]
+    ) -> tuple[NDArray[np.float64], NDArray[np.uint8]]:
+        """Positions ``(x, y)`` (float64) and descriptors of the keypoint ``rows`` that the
+        descriptor's border removal keeps, in their order."""
+        xy = rows[:, :2].astype(np.float32)
+        size = rows[:, 2].astype(np.float32)
+        kept, _, desc = self._describer.compute(image, xy[:, 0], xy[:, 1], size)
+        return np.asarray(rows[kept, :2], dtype=np.float64), desc
+
+    def extract_arrays(
+        self, image: NDArray[np.uint8], mask: NDArray[np.uint8] | None
+    ) -> tuple[NDArray[np.float64], NDArray[np.uint8]]:
+        """Keypoint positions ``(x, y)`` in ``image`` (float64) and their descriptors, in the
+        order of OpenCV's ``detectAndCompute``."""
+        return self.describe(image, self.detect(image, mask))
+
+    def descriptorSize(self) -> int:
+        return 64
+
+
+def _compiled_brisk(policy: str) -> Callable[[BriskParams], _CompiledBrisk | None]:
+    """The compiled BRISK of ``policy`` for parameters it reproduces exactly, else None."""
+
+    def make(params: BriskParams) -> _CompiledBrisk | None:
+        if params.pattern_scale != 1.0 or not 1 <= params.threshold <= 255:
+            return None
+        return _CompiledBrisk(params, policy)
+
+    return make
+
+
 class _LegacyBrisk:
     """OpenCV 2.4's BRISK keypoints (:func:`~floorbot.vision.brisk_legacy.detect_brisk`, policy
-    ``"opencv2.4"``) with this OpenCV's BRISK orientation and descriptor; the ``Feature2D``
-    calls :func:`extract_features` makes."""
+    ``"opencv2.4"``) described by this OpenCV's BRISK: ``"BRISK-2.4"``'s
+    :meth:`FeatureMethod.create`, the reference for its compiled extractor."""
 
     def __init__(self, params: BriskParams) -> None:
         self._params = params
@@ -245,14 +321,22 @@ FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
         ),
         "SIFT": FeatureMethod("SIFT", SiftParams(), cv2.NORM_L2, _create_sift),
         "SURF": FeatureMethod("SURF", SurfParams(), cv2.NORM_L2, _create_surf),
-        "BRISK": FeatureMethod("BRISK", BriskParams(), cv2.NORM_HAMMING, _create_brisk),
+        "BRISK": FeatureMethod(
+            "BRISK", BriskParams(), cv2.NORM_HAMMING, _create_brisk, _compiled_brisk("opencv3")
+        ),
     }
 )
 """The feature methods of Chapter 3 by name (read-only)."""
 
 LEGACY_FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
     {
-        "BRISK-2.4": FeatureMethod("BRISK-2.4", BriskParams(), cv2.NORM_HAMMING, _LegacyBrisk),
+        "BRISK-2.4": FeatureMethod(
+            "BRISK-2.4",
+            BriskParams(),
+            cv2.NORM_HAMMING,
+            _LegacyBrisk,
+            _compiled_brisk("opencv2.4"),
+        ),
     }
 )
 """Feature methods as the dissertation's OpenCV 2.4.9 (Table A.1) ran them, where this OpenCV
@@ -266,15 +350,16 @@ _DETECTORS = threading.local()
 
 
 def _detector(fm: FeatureMethod) -> Any:
-    """The OpenCV detector of ``fm``, created once per thread (creation is not free: BRISK
-    builds its sampling pattern and scale lookup tables, ~15 ms). One instance per thread
-    because OpenCV does not promise that one ``Feature2D`` may run in two threads at once."""
+    """The extractor of ``fm`` (:meth:`FeatureMethod.extractor`), created once per thread
+    (creation is not free: BRISK builds its sampling pattern and scale lookup tables). One
+    instance per thread because OpenCV does not promise that one ``Feature2D`` may run in two
+    threads at once."""
     cache: dict[FeatureMethod, Any] | None = getattr(_DETECTORS, "by_method", None)
     if cache is None:
         cache = _DETECTORS.by_method = {}
     detector = cache.get(fm)
     if detector is None:
-        detector = cache[fm] = fm.create()  # raises FeatureMethodUnavailableError (SURF)
+        detector = cache[fm] = fm.extractor()  # raises FeatureMethodUnavailableError (SURF)
     return detector
 
 
@@ -481,6 +566,10 @@ def extract_features(
         r0, c0 = fmask.row0, fmask.col0
         crop = np.ascontiguousarray(gray[fmask.row0 : fmask.row1, fmask.col0 : fmask.col1])
         crop_mask = fmask.crop_u8
+    if isinstance(detector, _CompiledBrisk):
+        pts, desc = detector.extract_arrays(crop, crop_mask)
+        pts += (c0, r0)
+        return Features(fm.name, pts, desc, (h, w))
     kps, desc = detector.detectAndCompute(crop, crop_mask)
     if desc is None or len(kps) == 0:
         dtype = np.float32 if fm.norm == cv2.NORM_L2 else np.uint8
