@@ -324,3 +324,17 @@ def test_compiled_brisk_only_where_it_is_exact():
     # a flat image has no keypoints: empty, well-formed features
     flat = extract_features(np.full((64, 80), 128, np.uint8), "BRISK")
     assert len(flat) == 0 and flat.descriptors.shape == (0, 64)
+
+
+def test_feature_methods_pickle_for_parallel_workers():
+    # joblib / dask workers receive the methods pickled: equal, hashable alike, and still compiled
+    import pickle
+
+    from floorbot.vision.features import LEGACY_FEATURE_METHODS, _CompiledBrisk
+
+    for fm in (*FEATURE_METHODS.values(), *LEGACY_FEATURE_METHODS.values()):
+        back = pickle.loads(pickle.dumps(fm))
+        assert back == fm and hash(back) == hash(fm)
+    assert isinstance(
+        pickle.loads(pickle.dumps(FEATURE_METHODS["BRISK"])).extractor(), _CompiledBrisk
+    )

@@ -43,7 +43,7 @@ from __future__ import annotations
 import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, partial
 from types import MappingProxyType
 from typing import Any, Protocol
 
@@ -199,7 +199,7 @@ class FeatureMethod:
     params: FeatureParams
     norm: int
     _factory: Callable[[Any], Any] = field(repr=False)
-    _compiled: Callable[[Any], Any] | None = field(default=None, repr=False)
+    _compiled: Callable[[Any], Any] | None = field(default=None, repr=False, compare=False)
 
     def create(self) -> Any:
         """A new OpenCV ``Feature2D`` instance (raises for unavailable methods)."""
@@ -274,15 +274,11 @@ class _CompiledBrisk:
         return 64
 
 
-def _compiled_brisk(policy: str) -> Callable[[BriskParams], _CompiledBrisk | None]:
+def _compiled_brisk(policy: str, params: BriskParams) -> _CompiledBrisk | None:
     """The compiled BRISK of ``policy`` for parameters it reproduces exactly, else None."""
-
-    def make(params: BriskParams) -> _CompiledBrisk | None:
-        if params.pattern_scale != 1.0 or not 1 <= params.threshold <= 255:
-            return None
-        return _CompiledBrisk(params, policy)
-
-    return make
+    if params.pattern_scale != 1.0 or not 1 <= params.threshold <= 255:
+        return None
+    return _CompiledBrisk(params, policy)
 
 
 class _LegacyBrisk:
@@ -322,7 +318,11 @@ FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
         "SIFT": FeatureMethod("SIFT", SiftParams(), cv2.NORM_L2, _create_sift),
         "SURF": FeatureMethod("SURF", SurfParams(), cv2.NORM_L2, _create_surf),
         "BRISK": FeatureMethod(
-            "BRISK", BriskParams(), cv2.NORM_HAMMING, _create_brisk, _compiled_brisk("opencv3")
+            "BRISK",
+            BriskParams(),
+            cv2.NORM_HAMMING,
+            _create_brisk,
+            partial(_compiled_brisk, "opencv3"),
         ),
     }
 )
@@ -335,7 +335,7 @@ LEGACY_FEATURE_METHODS: Mapping[str, FeatureMethod] = MappingProxyType(
             BriskParams(),
             cv2.NORM_HAMMING,
             _LegacyBrisk,
-            _compiled_brisk("opencv2.4"),
+            partial(_compiled_brisk, "opencv2.4"),
         ),
     }
 )
