@@ -95,6 +95,7 @@ environment compiles the kernels (about 5 s; numba caches them on disk).
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -107,7 +108,7 @@ from floorbot.errors import ImageFormatError, InputError
 
 _cv: Any = cv2  # the cv2 type stubs lag behind the 5.x module layout
 
-__all__ = ["BriskDescriptor"]
+__all__ = ["BriskDescriptor", "default_descriptor"]
 
 _N_SCALES = 64  # BRISK_Impl::scales_
 _N_ROT = 1024  # BRISK_Impl::n_rot_
@@ -399,6 +400,13 @@ class BriskDescriptor:
             self.descriptor_size,
         )
         return kept.astype(np.intp, copy=False), angle, desc
+
+
+@functools.cache
+def default_descriptor() -> BriskDescriptor:
+    """The descriptor of BRISK's default pattern (scale 1.0, Table A.3b), built once per process.
+    :meth:`BriskDescriptor.compute` only reads its tables, so threads may share it."""
+    return BriskDescriptor(1.0)
 
 
 # --- compiled kernels -------------------------------------------------------------------------

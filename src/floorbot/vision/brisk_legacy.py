@@ -139,7 +139,6 @@ included, takes 16.8 / 33 ms. ``"opencv2.4"`` takes 2.2 / 7.5 ms (fewer refineme
 
 from __future__ import annotations
 
-import functools
 import math
 from typing import Any
 
@@ -149,6 +148,7 @@ from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from floorbot.errors import ImageFormatError, InputError
+from floorbot.vision.brisk_descriptor import default_descriptor
 
 __all__ = ["POLICIES", "detect_brisk"]
 
@@ -1075,14 +1075,6 @@ def _resize(src: NDArray[np.uint8], rows: int, cols: int) -> NDArray[np.uint8]:
     return _resize_area(src, rows, cols)
 
 
-@functools.cache
-def _default_pattern() -> Any:
-    """The default BRISK pattern (scale 1.0), whose border removal ``detect`` applies."""
-    from floorbot.vision.brisk_descriptor import BriskDescriptor
-
-    return BriskDescriptor(1.0)
-
-
 def detect_brisk(
     image: ArrayLike,
     threshold: int = 30,
@@ -1180,7 +1172,7 @@ def detect_brisk(
     )
     # computeDescriptorsAndOrOrientation's border removal: the pattern must fit in the image
     keep = np.zeros(x.shape[0], np.bool_)
-    keep[_default_pattern().border_kept(x, y, size, img.shape)] = True
+    keep[default_descriptor().border_kept(x, y, size, img.shape)] = True
     if keep_mask is not None:
         r = np.clip((y + np.float32(0.5)).astype(np.int64), 0, img.shape[0] - 1)
         c = np.clip((x + np.float32(0.5)).astype(np.int64), 0, img.shape[1] - 1)

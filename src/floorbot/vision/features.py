@@ -239,11 +239,11 @@ class _CompiledBrisk:
     pattern scale 1.0, so other scales use OpenCV's BRISK (:func:`_compiled_brisk`)."""
 
     def __init__(self, params: BriskParams, policy: str) -> None:
-        from floorbot.vision.brisk_descriptor import BriskDescriptor
+        from floorbot.vision.brisk_descriptor import default_descriptor
 
         self._params = params
         self._policy = policy
-        self._describer = BriskDescriptor(params.pattern_scale)
+        self._describer = default_descriptor()  # the pattern of scale 1.0, shared
 
     def detect(self, image: NDArray[np.uint8], mask: NDArray[np.uint8] | None) -> NDArray[Any]:
         """Keypoint rows ``x, y, size, angle, response, layer`` of
@@ -271,7 +271,7 @@ class _CompiledBrisk:
         return self.describe(image, self.detect(image, mask))
 
     def descriptorSize(self) -> int:
-        return 64
+        return int(self._describer.descriptor_size)
 
 
 def _compiled_brisk(policy: str, params: BriskParams) -> _CompiledBrisk | None:
