@@ -19,6 +19,7 @@ from floorbot.experiments.posedb import (
     database_name,
     database_scene,
     database_seed,
+    database_world,
     open_database,
 )
 
@@ -131,6 +132,55 @@ def test_database_without_binned_noise_is_refused_at_half_resolution(
     else:
         with pytest.raises(InputError, match=r"noise_sensor_pixels=1\.0, asked for 4\.0"):
             build_database(tmp_path, "LabD", resolution, grid=GRID)
+
+
+def test_database_world_maps_rooms():
+    assert database_world("LabD") == "lab" and database_world("OfficeN") == "office"
+    assert database_world("LabN", "large") == "lab_large"
+    assert database_world("OfficeD", "large") == "office_large"
+    with pytest.raises(InputError, match="rooms"):
+        database_world("LabD", "huge")
+    with pytest.raises(InputError, match="unknown database"):
+        database_world("Kitchen")
+
+
+def _calibrated_meta(db):
+    """Mark a fake database as rendered with the calibrated defaults, so a real build's
+    reuse check reads it."""
+    meta_path = db.path / "meta.json"
+    meta = json.loads(meta_path.read_text())
+    meta.update(
+        pixel_samples=2,
+        gi_bounces=DB_GI_BOUNCES,
+        texture_contrast=DB_TEXTURE_CONTRAST,
+        window_view="pane",
+        noise_sensor_pixels=4.0,
+    )
+    return meta_path, meta
+
+
+def test_rooms_are_recorded_and_checked(tmp_path):
+    db = build_database(
+        tmp_path,
+        "OfficeN",
+        "half",
+        grid=GRID,
+        render_chunk=fake_chunk,
+        origin_xy=(0, 0),
+        rooms="large",
+    )
+    meta_path, meta = _calibrated_meta(db)
+    assert meta["world"] == "office_large" and meta["rooms"] == "large"
+    meta_path.write_text(json.dumps(meta))
+    assert len(build_database(tmp_path, "OfficeN", "half", grid=GRID, rooms="large")) == len(db)
+    with pytest.raises(InputError, match=r"rooms='large', asked for designed"):
+        build_database(tmp_path, "OfficeN", "half", grid=GRID)
+    # a database from before the setting existed is of the designed rooms
+    del meta["rooms"]
+    meta_path.write_text(json.dumps(meta))
+    assert len(build_database(tmp_path, "OfficeN", "half", grid=GRID)) == len(db)
+    with pytest.raises(InputError, match=r"rooms='designed', asked for large"):
+        build_database(tmp_path, "OfficeN", "half", grid=GRID, rooms="large")
 
 
 def test_open_missing_database_names_the_command(tmp_path):

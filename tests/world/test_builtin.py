@@ -16,6 +16,7 @@ from floorbot.world.builtin_worlds import (
     CARPET_HEIGHTS_M,
     DESIGNS,
     IMAGE_GRID_ORIGINS,
+    LARGE_ROOM_SCALE,
     TABLE_5_8,
     THRESHOLD_HEIGHT_M,
     contrast_class,
@@ -47,12 +48,12 @@ def world(name: str) -> World:
 
 def test_names_match_designs():
     assert builtin_names() == ALL
-    assert set(SIMS) | {"sim6", "lab", "office"} == set(ALL)
+    assert set(SIMS) | {"sim6", "lab", "office", "lab_large", "office_large"} == set(ALL)
 
 
 def test_load_is_case_insensitive_and_unknown_names_fail():
     assert load_builtin(" SIM3 ").name == "sim3"
-    with pytest.raises(InputError, match=r"built-ins: lab, office, sim1"):
+    with pytest.raises(InputError, match=r"built-ins: lab, lab_large, office, office_large, sim1"):
         load_builtin("sim9")
 
 
@@ -243,7 +244,7 @@ def test_sim1_small_table_in_corner_and_dining_table_with_four_chairs():
     assert len(chairs) == 4
 
 
-@pytest.mark.parametrize("name", ["lab", "office"])
+@pytest.mark.parametrize("name", ["lab", "office", "lab_large", "office_large"])
 def test_image_grid_fits_free_floor(name):
     w = world(name)
     origin = image_grid_origin(w)
@@ -257,6 +258,29 @@ def test_image_grid_fits_free_floor(name):
         assert not w.footprint_collides(x, y)
     assert w.lights_in("night") and all(li.kind == "lamp" for li in w.lights_in("night"))
     assert all(li.kind == "window" for li in w.lights_in("day"))
+
+
+@pytest.mark.parametrize("name", ["lab", "office"])
+def test_large_rooms_scale_the_designed_ones(name):
+    """``lab_large`` / ``office_large``: the floor 1.5 x in each direction, the same furniture,
+    windows and lamps, lamps and windows spread in proportion, the grid centred on the floor."""
+    small, large = world(name), world(f"{name}_large")
+    s = LARGE_ROOM_SCALE
+    (x0, y0, x1, y1), (a0, b0, a1, b1) = small.floor_polygon.bounds, large.floor_polygon.bounds
+    assert (a1 - a0, b1 - b0) == pytest.approx(((x1 - x0) * s, (y1 - y0) * s))
+    assert large.floor_polygon.area == pytest.approx(small.floor_polygon.area * s * s)
+    assert sorted(f.label for f in large.furniture) == sorted(f.label for f in small.furniture)
+    assert large.ceiling_height_m == small.ceiling_height_m
+    for kind in ("lamp", "window"):
+        ps = sorted(li.position[:2] for li in small.lights if li.kind == kind)
+        pl = sorted(li.position[:2] for li in large.lights if li.kind == kind)
+        assert len(ps) == len(pl)
+        if kind == "lamp":
+            np.testing.assert_allclose(np.asarray(pl), np.asarray(ps) * s, atol=1e-9)
+    cx, cy = large.floor_polygon.centroid.x, large.floor_polygon.centroid.y
+    ox, oy = image_grid_origin(large)
+    w, h = image_grid_extent_m()
+    assert (ox + w / 2, oy + h / 2) == pytest.approx((cx, cy))
 
 
 def test_image_grid_search_in_other_worlds():

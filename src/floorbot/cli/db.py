@@ -2,7 +2,8 @@
 
 * ``floorbot db build [--db-dir DIR] [--quick] [--resolution full|half|both]
   [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]
-  [--gi-bounces N] [--texture-contrast K] [--window-view pane|distant]`` — render the
+  [--gi-bounces N] [--texture-contrast K] [--window-view pane|distant]
+  [--rooms designed|large]`` — render the
   pose-grid databases (``LabD-half``, ...; ``--quick``: the coarse 48-image ``-quick``
   variants) into ``DIR`` (default ``out/db``). Existing databases are kept unless
   ``--overwrite``. ``--gi-bounces N`` renders with N gathered interreflections
@@ -10,7 +11,9 @@
   ``--texture-contrast K`` scales the material textures' contrast (an ablation setting,
   :attr:`floorbot.camera.scene.SceneParams.texture_contrast`); ``--window-view distant`` shows
   the view out of the windows at infinity instead of painted on the glass
-  (:attr:`~floorbot.camera.scene.SceneParams.window_view`).
+  (:attr:`~floorbot.camera.scene.SceneParams.window_view`); ``--rooms large`` renders the
+  1.5 x larger Lab and Office (``lab_large``, ``office_large``; an ablation,
+  :data:`floorbot.experiments.posedb.ROOM_WORLDS`).
 """
 
 from __future__ import annotations
@@ -63,6 +66,7 @@ def _build(args: argparse.Namespace) -> int:
         progress=print,
         gi_bounces=gi,
         scene=database_scene(texture_contrast=contrast, window_view=args.window_view),
+        rooms=args.rooms,
     )
     print(f"{len(dbs)} databases in {args.db_dir} ({time.perf_counter() - t0:.0f} s)")
     return 0
@@ -109,5 +113,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         choices=("pane", "distant"),
         default="pane",
         help="the view out of the windows: painted on the glass (default) or at infinity",
+    )
+    b.add_argument(
+        "--rooms",
+        choices=("designed", "large"),
+        default="designed",
+        help="the designed Lab and Office (default) or their 1.5 x larger variants",
     )
     b.set_defaults(func=_build)

@@ -58,6 +58,31 @@ BASES: dict[str, tuple[str, str]] = {
 }
 """Database base name -> (built-in world, lighting set), Section 3.2.1."""
 
+ROOM_WORLDS: dict[str, dict[str, str]] = {
+    "designed": {"lab": "lab", "office": "office"},
+    "large": {"lab": "lab_large", "office": "office_large"},
+}
+"""The rooms a database is rendered in: the designed Lab and Office (the default), or their
+1.5 x larger variants (:func:`floorbot.world.builtin_worlds.lab_large`, an ablation that shows
+what the compass of min-warping needs; ``docs/experiments-pose.md``). Recorded in
+``meta.json`` as ``rooms``."""
+
+
+def database_world(base: str, rooms: str = "designed") -> str:
+    """The built-in world a database ``base`` (``"LabD"``, ...) is rendered in.
+
+    Raises
+    ------
+    InputError
+        If ``base`` or ``rooms`` is unknown.
+    """
+    if base not in BASES:
+        raise InputError("base", f"unknown database {base!r}; known: {', '.join(BASES)}")
+    if rooms not in ROOM_WORLDS:
+        raise InputError("rooms", f"must be one of {', '.join(ROOM_WORLDS)}, got {rooms!r}")
+    return ROOM_WORLDS[rooms][BASES[base][0]]
+
+
 DAY_NIGHT: tuple[tuple[str, str], ...] = (("LabD", "LabN"), ("OfficeD", "OfficeN"))
 """The cross-database (day, night) pairs of Section 3.3.3."""
 
@@ -162,6 +187,7 @@ def build_database(
     origin_xy: tuple[float, float] | None = None,
     gi_bounces: int = DB_GI_BOUNCES,
     scene: SceneParams | None = None,
+    rooms: str = "designed",
 ) -> ImageDatabase:
     """Render and write one database (Section 3.2.1).
 
@@ -195,6 +221,9 @@ def build_database(
         ``docs/experiments-pose.md``) are recorded and checked like ``gi_bounces``; a scene that
         differs from the default in any other field is refused, as ``meta.json`` could not
         describe it.
+    rooms : {"designed", "large"}
+        The rooms (:data:`ROOM_WORLDS`); recorded and checked like ``gi_bounces``. Databases
+        built before this setting existed are of the designed rooms.
     """
     scene = database_scene() if scene is None else scene
     default = asdict(SceneParams())
@@ -205,6 +234,7 @@ def build_database(
             f"a database records only {', '.join(SCENE_SETTINGS)}; cannot build one with "
             + ", ".join(f"{k}={v!r}" for k, v in others.items()),
         )
+    world_name = database_world(base, rooms)
     name = database_name(base, resolution, quick=quick)
     target = Path(db_dir) / name
     if target.exists() and not overwrite:
@@ -217,12 +247,14 @@ def build_database(
             "gi_bounces": gi_bounces,
             **{key: getattr(scene, key) for key in SCENE_SETTINGS},
             "noise_sensor_pixels": noise_sensor_pixels(resolution),
+            "rooms": rooms,
         }
         defaults = {
             "pixel_samples": None,
             "gi_bounces": 0,
             **SCENE_SETTINGS,
             "noise_sensor_pixels": NOISE_SENSOR_PIXELS_BEFORE_BINNING,
+            "rooms": "designed",
         }
         for key, want in wanted.items():
             built = db.meta.get(key, defaults[key])
@@ -235,7 +267,7 @@ def build_database(
                 )
         return db
     grid = PoseGridParams() if grid is None else grid
-    world_name, lighting = BASES[base]
+    lighting = BASES[base][1]
     db_seed = database_seed(base, seed)
     origin = grid_origin(world_name) if origin_xy is None else origin_xy
     poses = pose_grid(origin, grid, np.random.default_rng(db_seed))
@@ -266,6 +298,7 @@ def build_database(
         "gi_bounces": gi_bounces if render_chunk is None else None,
         **{key: getattr(scene, key) if render_chunk is None else None for key in SCENE_SETTINGS},
         "noise_sensor_pixels": noise_sensor_pixels(resolution) if render_chunk is None else None,
+        "rooms": rooms,
         "seed": db_seed,
         "grid": asdict(grid),
         "grid_origin_xy_m": list(origin),
@@ -288,9 +321,10 @@ def build_databases(
     progress: Callable[[str], None] | None = None,
     gi_bounces: int = DB_GI_BOUNCES,
     scene: SceneParams | None = None,
+    rooms: str = "designed",
 ) -> list[ImageDatabase]:
     """Build (or reuse existing) databases for every base name and resolution
-    (``gi_bounces``, ``scene``: see :func:`build_database`)."""
+    (``gi_bounces``, ``scene``, ``rooms``: see :func:`build_database`)."""
     grid = QUICK_GRID if quick else PoseGridParams()
     out = []
     for res in resolutions:
@@ -306,6 +340,7 @@ def build_databases(
                 overwrite=overwrite,
                 gi_bounces=gi_bounces,
                 scene=scene,
+                rooms=rooms,
             )
             if progress is not None:
                 progress(f"{db.path}: {len(db)} images {db.shape[1]}x{db.shape[0]}")

@@ -74,7 +74,13 @@ CHROME = fb.METAL
 IMAGE_GRID_SHAPE: tuple[int, int] = (16, 12)
 IMAGE_GRID_SPACING_M = 0.15
 #: Designed origins (lower-left grid point) of the image grid in ``lab`` and ``office``.
-IMAGE_GRID_ORIGINS: dict[str, Point2] = {"lab": (1.5, 1.0), "office": (0.8, 0.75)}
+IMAGE_GRID_ORIGINS: dict[str, Point2] = {
+    "lab": (1.5, 1.0),
+    "office": (0.8, 0.75),
+    # the large variants: the grid centred on the floor
+    "lab_large": (3.375, 2.625),
+    "office_large": (2.625, 2.175),
+}
 
 
 def contrast_score(frame: Surface, wall: Surface) -> float:
@@ -948,13 +954,14 @@ def sim6() -> World:
 
 
 # ---------------------------------------------------------------------- Chapter 3 rooms
-def lab() -> World:
-    """The ``Lab`` of the image databases (Section 3.2.1): one room with windows on one side.
+#: Floor scale of the ``lab_large`` / ``office_large`` variants of the Chapter 3 rooms.
+LARGE_ROOM_SCALE = 1.5
 
-    Lab benches and a desk along the walls, shelves, windows along the south facade (LabD: window
-    light only) and two rows of overhead fluorescent lamps (LabN). The 2.25 m x 1.65 m image grid
-    fits free floor at :data:`IMAGE_GRID_ORIGINS` ``["lab"]``.
-    """
+
+def _lab(scale: float) -> World:
+    """The Lab, its floor ``scale`` times 6.0 m x 4.6 m; see :func:`lab` and :func:`lab_large`."""
+    s = scale
+    w, h = 6.0 * s, 4.6 * s
     wall = Surface(appearance="paint", color=0.8)
     st = _style(
         "exterior",
@@ -964,32 +971,59 @@ def lab() -> World:
         floor=Surface(appearance="linoleum", color=0.35),
         ceiling=Surface(appearance="ceiling_tiles", color=0.85),
     )
-    p = _Plan("lab", st, "exterior", "low")
-    p.room("lab", "lab", (0.0, 0.0, 6.0, 4.6))
+    name = "lab" if s == 1.0 else "lab_large"
+    p = _Plan(name, st, "exterior", "low")
+    p.room("lab", "lab", (0.0, 0.0, round(w, 4), round(h, 4)))
     for x in (1.2, 3.0, 4.8):
-        p.window(x, 0.0, "x", 1.4, sill_m=0.9, top_m=2.4)
+        p.window(round(x * s, 4), 0.0, "x", 1.4, sill_m=0.9, top_m=2.4)
     for x in (1.5, 3.0, 4.5):
         for y in (1.5, 3.1):
-            p.lamp(x, y, scale=2.0, by_day=False)
+            p.lamp(round(x * s, 4), round(y * s, 4), scale=2.0, by_day=False)
     for x in (1.1, 3.1):
-        p.add(fb.table((x, 4.15), (1.8, 0.8), height_m=0.9, legs=CHROME, label="lab bench"))
-        p.add(fb.chair((x, 3.5), HALF_PI))
+        bench = (round(x * s, 4), round(h - 0.45, 4))
+        p.add(fb.table(bench, (1.8, 0.8), height_m=0.9, legs=CHROME, label="lab bench"))
+        p.add(fb.chair((bench[0], round(h - 1.1, 4)), HALF_PI))
     for y in (1.3, 2.3, 3.3):
-        p.add(fb.shelf((5.78, y), (0.9, 0.35), HALF_PI))
-    p.add(fb.desk((5.0, 4.2), (1.2, 0.7), math.pi))
-    p.add(fb.cabinet((0.28, 2.2), (1.0, 0.45), -HALF_PI, height_m=1.0, label="cabinet"))
+        p.add(fb.shelf((round(w - 0.22, 4), round(y * s, 4)), (0.9, 0.35), HALF_PI))
+    p.add(fb.desk((round(w - 1.0, 4), round(h - 0.4, 4)), (1.2, 0.7), math.pi))
+    p.add(
+        fb.cabinet((0.28, round(2.2 * s, 4)), (1.0, 0.45), -HALF_PI, height_m=1.0, label="cabinet")
+    )
+    o = IMAGE_GRID_ORIGINS[name]
+    size = "" if s == 1.0 else f" ({w:.1f} m x {h:.1f} m, {s:g} x the Lab's floor)"
     return p.build(
         Pose2D(0.6, 0.9, 0.0),
-        "Lab room of the image databases (Section 3.2.1): windows along the south wall (day set), "
-        "two rows of ceiling lamps (night set); image grid 16 x 12 at 0.15 m from (1.5, 1.0).",
+        f"Lab room of the image databases (Section 3.2.1){size}: windows along the south wall "
+        f"(day set), two rows of ceiling lamps (night set); image grid 16 x 12 at 0.15 m from "
+        f"({o[0]}, {o[1]}).",
     )
 
 
-def office() -> World:
-    """The ``Office`` of the image databases (Section 3.2.1): desks, shelves, north windows.
+def lab() -> World:
+    """The ``Lab`` of the image databases (Section 3.2.1): one room with windows on one side.
 
-    The 2.25 m x 1.65 m image grid fits free floor at :data:`IMAGE_GRID_ORIGINS` ``["office"]``.
+    Lab benches and a desk along the walls, shelves, windows along the south facade (LabD: window
+    light only) and two rows of overhead fluorescent lamps (LabN). The 2.25 m x 1.65 m image grid
+    fits free floor at :data:`IMAGE_GRID_ORIGINS` ``["lab"]``.
     """
+    return _lab(1.0)
+
+
+def lab_large() -> World:
+    """The Lab with a floor :data:`LARGE_ROOM_SCALE` times larger (9.0 m x 6.9 m), an ablation.
+
+    Windows and lamps spread in proportion, the furniture stays against the walls, and the image
+    grid sits at the floor's centre. The dissertation does not give its rooms' sizes; in the
+    designed rooms min-warping's compass misses Table 3.2's orientation median, in these it does
+    not (``docs/experiments-pose.md``, "Which renders mislead the compass").
+    """
+    return _lab(LARGE_ROOM_SCALE)
+
+
+def _office(scale: float) -> World:
+    """The Office, its floor ``scale`` times 5.0 m x 4.0 m; see :func:`office`."""
+    s = scale
+    w, h = 5.0 * s, 4.0 * s
     wall = Surface(appearance="paint", color=0.85)
     st = _style(
         "exterior",
@@ -998,26 +1032,49 @@ def office() -> World:
         ceiling_height_m=2.7,
         floor=Surface(appearance="carpet_tiles", color=0.3),
     )
-    p = _Plan("office", st, "exterior", "low")
-    p.room("office", "office", (0.0, 0.0, 5.0, 4.0))
-    p.window(1.4, 4.0, "x", 1.4)
-    p.window(3.5, 4.0, "x", 1.4)
+    name = "office" if s == 1.0 else "office_large"
+    p = _Plan(name, st, "exterior", "low")
+    p.room("office", "office", (0.0, 0.0, round(w, 4), round(h, 4)))
+    p.window(round(1.4 * s, 4), round(h, 4), "x", 1.4)
+    p.window(round(3.5 * s, 4), round(h, 4), "x", 1.4)
     for x in (1.5, 3.5):
-        p.lamp(x, 2.0, scale=2.5, by_day=False)
-    p.add(fb.desk((1.3, 3.55), (1.6, 0.8), math.pi))
-    p.add(fb.chair((1.3, 2.85), HALF_PI))
-    p.add(fb.desk((4.55, 1.6), (1.6, 0.8), HALF_PI))
-    p.add(fb.chair((4.0, 1.6), 0.0))
+        p.lamp(round(x * s, 4), round(2.0 * s, 4), scale=2.5, by_day=False)
+    p.add(fb.desk((round(1.3 * s, 4), round(h - 0.45, 4)), (1.6, 0.8), math.pi))
+    p.add(fb.chair((round(1.3 * s, 4), round(h - 1.15, 4)), HALF_PI))
+    p.add(fb.desk((round(w - 0.45, 4), round(1.6 * s, 4)), (1.6, 0.8), HALF_PI))
+    p.add(fb.chair((round(w - 1.0, 4), round(1.6 * s, 4)), 0.0))
     p.add(
-        fb.shelf((0.18, 1.0), (0.9, 0.35), -HALF_PI), fb.shelf((0.18, 1.95), (0.9, 0.35), -HALF_PI)
+        fb.shelf((0.18, round(1.0 * s, 4)), (0.9, 0.35), -HALF_PI),
+        fb.shelf((0.18, round(1.95 * s, 4)), (0.9, 0.35), -HALF_PI),
     )
-    p.add(fb.cabinet((2.9, 0.28), (0.8, 0.45), height_m=0.9, label="cabinet"))
-    p.add(fb.shelf((4.6, 3.75), (0.7, 0.35), math.pi, height_m=1.2, boards=3))
+    p.add(fb.cabinet((round(2.9 * s, 4), 0.28), (0.8, 0.45), height_m=0.9, label="cabinet"))
+    p.add(
+        fb.shelf(
+            (round(w - 0.4, 4), round(h - 0.25, 4)), (0.7, 0.35), math.pi, height_m=1.2, boards=3
+        )
+    )
+    o = IMAGE_GRID_ORIGINS[name]
+    size = "" if s == 1.0 else f" ({w:.1f} m x {h:.1f} m, {s:g} x the Office's floor)"
     return p.build(
-        Pose2D(3.6, 3.0, -HALF_PI),
-        "Office room of the image databases (Section 3.2.1): windows along the north wall (day "
-        "set), two ceiling lamps (night set); image grid 16 x 12 at 0.15 m from (0.8, 0.75).",
+        Pose2D(round(3.6 * s, 4), round(3.0 * s, 4), -HALF_PI),
+        f"Office room of the image databases (Section 3.2.1){size}: windows along the north "
+        f"wall (day set), two ceiling lamps (night set); image grid 16 x 12 at 0.15 m from "
+        f"({o[0]}, {o[1]}).",
     )
+
+
+def office() -> World:
+    """The ``Office`` of the image databases (Section 3.2.1): desks, shelves, north windows.
+
+    The 2.25 m x 1.65 m image grid fits free floor at :data:`IMAGE_GRID_ORIGINS` ``["office"]``.
+    """
+    return _office(1.0)
+
+
+def office_large() -> World:
+    """The Office with a floor :data:`LARGE_ROOM_SCALE` times larger (7.5 m x 6.0 m), an
+    ablation like :func:`lab_large`."""
+    return _office(LARGE_ROOM_SCALE)
 
 
 #: The designers of every built-in world, by name.
@@ -1030,6 +1087,8 @@ DESIGNS: dict[str, Callable[[], World]] = {
     "sim6": sim6,
     "lab": lab,
     "office": office,
+    "lab_large": lab_large,
+    "office_large": office_large,
 }
 
 #: Table 5.8's figures for the simulated apartments: (area m², rooms, contrast, lighting).
