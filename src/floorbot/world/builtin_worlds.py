@@ -958,8 +958,9 @@ def sim6() -> World:
 LARGE_ROOM_SCALE = 1.5
 
 
-def _lab(scale: float) -> World:
-    """The Lab, its floor ``scale`` times 6.0 m x 4.6 m; see :func:`lab` and :func:`lab_large`."""
+def _lab(name: str, scale: float) -> World:
+    """The Lab named ``name``, its floor ``scale`` times 6.0 m x 4.6 m; see :func:`lab` and
+    :func:`lab_large`."""
     s = scale
     w, h = 6.0 * s, 4.6 * s
     wall = Surface(appearance="paint", color=0.8)
@@ -971,7 +972,6 @@ def _lab(scale: float) -> World:
         floor=Surface(appearance="linoleum", color=0.35),
         ceiling=Surface(appearance="ceiling_tiles", color=0.85),
     )
-    name = "lab" if s == 1.0 else "lab_large"
     p = _Plan(name, st, "exterior", "low")
     p.room("lab", "lab", (0.0, 0.0, round(w, 4), round(h, 4)))
     for x in (1.2, 3.0, 4.8):
@@ -1006,7 +1006,7 @@ def lab() -> World:
     light only) and two rows of overhead fluorescent lamps (LabN). The 2.25 m x 1.65 m image grid
     fits free floor at :data:`IMAGE_GRID_ORIGINS` ``["lab"]``.
     """
-    return _lab(1.0)
+    return _lab("lab", 1.0)
 
 
 def lab_large() -> World:
@@ -1017,11 +1017,11 @@ def lab_large() -> World:
     designed rooms min-warping's compass misses Table 3.2's orientation median, in these it does
     not (``docs/experiments-pose.md``, "Which renders mislead the compass").
     """
-    return _lab(LARGE_ROOM_SCALE)
+    return _lab("lab_large", LARGE_ROOM_SCALE)
 
 
-def _office(scale: float) -> World:
-    """The Office, its floor ``scale`` times 5.0 m x 4.0 m; see :func:`office`."""
+def _office(name: str, scale: float) -> World:
+    """The Office named ``name``, its floor ``scale`` times 5.0 m x 4.0 m; see :func:`office`."""
     s = scale
     w, h = 5.0 * s, 4.0 * s
     wall = Surface(appearance="paint", color=0.85)
@@ -1032,7 +1032,6 @@ def _office(scale: float) -> World:
         ceiling_height_m=2.7,
         floor=Surface(appearance="carpet_tiles", color=0.3),
     )
-    name = "office" if s == 1.0 else "office_large"
     p = _Plan(name, st, "exterior", "low")
     p.room("office", "office", (0.0, 0.0, round(w, 4), round(h, 4)))
     p.window(round(1.4 * s, 4), round(h, 4), "x", 1.4)
@@ -1068,13 +1067,13 @@ def office() -> World:
 
     The 2.25 m x 1.65 m image grid fits free floor at :data:`IMAGE_GRID_ORIGINS` ``["office"]``.
     """
-    return _office(1.0)
+    return _office("office", 1.0)
 
 
 def office_large() -> World:
     """The Office with a floor :data:`LARGE_ROOM_SCALE` times larger (7.5 m x 6.0 m), an
     ablation like :func:`lab_large`."""
-    return _office(LARGE_ROOM_SCALE)
+    return _office("office_large", LARGE_ROOM_SCALE)
 
 
 #: The designers of every built-in world, by name.
