@@ -32,6 +32,11 @@ class InputError(FloorbotError, ValueError):
         where = f"{self.source}: {field}" if field else self.source
         super().__init__(f"{where}: {reason}")
 
+    def __reduce__(self) -> tuple[type[InputError], tuple[str, str, str | None]]:
+        # Pickle by the constructor's arguments so that an error raised in a joblib worker
+        # reaches the caller as itself (the default pickles only the message and fails).
+        return (type(self), (self.source, self.reason, self.field))
+
 
 class WorldFormatError(InputError):
     """A world YAML file that does not follow ``docs/world-format.md``."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -312,6 +313,13 @@ def test_too_few_correspondences_raise_documented_failure(estimator, n):
     assert info.value.reason is RansacFailure.TOO_FEW_DATA
     assert info.value.n_matches == n
     assert "too-few-data" in str(info.value)
+    back = pickle.loads(pickle.dumps(info.value))  # crosses joblib worker boundaries
+    assert (back.reason, back.estimator, back.n_matches, str(back)) == (
+        info.value.reason,
+        estimator,
+        n,
+        str(info.value),
+    )
 
 
 @pytest.mark.parametrize("estimator", ESTIMATORS)

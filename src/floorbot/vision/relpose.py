@@ -929,6 +929,10 @@ class RelativePoseFailure(EstimationFailure):
         what = f"{method} {estimator}".strip()
         super().__init__(f"{what}: no relative-pose estimate ({reason.value}, {n_matches} matches)")
 
+    def __reduce__(self) -> tuple[type[RelativePoseFailure], tuple[RansacFailure, str, str, int]]:
+        # Pickle by the constructor's arguments (see InputError.__reduce__).
+        return (type(self), (self.reason, self.estimator, self.method, self.n_matches))
+
 
 def _check_bearings(name: str, b: ArrayLike) -> NDArray[np.float64]:
     a = np.asarray(b, dtype=np.float64)
