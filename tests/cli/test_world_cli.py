@@ -32,7 +32,9 @@ def test_list_prints_table_5_8_rows(capsys):
     lines = capsys.readouterr().out.strip().splitlines()
     assert lines[0].split()[:2] == ["name", "area"]
     rows = {ln.split()[0]: ln.split() for ln in lines[1:]}
-    assert set(rows) == {"lab", "office", "lab_large", "office_large", "sim6", *TABLE_5_8}
+    chapter_3 = {"lab", "office", "lab_large", "office_large"}
+    chapter_3 |= {"lab_large_furnished", "office_large_furnished"}
+    assert set(rows) == {*chapter_3, "sim6", *TABLE_5_8}
     for name, (area, rooms, contrast, lighting) in TABLE_5_8.items():
         _, area_txt, rooms_txt, contrast_txt, lighting_txt = rows[name]
         assert float(area_txt) == pytest.approx(area, rel=0.05)

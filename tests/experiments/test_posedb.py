@@ -138,6 +138,8 @@ def test_database_world_maps_rooms():
     assert database_world("LabD") == "lab" and database_world("OfficeN") == "office"
     assert database_world("LabN", "large") == "lab_large"
     assert database_world("OfficeD", "large") == "office_large"
+    assert database_world("LabD", "large-furnished") == "lab_large_furnished"
+    assert database_world("OfficeN", "large-furnished") == "office_large_furnished"
     with pytest.raises(InputError, match="rooms"):
         database_world("LabD", "huge")
     with pytest.raises(InputError, match="unknown database"):

@@ -8,10 +8,11 @@ import math
 import numpy as np
 import pytest
 import shapely
-from shapely.geometry import LineString, Point
+from shapely.geometry import LineString, Point, Polygon
 
 from floorbot.body import RobotGeometry
 from floorbot.errors import InputError
+from floorbot.world import builtin_worlds
 from floorbot.world.builtin_worlds import (
     CARPET_HEIGHTS_M,
     DESIGNS,
@@ -48,12 +49,15 @@ def world(name: str) -> World:
 
 def test_names_match_designs():
     assert builtin_names() == ALL
-    assert set(SIMS) | {"sim6", "lab", "office", "lab_large", "office_large"} == set(ALL)
+    chapter_3 = {"lab", "office", "lab_large", "office_large"}
+    chapter_3 |= {"lab_large_furnished", "office_large_furnished"}
+    assert set(SIMS) | {"sim6"} | chapter_3 == set(ALL)
 
 
 def test_load_is_case_insensitive_and_unknown_names_fail():
     assert load_builtin(" SIM3 ").name == "sim3"
-    with pytest.raises(InputError, match=r"built-ins: lab, lab_large, office, office_large, sim1"):
+    built_ins = "lab, lab_large, lab_large_furnished, office, office_large, office_large_furnished"
+    with pytest.raises(InputError, match=rf"built-ins: {built_ins}, sim1"):
         load_builtin("sim9")
 
 
@@ -244,7 +248,10 @@ def test_sim1_small_table_in_corner_and_dining_table_with_four_chairs():
     assert len(chairs) == 4
 
 
-@pytest.mark.parametrize("name", ["lab", "office", "lab_large", "office_large"])
+@pytest.mark.parametrize(
+    "name",
+    ["lab", "office", "lab_large", "office_large", "lab_large_furnished", "office_large_furnished"],
+)
 def test_image_grid_fits_free_floor(name):
     w = world(name)
     origin = image_grid_origin(w)
@@ -281,6 +288,28 @@ def test_large_rooms_scale_the_designed_ones(name):
     ox, oy = image_grid_origin(large)
     w, h = image_grid_extent_m()
     assert (ox + w / 2, oy + h / 2) == pytest.approx((cx, cy))
+
+
+@pytest.mark.parametrize("name", ["lab", "office"])
+def test_furnished_large_rooms_add_interior_furniture_away_from_the_grid(name):
+    """``*_large_furnished``: ``*_large`` with the same walls, windows and lamps, more furniture,
+    none of it within 0.6 m of the image grid; the furnished variant exists at the large scale
+    only."""
+    large, furnished = world(f"{name}_large"), world(f"{name}_large_furnished")
+    assert furnished.floor_polygon.equals(large.floor_polygon)
+    assert sorted(li.position for li in furnished.lights) == sorted(
+        li.position for li in large.lights
+    )
+    old = sorted(f.label for f in large.furniture)
+    new = sorted(f.label for f in furnished.furniture)
+    assert len(new) >= len(old) + 7 and all(new.count(x) >= old.count(x) for x in set(old))
+    ox, oy = image_grid_origin(furnished)
+    w, h = image_grid_extent_m()
+    grid = Polygon([(ox, oy), (ox + w, oy), (ox + w, oy + h), (ox, oy + h)])
+    assert min(f.footprint().distance(grid) for f in furnished.furniture) >= 0.6
+    design = builtin_worlds._lab if name == "lab" else builtin_worlds._office
+    with pytest.raises(ValueError, match=r"designed at scale 1\.5"):
+        design(f"{name}_x", 1.0, furnished=True)
 
 
 def test_image_grid_search_in_other_worlds():

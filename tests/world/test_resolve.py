@@ -49,9 +49,8 @@ def test_builtin_name_wins_over_nothing_but_a_path_is_a_path(tmp_path, monkeypat
 
 @pytest.mark.parametrize("spec", ["sim9", "plan.json", "world", "", "plan.jpg"])
 def test_unknown_specs_name_the_accepted_forms(spec):
-    with pytest.raises(
-        InputError, match=r"not a built-in world name.*built-ins: lab, lab_large, office"
-    ):
+    names = "lab, lab_large, lab_large_furnished, office"
+    with pytest.raises(InputError, match=rf"not a built-in world name.*built-ins: {names}"):
         resolve_world(spec)
 
 

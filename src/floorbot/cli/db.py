@@ -3,7 +3,7 @@
 * ``floorbot db build [--db-dir DIR] [--quick] [--resolution full|half|both]
   [--databases LabD,LabN,OfficeD,OfficeN] [--workers N] [--seed S] [--overwrite]
   [--gi-bounces N] [--texture-contrast K] [--window-view pane|distant]
-  [--rooms designed|large]`` — render the
+  [--rooms designed|large|large-furnished]`` — render the
   pose-grid databases (``LabD-half``, ...; ``--quick``: the coarse 48-image ``-quick``
   variants) into ``DIR`` (default ``out/db``). Existing databases are kept unless
   ``--overwrite``. ``--gi-bounces N`` renders with N gathered interreflections
@@ -13,7 +13,8 @@
   the view out of the windows at infinity instead of painted on the glass
   (:attr:`~floorbot.camera.scene.SceneParams.window_view`); ``--rooms large`` renders the
   1.5 x larger Lab and Office (``lab_large``, ``office_large``; an ablation,
-  :data:`floorbot.experiments.posedb.ROOM_WORLDS`).
+  :data:`floorbot.experiments.posedb.ROOM_WORLDS`), ``--rooms large-furnished`` those with
+  furniture in the interior too (``lab_large_furnished``, ``office_large_furnished``).
 """
 
 from __future__ import annotations
@@ -116,8 +117,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     b.add_argument(
         "--rooms",
-        choices=("designed", "large"),
+        choices=("designed", "large", "large-furnished"),  # posedb.ROOM_WORLDS
         default="designed",
-        help="the designed Lab and Office (default) or their 1.5 x larger variants",
+        help="the designed Lab and Office (default), their 1.5 x larger variants, or those "
+        "furnished in the interior too",
     )
     b.set_defaults(func=_build)

@@ -61,10 +61,12 @@ BASES: dict[str, tuple[str, str]] = {
 ROOM_WORLDS: dict[str, dict[str, str]] = {
     "designed": {"lab": "lab", "office": "office"},
     "large": {"lab": "lab_large", "office": "office_large"},
+    "large-furnished": {"lab": "lab_large_furnished", "office": "office_large_furnished"},
 }
-"""The rooms a database is rendered in: the designed Lab and Office (the default), or their
+"""The rooms a database is rendered in: the designed Lab and Office (the default), their
 1.5 x larger variants (:func:`floorbot.world.builtin_worlds.lab_large`, an ablation that shows
-what the compass of min-warping needs; ``docs/experiments-pose.md``). Recorded in
+what the compass of min-warping needs; ``docs/experiments-pose.md``), or those with furniture
+in the interior too (:func:`~floorbot.world.builtin_worlds.lab_large_furnished`). Recorded in
 ``meta.json`` as ``rooms``."""
 
 

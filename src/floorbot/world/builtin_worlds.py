@@ -80,6 +80,8 @@ IMAGE_GRID_ORIGINS: dict[str, Point2] = {
     # the large variants: the grid centred on the floor
     "lab_large": (3.375, 2.625),
     "office_large": (2.625, 2.175),
+    "lab_large_furnished": (3.375, 2.625),
+    "office_large_furnished": (2.625, 2.175),
 }
 
 
@@ -958,9 +960,39 @@ def sim6() -> World:
 LARGE_ROOM_SCALE = 1.5
 
 
-def _lab(name: str, scale: float) -> World:
-    """The Lab named ``name``, its floor ``scale`` times 6.0 m x 4.6 m; see :func:`lab` and
-    :func:`lab_large`."""
+def _furnish_large_lab(p: _Plan) -> None:
+    """The interior of :func:`lab_large_furnished` (our design): island benches, tables,
+    cabinets and a rack, all at least 0.9 m from the image grid (x 3.375-5.625, y 2.625-4.275)."""
+    for x in (1.5, 7.5):
+        p.add(fb.table((x, 3.45), (1.8, 0.8), HALF_PI, height_m=0.9, legs=CHROME, label="island"))
+    p.add(fb.chair((2.25, 3.0), 0.0), fb.chair((6.75, 3.9), math.pi))
+    for x in (3.15, 5.85):
+        p.add(fb.cabinet((x, 0.25), (0.8, 0.45), height_m=0.8, label="cabinet"))
+    for x in (1.6, 7.5):
+        p.add(fb.table((x, 1.3), (1.2, 0.8), label="table"))
+    p.add(fb.chair((1.6, 1.95), -HALF_PI))
+    p.add(fb.shelf((6.6, 6.72), (0.9, 0.35), math.pi))
+    p.add(fb.cabinet((4.5, 1.2), (0.6, 0.5), height_m=1.1, label="equipment rack"))
+
+
+def _furnish_large_office(p: _Plan) -> None:
+    """The interior of :func:`office_large_furnished` (our design): a second desk, a meeting
+    table, a filing cabinet, a shelf, a side table and a sideboard, at least 0.6 m from the image
+    grid (x 2.625-4.875, y 2.175-3.825)."""
+    p.add(fb.desk((1.6, 0.45), (1.6, 0.8), 0.0), fb.chair((1.6, 1.15), HALF_PI))
+    p.add(fb.table((6.3, 5.0), (1.0, 1.0), height_m=0.74, label="meeting table"))
+    p.add(fb.chair((5.55, 5.0), 0.0), fb.chair((6.3, 4.25), HALF_PI))
+    p.add(fb.cabinet((6.0, 0.35), (0.5, 0.6), height_m=1.3, label="filing cabinet"))
+    p.add(fb.shelf((7.32, 0.9), (0.9, 0.35), HALF_PI))
+    p.add(fb.cabinet((0.5, 5.6), (0.4, 0.4), height_m=0.6, label="side table"))
+    p.add(fb.cabinet((3.7, 5.75), (1.2, 0.45), height_m=0.8, label="sideboard"))
+
+
+def _lab(name: str, scale: float, furnished: bool = False) -> World:
+    """The Lab named ``name``, its floor ``scale`` times 6.0 m x 4.6 m; see :func:`lab`,
+    :func:`lab_large` and :func:`lab_large_furnished` (``furnished`` needs the large scale)."""
+    if furnished and scale != LARGE_ROOM_SCALE:
+        raise ValueError(f"the furnished Lab is designed at scale {LARGE_ROOM_SCALE}, not {scale}")
     s = scale
     w, h = 6.0 * s, 4.6 * s
     wall = Surface(appearance="paint", color=0.8)
@@ -989,8 +1021,11 @@ def _lab(name: str, scale: float) -> World:
     p.add(
         fb.cabinet((0.28, round(2.2 * s, 4)), (1.0, 0.45), -HALF_PI, height_m=1.0, label="cabinet")
     )
+    if furnished:
+        _furnish_large_lab(p)
     o = IMAGE_GRID_ORIGINS[name]
     size = "" if s == 1.0 else f" ({w:.1f} m x {h:.1f} m, {s:g} x the Lab's floor)"
+    size += ", furnished" if furnished else ""
     return p.build(
         Pose2D(0.6, 0.9, 0.0),
         f"Lab room of the image databases (Section 3.2.1){size}: windows along the south wall "
@@ -1020,8 +1055,19 @@ def lab_large() -> World:
     return _lab("lab_large", LARGE_ROOM_SCALE)
 
 
-def _office(name: str, scale: float) -> World:
-    """The Office named ``name``, its floor ``scale`` times 5.0 m x 4.0 m; see :func:`office`."""
+def lab_large_furnished() -> World:
+    """:func:`lab_large` with furniture in the interior too (two island benches, two tables,
+    cabinets, a rack), an ablation: the large Lab's free floor is emptier than a lab's."""
+    return _lab("lab_large_furnished", LARGE_ROOM_SCALE, furnished=True)
+
+
+def _office(name: str, scale: float, furnished: bool = False) -> World:
+    """The Office named ``name``, its floor ``scale`` times 5.0 m x 4.0 m; see :func:`office`
+    (``furnished`` needs the large scale)."""
+    if furnished and scale != LARGE_ROOM_SCALE:
+        raise ValueError(
+            f"the furnished Office is designed at scale {LARGE_ROOM_SCALE}, not {scale}"
+        )
     s = scale
     w, h = 5.0 * s, 4.0 * s
     wall = Surface(appearance="paint", color=0.85)
@@ -1052,8 +1098,11 @@ def _office(name: str, scale: float) -> World:
             (round(w - 0.4, 4), round(h - 0.25, 4)), (0.7, 0.35), math.pi, height_m=1.2, boards=3
         )
     )
+    if furnished:
+        _furnish_large_office(p)
     o = IMAGE_GRID_ORIGINS[name]
     size = "" if s == 1.0 else f" ({w:.1f} m x {h:.1f} m, {s:g} x the Office's floor)"
+    size += ", furnished" if furnished else ""
     return p.build(
         Pose2D(round(3.6 * s, 4), round(3.0 * s, 4), -HALF_PI),
         f"Office room of the image databases (Section 3.2.1){size}: windows along the north "
@@ -1076,6 +1125,12 @@ def office_large() -> World:
     return _office("office_large", LARGE_ROOM_SCALE)
 
 
+def office_large_furnished() -> World:
+    """:func:`office_large` with furniture in the interior too, an ablation like
+    :func:`lab_large_furnished`."""
+    return _office("office_large_furnished", LARGE_ROOM_SCALE, furnished=True)
+
+
 #: The designers of every built-in world, by name.
 DESIGNS: dict[str, Callable[[], World]] = {
     "sim1": sim1,
@@ -1088,6 +1143,8 @@ DESIGNS: dict[str, Callable[[], World]] = {
     "office": office,
     "lab_large": lab_large,
     "office_large": office_large,
+    "lab_large_furnished": lab_large_furnished,
+    "office_large_furnished": office_large_furnished,
 }
 
 #: Table 5.8's figures for the simulated apartments: (area m², rooms, contrast, lighting).
