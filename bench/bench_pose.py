@@ -17,9 +17,10 @@ stored snapshot whose preprocessing is cached. Per method and image pair we time
   orientations (compass acceleration off): the evaluation shows what the compass costs in
   quality on the rendered rooms, this row what it saves in time.
 
-Images: the built-in ``lab`` world rendered in day light through the simulator's true lens, at
-seeded poses on the image grid of Section 3.2.1 (15 cm lattice, one of four headings plus the
-grid's placement noise), as the ``LabD`` database would hold them (the databases' renderer:
+Images: the ``LabD`` database's world (``posedb.database_world("LabD")``) rendered in day light
+through the simulator's true lens, at seeded poses on the image grid of Section 3.2.1 (15 cm
+lattice, one of four headings plus the grid's placement noise), as the ``LabD`` database would
+hold them (the databases' renderer:
 ``posedb.DB_GI_BOUNCES`` gathered bounces, ``posedb.database_scene()``,
 ``posedb.PIXEL_SAMPLES``); bearings and unfolding use the calibrated camera model, as the
 evaluation does. Random pairs of these images (distances
@@ -68,7 +69,12 @@ from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.camera.unfold import Unfolder, UnfoldParams
 from floorbot.errors import EstimationFailure
 from floorbot.experiments.imagedb import world_renderer
-from floorbot.experiments.posedb import DB_GI_BOUNCES, PIXEL_SAMPLES, database_scene
+from floorbot.experiments.posedb import (
+    DB_GI_BOUNCES,
+    PIXEL_SAMPLES,
+    database_scene,
+    database_world,
+)
 from floorbot.experiments.thesis import thesis_table, thesis_tables_path
 from floorbot.geometry import Pose2D
 from floorbot.vision.features import (
@@ -84,7 +90,7 @@ from floorbot.vision.features import (
 from floorbot.vision.minwarp import MinWarping, MinWarpingParams
 from floorbot.vision.relpose import bearings_in_robot, estimate_relative_pose_from_bearings
 
-WORLD = "lab"
+WORLD = database_world("LabD")
 LIGHTING = "day"
 N_IMAGES = 8
 N_PAIRS = 12

@@ -84,7 +84,7 @@ def test_db_build_renders_with_the_calibrated_defaults_unless_told(monkeypatch, 
     assert calls[-1]["gi_bounces"] == posedb.DB_GI_BOUNCES
     assert calls[-1]["scene"] == posedb.database_scene()
     assert calls[-1]["scene"].texture_contrast == posedb.DB_TEXTURE_CONTRAST
-    assert calls[-1]["rooms"] == "designed"
+    assert calls[-1]["rooms"] == posedb.DEFAULT_ROOMS == "designed"
     args = ["--gi-bounces", "0", "--texture-contrast", "1", "--window-view", "distant"]
     assert main(["db", "build", "--db-dir", "x", *args, "--rooms", "large"]) == 0
     assert calls[-1]["gi_bounces"] == 0

@@ -118,7 +118,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     b.add_argument(
         "--rooms",
         choices=("designed", "large", "large-furnished"),  # posedb.ROOM_WORLDS
-        default="designed",
+        default="designed",  # posedb.DEFAULT_ROOMS
         help="the designed Lab and Office (default), their 1.5 x larger variants, or those "
         "furnished in the interior too",
     )

@@ -69,8 +69,16 @@ what the compass of min-warping needs; ``docs/experiments-pose.md``), or those w
 in the interior too (:func:`~floorbot.world.builtin_worlds.lab_large_furnished`). Recorded in
 ``meta.json`` as ``rooms``."""
 
+DEFAULT_ROOMS = "designed"
+"""The rooms of the databases (our choice; the dissertation gives no room sizes). In the designed
+rooms min-warping's compass misses Table 3.2's orientation median (0.586 against 0.54 deg), and
+in the furnished large rooms it meets it (0.529 deg), but there SIFT's five-point estimator
+matches or beats its two-point one, against Table 3.1's ordering; every other Chapter 3 target
+holds in the designed rooms (``docs/experiments-pose.md``, "Compass acceleration on the rendered
+rooms")."""
 
-def database_world(base: str, rooms: str = "designed") -> str:
+
+def database_world(base: str, rooms: str = DEFAULT_ROOMS) -> str:
     """The built-in world a database ``base`` (``"LabD"``, ...) is rendered in.
 
     Raises
@@ -189,7 +197,7 @@ def build_database(
     origin_xy: tuple[float, float] | None = None,
     gi_bounces: int = DB_GI_BOUNCES,
     scene: SceneParams | None = None,
-    rooms: str = "designed",
+    rooms: str = DEFAULT_ROOMS,
 ) -> ImageDatabase:
     """Render and write one database (Section 3.2.1).
 
@@ -223,9 +231,10 @@ def build_database(
         ``docs/experiments-pose.md``) are recorded and checked like ``gi_bounces``; a scene that
         differs from the default in any other field is refused, as ``meta.json`` could not
         describe it.
-    rooms : {"designed", "large"}
-        The rooms (:data:`ROOM_WORLDS`); recorded and checked like ``gi_bounces``. Databases
-        built before this setting existed are of the designed rooms.
+    rooms : {"designed", "large", "large-furnished"}
+        The rooms (:data:`ROOM_WORLDS`, default :data:`DEFAULT_ROOMS`); recorded and checked
+        like ``gi_bounces``. Databases built before this setting existed are of the designed
+        rooms.
     """
     scene = database_scene() if scene is None else scene
     default = asdict(SceneParams())
@@ -323,7 +332,7 @@ def build_databases(
     progress: Callable[[str], None] | None = None,
     gi_bounces: int = DB_GI_BOUNCES,
     scene: SceneParams | None = None,
-    rooms: str = "designed",
+    rooms: str = DEFAULT_ROOMS,
 ) -> list[ImageDatabase]:
     """Build (or reuse existing) databases for every base name and resolution
     (``gi_bounces``, ``scene``, ``rooms``: see :func:`build_database`)."""
