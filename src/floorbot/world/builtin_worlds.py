@@ -80,9 +80,10 @@ IMAGE_GRID_ORIGINS: dict[str, Point2] = {
     # the large variants: the grid centred on the floor
     "lab_large": (3.375, 2.625),
     "office_large": (2.625, 2.175),
-    "lab_large_furnished": (3.375, 2.625),
-    "office_large_furnished": (2.625, 2.175),
 }
+# the furnished large rooms keep the large rooms' floors, hence their grids
+for _large in ("lab_large", "office_large"):
+    IMAGE_GRID_ORIGINS[f"{_large}_furnished"] = IMAGE_GRID_ORIGINS[_large]
 
 
 def contrast_score(frame: Surface, wall: Surface) -> float:
