@@ -8,12 +8,15 @@ clockwise from the world x axis. Angles are wrapped to [-pi, pi) by :func:`wrap_
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from floorbot.errors import InputError
+
+_TWO_PI = 2.0 * math.pi
 
 
 def wrap_angle(angle: ArrayLike) -> NDArray[np.float64] | float:
@@ -29,6 +32,11 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64] | float:
     float or ndarray
         Wrapped angles of the same shape (a Python float for scalar input).
     """
+    if isinstance(angle, float):
+        # a Python (or numpy float64) scalar: the same IEEE operations as numpy's below
+        # (Python's float % and numpy's remainder both take fmod and add the divisor when the
+        # signs differ), without the array round trip that dominates scalar calls
+        return (float(angle) + math.pi) % _TWO_PI - math.pi
     wrapped = (np.asarray(angle, dtype=np.float64) + np.pi) % (2.0 * np.pi) - np.pi
     if wrapped.ndim == 0:
         return float(wrapped)

@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from sklearn.cluster import DBSCAN
 
 from floorbot.body import RobotGeometry
 from floorbot.errors import InputError
@@ -125,3 +126,24 @@ def test_uniform_weights_take_the_counting_path_with_the_same_result() -> None:
         w2[0] += 1e-9
         np.testing.assert_array_equal(fast, dense_obstacle_mask(pts, w2))
         assert 0 < fast.sum() < 300
+
+
+@pytest.mark.parametrize("weighted", [False, True])
+def test_dense_mask_is_scikit_learns_dbscan(weighted: bool) -> None:
+    # the compiled grid-hash kernel against scikit-learn's DBSCAN (labels != -1), on sets from
+    # a few points to hundreds, compact and spread, far from the origin, and snapped to a 2 cm
+    # lattice (many pairs within rounding of the 10 cm radius)
+    rng = np.random.default_rng(11)
+    for trial in range(150):
+        n = int(rng.integers(1, 300))
+        scale = float(rng.choice([0.15, 0.6, 4.0]))
+        pts = rng.uniform(-scale, scale, size=(n, 2)) + rng.uniform(-30.0, 30.0, size=2)
+        if trial % 3 == 0:
+            pts = np.round(pts / 0.02) * 0.02
+        if weighted:
+            w = rng.choice([0.35, 0.7, 1.0, 1.4, 2.1], size=n)
+            ref = DBSCAN(eps=0.1, min_samples=1).fit(pts, sample_weight=w / 2.0).labels_ != -1
+        else:
+            w = np.full(n, 0.7)
+            ref = DBSCAN(eps=0.1, min_samples=3).fit(pts).labels_ != -1
+        np.testing.assert_array_equal(dense_obstacle_mask(pts, w, 0.1, 2.0), ref)

@@ -405,6 +405,11 @@ class ParticleFilter:
             parts[:, 2] += rng.normal(0.0, params.initial_heading_std_rad, n)
         parts[:, 2] = wrap_angle(parts[:, 2])
         self._particles = parts
+        # pose and spread of the cloud, keyed by the identity of the particle array: every
+        # change of the cloud assigns a new array (never an in-place update), so a cached value
+        # is valid while the array it was computed from is the current one
+        self._pose_of: tuple[NDArray[np.float64], Pose2D] | None = None
+        self._spread_of: tuple[NDArray[np.float64], PoseSpread] | None = None
 
     # ------------------------------------------------------------------ state
     @property
@@ -416,16 +421,24 @@ class ParticleFilter:
     def pose(self) -> Pose2D:
         """The pose estimate: mean position, circular mean heading (Section 2.5.2)."""
         p = self._particles
-        return Pose2D(float(np.mean(p[:, 0])), float(np.mean(p[:, 1])), circular_mean(p[:, 2]))
+        if self._pose_of is not None and self._pose_of[0] is p:
+            return self._pose_of[1]
+        pose = Pose2D(float(np.mean(p[:, 0])), float(np.mean(p[:, 1])), circular_mean(p[:, 2]))
+        self._pose_of = (p, pose)
+        return pose
 
     @property
     def spread(self) -> PoseSpread:
         """Position and heading spread of the cloud."""
         p = self._particles
+        if self._spread_of is not None and self._spread_of[0] is p:
+            return self._spread_of[1]
         pos = math.sqrt(float(np.var(p[:, 0]) + np.var(p[:, 1])))
         r = math.hypot(float(np.mean(np.cos(p[:, 2]))), float(np.mean(np.sin(p[:, 2]))))
         heading = math.sqrt(-2.0 * math.log(min(1.0, max(r, 1e-300))))
-        return PoseSpread(pos, heading)
+        spread = PoseSpread(pos, heading)
+        self._spread_of = (p, spread)
+        return spread
 
     # ------------------------------------------------------------------ prediction
     def predict(self, motion: MotionIncrement) -> None:

@@ -11,9 +11,9 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
-from sklearn.cluster import DBSCAN
 
 from floorbot.errors import InputError
+from floorbot.mapping import _kernels
 from floorbot.mapping.params import ObstacleMapParams
 
 
@@ -34,12 +34,14 @@ def dense_obstacle_mask(
     A point is a cluster core when the summed weight of the points within ``radius_m`` of it
     (itself included, distance <= radius) reaches ``min_weight`` (w_min = 2.0 within
     r_o = 10 cm); cores and the points within ``radius_m`` of a core form clusters; the rest are
-    isolated points that the robot ignores (Figure 2.7). scikit-learn's ``DBSCAN`` takes an
-    integer ``min_samples``; we pass ``min_samples=1`` and the weights divided by
-    ``min_weight``, which is the same condition. When all points weigh the same w (lasers
-    only), we pass no weights and ``min_samples = ceil(min_weight / w)`` instead: the same
-    condition (up to rounding at exact ties), and scikit-learn counts neighbours about 50 times
-    faster than it sums their weights.
+    isolated points that the robot ignores (Figure 2.7). The condition is that of
+    scikit-learn's ``DBSCAN(eps=radius_m, min_samples=1).fit(points, sample_weight=weights /
+    min_weight)`` (``labels_ != -1``), and, when all points weigh the same w (lasers only), of
+    ``DBSCAN(eps=radius_m, min_samples=ceil(min_weight / w))`` without weights (the same
+    condition up to rounding at exact ties). It is evaluated by a compiled grid-hash kernel
+    (:func:`floorbot.mapping._kernels.dense_mask`) rather than by scikit-learn, whose fixed
+    cost of about 1.5 ms per call (validation, tree, joblib dispatch) dominated the robot's
+    per-cycle checks on sets of tens to hundreds of points; the tests compare the two.
 
     Parameters
     ----------
@@ -62,12 +64,11 @@ def dense_obstacle_mask(
         raise InputError("dense_obstacle_mask", "radius_m and min_weight must be > 0")
     if len(pts) == 0:
         return np.zeros(0, dtype=bool)
+    pts = np.ascontiguousarray(pts)
     if np.all(w == w[0]):
         count = max(1, math.ceil(min_weight / float(w[0]) - 1e-12))
-        labels = DBSCAN(eps=radius_m, min_samples=count).fit(pts).labels_
-    else:
-        labels = DBSCAN(eps=radius_m, min_samples=1).fit(pts, sample_weight=w / min_weight).labels_
-    return np.asarray(labels != -1)
+        return _kernels.dense_mask(pts, np.ones(len(pts)), float(radius_m), float(count))
+    return _kernels.dense_mask(pts, np.ascontiguousarray(w / min_weight), float(radius_m), 1.0)
 
 
 def swept_free_length(

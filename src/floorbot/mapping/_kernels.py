@@ -1,0 +1,136 @@
+"""Compiled kernels of the obstacle checks: the weighted DBSCAN core/border rule on a grid hash.
+
+:func:`dense_mask` decides which points belong to DBSCAN clusters without building the clusters:
+a point is in a cluster iff it is a core (the summed weight within ``eps`` reaches the
+threshold) or lies within ``eps`` of a core; which cluster does not matter to the obstacle
+checks. Neighbours are found through a grid hash of cells a little wider than ``eps`` (points
+sorted by cell, three contiguous key ranges per point), and a pair is neighbours when
+``dx * dx + dy * dy <= eps * eps``: the squared distance and the inclusive bound scikit-learn's
+KD-tree uses for DBSCAN's radius query.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+
+@numba.njit(cache=True)
+def _range_sum(
+    keys: NDArray[np.int64],
+    order: NDArray[np.int64],
+    points: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    lo: int,
+    hi: int,
+    x: float,
+    y: float,
+    eps2: float,
+) -> float:
+    """Summed weight of the sorted points with keys in ``[lo, hi]`` within ``eps`` of (x, y)."""
+    a = np.searchsorted(keys, lo, side="left")
+    b = np.searchsorted(keys, hi, side="right")
+    total = 0.0
+    for s in range(a, b):
+        j = order[s]
+        dx = points[j, 0] - x
+        dy = points[j, 1] - y
+        if dx * dx + dy * dy <= eps2:
+            total += weights[j]
+    return total
+
+
+@numba.njit(cache=True)
+def _any_core(
+    keys: NDArray[np.int64],
+    order: NDArray[np.int64],
+    points: NDArray[np.float64],
+    core: NDArray[np.bool_],
+    lo: int,
+    hi: int,
+    x: float,
+    y: float,
+    eps2: float,
+) -> bool:
+    """Whether a core among the sorted points with keys in ``[lo, hi]`` lies within ``eps``."""
+    a = np.searchsorted(keys, lo, side="left")
+    b = np.searchsorted(keys, hi, side="right")
+    for s in range(a, b):
+        j = order[s]
+        if core[j]:
+            dx = points[j, 0] - x
+            dy = points[j, 1] - y
+            if dx * dx + dy * dy <= eps2:
+                return True
+    return False
+
+
+@numba.njit(cache=True)
+def dense_mask(
+    points: NDArray[np.float64], weights: NDArray[np.float64], eps: float, threshold: float
+) -> NDArray[np.bool_]:
+    """DBSCAN cluster membership (core or border point) of every point.
+
+    Parameters
+    ----------
+    points : (M, 2) float64
+    weights : (M,) float64
+        Per-point weight; the point itself counts (distance 0).
+    eps : float
+        Neighbourhood radius (inclusive).
+    threshold : float
+        A point is a core when its neighbours' summed weight is ``>= threshold``.
+
+    Returns
+    -------
+    (M,) bool
+        True for cores and for points within ``eps`` of a core (DBSCAN's ``labels_ != -1``).
+    """
+    n = points.shape[0]
+    out = np.zeros(n, dtype=np.bool_)
+    if n == 0:
+        return out
+    cell = eps * (1.0 + 1e-9)  # a neighbour within eps is never two cells away after rounding
+    x0 = points[0, 0]
+    y0 = points[0, 1]
+    for i in range(n):
+        x0 = min(x0, points[i, 0])
+        y0 = min(y0, points[i, 1])
+    cx = np.empty(n, dtype=np.int64)
+    cy = np.empty(n, dtype=np.int64)
+    ny = 0
+    for i in range(n):
+        cx[i] = math.floor((points[i, 0] - x0) / cell)
+        cy[i] = math.floor((points[i, 1] - y0) / cell)
+        ny = max(ny, cy[i])
+    stride = ny + 3  # rows of the key space: cy + 1 in [1, ny + 1], so cy - 1 and cy + 1 fit
+    keys = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        keys[i] = (cx[i] + 1) * stride + cy[i] + 1
+    order = np.argsort(keys, kind="mergesort")
+    sorted_keys = keys[order]
+    eps2 = eps * eps
+    core = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        x = points[i, 0]
+        y = points[i, 1]
+        total = 0.0
+        for d in range(-1, 2):
+            k = keys[i] + d * stride
+            total += _range_sum(sorted_keys, order, points, weights, k - 1, k + 1, x, y, eps2)
+        core[i] = total >= threshold
+    for i in range(n):
+        if core[i]:
+            out[i] = True
+            continue
+        x = points[i, 0]
+        y = points[i, 1]
+        for d in range(-1, 2):
+            k = keys[i] + d * stride
+            if _any_core(sorted_keys, order, points, core, k - 1, k + 1, x, y, eps2):
+                out[i] = True
+                break
+    return out
