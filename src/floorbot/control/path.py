@@ -62,22 +62,32 @@ def correction_nodes(
     Our choice (Section 2.5.2 asks for "several nodes in different directions"): the preferred
     nodes first, then greedily the candidate whose bearing differs most from those chosen.
     """
-    chosen = [int(i) for i in prefer if i in set(candidates.tolist())][:count]
-    rest = [int(i) for i in candidates if int(i) not in chosen]
+    ids = candidates.tolist()
+    known = set(ids)
+    chosen = [int(i) for i in prefer if i in known][:count]
+    rest = [int(i) for i in ids if int(i) not in chosen]
     if not rest or len(chosen) >= count:
         return chosen
     xy = ctx.pose.xy
     pos = ctx.topo.positions
-    bearings = {i: math.atan2(*(pos[i] - xy)[::-1]) for i in [*chosen, *rest]}
-    if not chosen:
-        d = np.hypot(*(pos[rest] - xy).T)
-        chosen.append(rest.pop(int(np.argmin(d))))
-    while rest and len(chosen) < count:
-        gaps = [
-            min(abs(float(wrap_angle(bearings[i] - bearings[c]))) for c in chosen) for i in rest
-        ]
-        chosen.append(rest.pop(int(np.argmax(gaps))))
-    return chosen
+    rel = pos[rest] - xy
+    # the bearing gap of every remaining candidate to its nearest chosen one, updated with each
+    # newly chosen node (the minimum over the chosen does not depend on their order)
+    bearings = np.array([math.atan2(y, x) for x, y in rel.tolist()])
+    gaps = np.full(len(rest), np.inf)
+    for c in chosen:
+        b = math.atan2(*(pos[c] - xy)[::-1])
+        gaps = np.minimum(gaps, np.abs(wrap_angle(bearings - b)))
+    # the first node is the nearest one when nothing is preferred
+    k = int(np.argmax(gaps)) if chosen else int(np.argmin(np.hypot(*rel.T)))
+    while True:
+        chosen.append(rest.pop(k))
+        b = float(bearings[k])
+        bearings, gaps = np.delete(bearings, k), np.delete(gaps, k)
+        if not rest or len(chosen) >= count:
+            return chosen
+        gaps = np.minimum(gaps, np.abs(wrap_angle(bearings - b)))
+        k = int(np.argmax(gaps))
 
 
 class GoTo:
