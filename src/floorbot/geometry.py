@@ -63,7 +63,7 @@ class Pose2D:
     def __post_init__(self) -> None:
         for name in ("x", "y", "theta"):
             value = getattr(self, name)
-            if not np.isfinite(value):
+            if not math.isfinite(value):
                 raise InputError("Pose2D", f"must be finite, got {value!r}", name)
 
     @property

@@ -7,6 +7,8 @@ from sklearn.cluster import DBSCAN
 from floorbot.body import RobotGeometry
 from floorbot.errors import InputError
 from floorbot.mapping import (
+    ObstacleMapParams,
+    corridor_free_length,
     dense_obstacle_mask,
     fast_obstacle_check,
     obstacle_free_length,
@@ -147,3 +149,21 @@ def test_dense_mask_is_scikit_learns_dbscan(weighted: bool) -> None:
             w = np.full(n, 0.7)
             ref = DBSCAN(eps=0.1, min_samples=3).fit(pts).labels_ != -1
         np.testing.assert_array_equal(dense_obstacle_mask(pts, w, 0.1, 2.0), ref)
+
+
+def test_corridor_check_gives_dbscan_on_everything_then_the_sweep() -> None:
+    params = ObstacleMapParams()
+    rng = np.random.default_rng(6)
+    outcomes = set()
+    for trial in range(300):
+        n = int(rng.integers(0, 300))
+        centre = rng.uniform(-20.0, 20.0, size=2)
+        pts = rng.uniform(-1.5, 1.5, size=(n, 2)) + centre
+        w = rng.choice([0.7, 1.0], size=n) if trial % 2 else np.full(n, 0.7)
+        start = centre + rng.uniform(-0.3, 0.3, size=2)
+        heading, length = float(rng.uniform(-4.0, 4.0)), float(rng.uniform(0.0, 1.5))
+        dense = pts[dense_obstacle_mask(pts, w)] if n else pts
+        full = swept_free_length(start, heading, length, dense, R_R, 0.6 * R_R)
+        assert corridor_free_length(pts, w, start, heading, length, R_R, params) == full
+        outcomes.add((full == length, full == 0.0))
+    assert outcomes == {(True, False), (False, True), (False, False)}

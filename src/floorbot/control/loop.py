@@ -45,6 +45,7 @@ from floorbot.mapping import (
     ObstacleMap,
     ObstacleMapParams,
     TopoMap,
+    corridor_free_length,
     dense_obstacle_mask,
     fast_obstacle_check,
     swept_free_length,
@@ -305,23 +306,15 @@ class Robot:
         nodes: Sequence[int],
     ) -> float:
         pts, w = self._reference(nodes)
-        length = float(length_m)
-        if len(pts) == 0:
-            return length
-        r = self.geometry.radius_m
-        op = self.obstacles.params
-        margin = r + 2.0 * op.cluster_radius_m
-        start = np.asarray(start_xy, dtype=np.float64)
-        c, s = np.cos(heading_rad), np.sin(heading_rad)
-        rel = pts - start
-        u = rel[:, 0] * c + rel[:, 1] * s
-        v = rel[:, 1] * c - rel[:, 0] * s
-        near = (np.abs(v) < margin) & (u > -2.0 * op.cluster_radius_m) & (u < length + margin)
-        if not near.any() or float(w[near].sum()) < op.min_cluster_weight:
-            return length
-        sub, sw = pts[near], w[near]
-        dense = sub[dense_obstacle_mask(sub, sw, op.cluster_radius_m, op.min_cluster_weight)]
-        return self.free_length_among(start, heading_rad, length, dense)
+        return corridor_free_length(
+            pts,
+            w,
+            np.asarray(start_xy, dtype=np.float64),
+            heading_rad,
+            length_m,
+            self.geometry.radius_m,
+            self.obstacles.params,
+        )
 
     def free_length_among(
         self,

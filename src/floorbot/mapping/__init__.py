@@ -7,6 +7,7 @@ simulator, the renderer, the worlds or ground truth. See ``docs/mapping.md``.
 """
 
 from floorbot.mapping.checks import (
+    corridor_free_length,
     dense_obstacle_mask,
     fast_obstacle_check,
     obstacle_free_length,
@@ -51,6 +52,7 @@ __all__ = [
     "Part",
     "TopoMap",
     "TopoMapParams",
+    "corridor_free_length",
     "dense_obstacle_mask",
     "fast_obstacle_check",
     "joined_timestamp_list",

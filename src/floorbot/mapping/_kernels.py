@@ -29,17 +29,22 @@ def _range_sum(
     x: float,
     y: float,
     eps2: float,
+    total: float,
+    threshold: float,
 ) -> float:
-    """Summed weight of the sorted points with keys in ``[lo, hi]`` within ``eps`` of (x, y)."""
+    """``total`` plus the weights of the sorted points with keys in ``[lo, hi]`` within ``eps``
+    of (x, y), stopping once the sum reaches ``threshold`` (the weights are >= 0, so a sum that
+    reached it stays there: the core decision is the same as with the full sum)."""
     a = np.searchsorted(keys, lo, side="left")
     b = np.searchsorted(keys, hi, side="right")
-    total = 0.0
     for s in range(a, b):
         j = order[s]
         dx = points[j, 0] - x
         dy = points[j, 1] - y
         if dx * dx + dy * dy <= eps2:
             total += weights[j]
+            if total >= threshold:
+                return total
     return total
 
 
@@ -78,7 +83,7 @@ def dense_mask(
     ----------
     points : (M, 2) float64
     weights : (M,) float64
-        Per-point weight; the point itself counts (distance 0).
+        Per-point weight (>= 0); the point itself counts (distance 0).
     eps : float
         Neighbourhood radius (inclusive).
     threshold : float
@@ -120,7 +125,11 @@ def dense_mask(
         total = 0.0
         for d in range(-1, 2):
             k = keys[i] + d * stride
-            total += _range_sum(sorted_keys, order, points, weights, k - 1, k + 1, x, y, eps2)
+            total = _range_sum(
+                sorted_keys, order, points, weights, k - 1, k + 1, x, y, eps2, total, threshold
+            )
+            if total >= threshold:
+                break
         core[i] = total >= threshold
     for i in range(n):
         if core[i]:
@@ -134,3 +143,66 @@ def dense_mask(
                 out[i] = True
                 break
     return out
+
+
+@numba.njit(cache=True)
+def corridor_select(
+    points: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    sx: float,
+    sy: float,
+    c: float,
+    s: float,
+    half_width: float,
+    behind: float,
+    ahead: float,
+) -> tuple[NDArray[np.int64], float]:
+    """Ids of the points in a move's corridor and their summed weight (summed in id order).
+
+    A point at along-track ``u = dx c + dy s`` and cross-track ``v = dy c - dx s`` of the start
+    is in the corridor when ``|v| < half_width`` and ``-behind < u < ahead``.
+    """
+    n = points.shape[0]
+    ids = np.empty(n, dtype=np.int64)
+    m = 0
+    total = 0.0
+    for i in range(n):
+        dx = points[i, 0] - sx
+        dy = points[i, 1] - sy
+        u = dx * c + dy * s
+        v = dy * c - dx * s
+        if abs(v) < half_width and u > -behind and u < ahead:
+            ids[m] = i
+            m += 1
+            total += weights[i]
+    return ids[:m], total
+
+
+@numba.njit(cache=True)
+def first_contact_min(
+    points: NDArray[np.float64],
+    mask: NDArray[np.bool_],
+    sx: float,
+    sy: float,
+    c: float,
+    sn: float,
+    half_width: float,
+    ignore_radius: float,
+) -> float:
+    """The smallest advance at which a disc of radius ``half_width`` sliding from the start
+    along ``(c, sn)`` touches one of the points with ``mask`` set (inf: none); points behind
+    the start or within ``ignore_radius`` of it never block (Figure 2.8)."""
+    r2 = half_width * half_width
+    ig2 = ignore_radius * ignore_radius
+    best = np.inf
+    for i in range(points.shape[0]):
+        if not mask[i]:
+            continue
+        dx = points[i, 0] - sx
+        dy = points[i, 1] - sy
+        u = dx * c + dy * sn
+        v = -dx * sn + dy * c
+        v2 = v * v
+        if v2 < r2 and u > 0.0 and u * u + v2 > ig2:
+            best = min(best, max(u - math.sqrt(r2 - v2), 0.0))
+    return best

@@ -64,6 +64,8 @@ def dense_obstacle_mask(
         raise InputError("dense_obstacle_mask", "radius_m and min_weight must be > 0")
     if len(pts) == 0:
         return np.zeros(0, dtype=bool)
+    if not np.all(w >= 0):
+        raise InputError("dense_obstacle_mask", "weights must be >= 0", "weights")
     pts = np.ascontiguousarray(pts)
     if np.all(w == w[0]):
         count = max(1, math.ceil(min_weight / float(w[0]) - 1e-12))
@@ -219,3 +221,82 @@ def obstacle_free_length(
     dense = dense_obstacle_mask(pts[near], w[near], p.cluster_radius_m, p.min_cluster_weight)
     blocking = first[near][dense]
     return min(float(length_m), float(blocking.min())) if len(blocking) else float(length_m)
+
+
+def corridor_free_length(
+    points: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    start_xy: NDArray[np.float64],
+    heading_rad: float,
+    length_m: float,
+    robot_radius_m: float,
+    params: ObstacleMapParams,
+) -> float:
+    """The robot's check of a straight move on an obstacle set O (Section 2.3.2.1, Figure 2.8):
+    the points of O are first restricted to the swept corridor widened by twice the DBSCAN
+    radius (``|v| < r_r + 2 r_o``, ``-2 r_o < u < l + r_r + 2 r_o``: the cluster membership of a
+    point the robot could touch depends only on points within 2 r_o of it), the move is free
+    when the corridor's points cannot reach w_min together, else the dense clusters among them
+    (:func:`dense_obstacle_mask`) block it (:func:`swept_free_length`, ignoring points within
+    ``sweep_ignore_factor`` r_r of the start).
+
+    The corridor and the sweep run in compiled kernels; the arithmetic is that of the numpy
+    formulation (the corridor with ``numpy.cos``/``numpy.sin`` of the heading, the sweep with
+    ``math.cos``/``math.sin``), and a corridor weight within 1e-9 of w_min is summed again by
+    numpy, so the result is the same to the bit.
+
+    Parameters
+    ----------
+    points : (M, 2) float64
+        The obstacle set O (e.g. :meth:`ObstacleMap.reference_points`).
+    weights : (M,) float64
+    start_xy : (2,) float64
+    heading_rad, length_m : float
+    robot_radius_m : float
+        r_r.
+    params : ObstacleMapParams
+        r_o, w_min and the ignore factor.
+
+    Returns
+    -------
+    float
+        l_min in [0, length_m].
+    """
+    length = float(length_m)
+    if len(points) == 0:
+        return length
+    r_o, w_min = params.cluster_radius_m, params.min_cluster_weight
+    margin = robot_radius_m + 2.0 * r_o
+    start = np.asarray(start_xy, dtype=np.float64)
+    sx, sy = float(start[0]), float(start[1])
+    pts = np.ascontiguousarray(points, dtype=np.float64)
+    w = np.ascontiguousarray(weights, dtype=np.float64)
+    ids, total = _kernels.corridor_select(
+        pts,
+        w,
+        sx,
+        sy,
+        float(np.cos(heading_rad)),
+        float(np.sin(heading_rad)),
+        margin,
+        2.0 * r_o,
+        length + margin,
+    )
+    if len(ids) == 0:
+        return length
+    if abs(total - w_min) <= 1e-9 * w_min:
+        total = float(w[ids].sum())  # numpy's summation order decides a near tie
+    if total < w_min:
+        return length
+    dense = dense_obstacle_mask(pts[ids], w[ids], r_o, w_min)
+    first = _kernels.first_contact_min(
+        pts[ids],
+        dense,
+        sx,
+        sy,
+        math.cos(heading_rad),
+        math.sin(heading_rad),
+        robot_radius_m,
+        params.sweep_ignore_factor * robot_radius_m,
+    )
+    return min(length, first)

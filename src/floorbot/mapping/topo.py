@@ -681,14 +681,17 @@ class TopoMap:
     def invalidate_near(self, xy: ArrayLike, radius_m: float) -> None:
         """Clear both "no valid starting node" flags of the nodes within ``radius_m`` of each
         position in ``xy`` ((2,) or (M, 2), world frame, estimated)."""
-        if not (self._no_start[0] or self._no_start[1]):
+        flagged = self._no_start[0] | self._no_start[1]
+        if not flagged:
             return
         pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         if len(pts) > 8:
-            # many points (a laser sweep or a deletion): one query around their bounding box
+            # many points (a laser sweep or a deletion): one query around their bounding box,
+            # distances only for the flagged nodes among its result
             lo, hi = pts.min(axis=0), pts.max(axis=0)
             centre = 0.5 * (lo + hi)
-            cand = self.nodes_within(centre, radius_m + 0.5 * float(np.hypot(*(hi - lo))))
+            near = self.nodes_within(centre, radius_m + 0.5 * float(np.hypot(*(hi - lo))))
+            cand = np.array([k for k in near.tolist() if k in flagged], dtype=np.int64)
             if len(cand) == 0:
                 return
             d2 = ((self._xy[cand][:, None, :] - pts[None, :, :]) ** 2).sum(axis=2)

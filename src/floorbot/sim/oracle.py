@@ -74,6 +74,12 @@ class AngleNoise:
 
     def sample(self, rng: np.random.Generator, size: int | None = None) -> NDArray[np.float64]:
         """Draw wrapped errors (radians), shape ``size`` (a 0-d array for None)."""
+        if size is None:
+            # one error per relative pose in the loop: the same three draws on Python floats
+            core1 = self.scale_rad * rng.standard_t(self.dof)
+            wild1 = rng.uniform(-math.pi, math.pi)
+            pick1 = rng.random() < self.outlier_fraction
+            return np.asarray(wrap_angle(wild1 if pick1 else core1), dtype=np.float64)
         core = self.scale_rad * rng.standard_t(self.dof, size)
         wild = rng.uniform(-math.pi, math.pi, size)
         pick = rng.random(size) < self.outlier_fraction
