@@ -72,7 +72,8 @@ def correction_nodes(
     pos = ctx.topo.positions
     rel = pos[rest] - xy
     # the bearing gap of every remaining candidate to its nearest chosen one, updated with each
-    # newly chosen node (the minimum over the chosen does not depend on their order)
+    # newly chosen node (the minimum over the chosen does not depend on their order); a chosen
+    # candidate's gap becomes -inf, so the first largest gap is that of the remaining ones
     bearings = np.array([math.atan2(y, x) for x, y in rel.tolist()])
     gaps = np.full(len(rest), np.inf)
     for c in chosen:
@@ -80,13 +81,14 @@ def correction_nodes(
         gaps = np.minimum(gaps, np.abs(wrap_angle(bearings - b)))
     # the first node is the nearest one when nothing is preferred
     k = int(np.argmax(gaps)) if chosen else int(np.argmin(np.hypot(*rel.T)))
+    left = len(rest)
     while True:
-        chosen.append(rest.pop(k))
-        b = float(bearings[k])
-        bearings, gaps = np.delete(bearings, k), np.delete(gaps, k)
-        if not rest or len(chosen) >= count:
+        chosen.append(rest[k])
+        gaps[k] = -np.inf
+        left -= 1
+        if left == 0 or len(chosen) >= count:
             return chosen
-        gaps = np.minimum(gaps, np.abs(wrap_angle(bearings - b)))
+        gaps = np.minimum(gaps, np.abs(wrap_angle(bearings - bearings[k])))
         k = int(np.argmax(gaps))
 
 
