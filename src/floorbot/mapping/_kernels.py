@@ -145,6 +145,17 @@ def dense_mask(
     return out
 
 
+@numba.njit(cache=True, inline="always")
+def _along_across(
+    points: NDArray[np.float64], i: int, sx: float, sy: float, c: float, s: float
+) -> tuple[float, float]:
+    """Along-track ``u = dx c + dy s`` and cross-track ``v = dy c - dx s`` of point ``i``
+    relative to the start (numpy's ``-dx s + dy c`` is the same sum, so the same bits)."""
+    dx = points[i, 0] - sx
+    dy = points[i, 1] - sy
+    return dx * c + dy * s, dy * c - dx * s
+
+
 @numba.njit(cache=True)
 def corridor_select(
     points: NDArray[np.float64],
@@ -159,18 +170,15 @@ def corridor_select(
 ) -> tuple[NDArray[np.int64], float]:
     """Ids of the points in a move's corridor and their summed weight (summed in id order).
 
-    A point at along-track ``u = dx c + dy s`` and cross-track ``v = dy c - dx s`` of the start
-    is in the corridor when ``|v| < half_width`` and ``-behind < u < ahead``.
+    A point (:func:`_along_across`) is in the corridor when ``|v| < half_width`` and
+    ``-behind < u < ahead``.
     """
     n = points.shape[0]
     ids = np.empty(n, dtype=np.int64)
     m = 0
     total = 0.0
     for i in range(n):
-        dx = points[i, 0] - sx
-        dy = points[i, 1] - sy
-        u = dx * c + dy * s
-        v = dy * c - dx * s
+        u, v = _along_across(points, i, sx, sy, c, s)
         if abs(v) < half_width and u > -behind and u < ahead:
             ids[m] = i
             m += 1
@@ -198,10 +206,7 @@ def first_contact_min(
     for i in range(points.shape[0]):
         if not mask[i]:
             continue
-        dx = points[i, 0] - sx
-        dy = points[i, 1] - sy
-        u = dx * c + dy * sn
-        v = -dx * sn + dy * c
+        u, v = _along_across(points, i, sx, sy, c, sn)
         v2 = v * v
         if v2 < r2 and u > 0.0 and u * u + v2 > ig2:
             best = min(best, max(u - math.sqrt(r2 - v2), 0.0))
