@@ -297,3 +297,92 @@ def test_a_loaded_map_written_to_a_new_file_keeps_its_images(
             w.flush()
         with load_map(copy) as again:
             assert_maps_equal(loaded.topo, again.topo, loaded.obstacles, again.obstacles)
+
+
+# ---------------------------------------------------------------------- images attached later
+def _imageless_map(n: int) -> tuple[TopoMap, ObstacleMap]:
+    topo = TopoMap()
+    lane = topo.add_lane(topo.add_part(None, False), LaneKind.FIRST)
+    for k in range(n):
+        topo.add_node(Pose2D(0.1 * k, 0.0, 0.0), 3 * k, lane)
+    return topo, ObstacleMap()
+
+
+def _images_of(k: int) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(k)
+    return (
+        rng.integers(0, 256, size=(512, 640), dtype=np.uint8),
+        rng.integers(0, 256, size=(48, 288), dtype=np.uint8),
+    )
+
+
+def _stored_images(path: Path) -> set[tuple[int, str]]:
+    con = sqlite3.connect(path)
+    try:
+        return {(int(n), str(k)) for n, k in con.execute("SELECT node, kind FROM images")}
+    finally:
+        con.close()
+
+
+@pytest.mark.parametrize("background", [False, True])
+def test_images_attached_after_the_nodes_are_written(tmp_path: Path, background: bool) -> None:
+    topo, obstacles = _imageless_map(6)
+    path = tmp_path / "map.sqlite"
+    writer = MapWriter(path, topo, obstacles, params=MapFileParams(background=background))
+    writer.flush()
+    for k in range(3):
+        topo.set_images(k, *_images_of(k))
+    writer.flush(wait=True)  # one transaction with the three nodes' images
+    assert _stored_images(path) == {(k, kind) for k in range(3) for kind in ("fisheye", "unfolded")}
+    # committed fisheye images leave memory and are read back from the file
+    assert not set(topo._images) & {0, 1, 2}
+    np.testing.assert_array_equal(topo.image(1), _images_of(1)[0])
+    i = topo.add_node(Pose2D(1.0, 0.0, 0.0), 30, topo.node(0).lane)
+    topo.set_images(i, *_images_of(i))  # node and images in one flush: written once
+    topo.set_images(4, unfolded=_images_of(4)[1])
+    writer.close()
+    assert _stored_images(path) >= {(i, "fisheye"), (i, "unfolded"), (4, "unfolded")}
+    with load_map(path, images="eager") as loaded:
+        for k in (0, 1, 2, i):
+            assert loaded.topo.node(k).has_image and loaded.topo.node(k).has_unfolded
+            np.testing.assert_array_equal(loaded.topo.image(k), _images_of(k)[0])
+            np.testing.assert_array_equal(loaded.topo.unfolded(k), _images_of(k)[1])
+        assert not loaded.topo.node(4).has_image and loaded.topo.node(4).has_unfolded
+        assert loaded.topo.image(5) is None and loaded.topo.unfolded(5) is None
+
+
+def _attach_forever(path: str, ready) -> None:
+    """Child process: write an image-less map, then attach images two nodes per flush until
+    killed."""
+    topo, obstacles = _imageless_map(400)
+    writer = MapWriter(path, topo, obstacles)
+    writer.flush()
+    ready.set()
+    for k in range(topo.n_nodes):
+        topo.set_images(k, *_images_of(k % 3))
+        if k % 2:
+            writer.flush()
+    writer.close()
+
+
+def test_sigkill_while_attaching_images_leaves_a_loadable_file(tmp_path: Path) -> None:
+    ctx = multiprocessing.get_context("fork")
+    rng = np.random.default_rng(29)
+    with_images = []
+    for run in range(4):
+        path = tmp_path / f"attach{run}.sqlite"
+        ready = ctx.Event()
+        child = ctx.Process(target=_attach_forever, args=(str(path), ready))
+        child.start()
+        assert ready.wait(timeout=60)
+        time.sleep(float(rng.uniform(0.05, 0.4)))
+        assert child.pid is not None
+        os.kill(child.pid, signal.SIGKILL)
+        child.join()
+        with load_map(path, images="eager") as loaded:
+            assert loaded.topo.n_nodes == 400
+            nodes = [n.id for n in loaded.topo.nodes() if n.has_image]
+            for k in nodes:
+                np.testing.assert_array_equal(loaded.topo.image(k), _images_of(k % 3)[0])
+            with_images.append(len(nodes))
+    assert max(with_images) > 0

@@ -91,6 +91,33 @@ def test_images_are_checked_and_returned() -> None:
         topo.release_images([i])  # no source to read them back from
 
 
+def test_images_attached_after_the_node() -> None:
+    topo = TopoMap()
+    lane = topo.add_lane(topo.add_part(None, False), LaneKind.FIRST)
+    i = topo.add_node(Pose2D(0, 0, 0), 0, lane)
+    j = topo.add_node(Pose2D(0.1, 0, 0), 3, lane, unfolded=np.ones((48, 288), np.uint8))
+    img = np.full((512, 640), 7, np.uint8)
+    topo.set_images(i, image=img, unfolded=np.full((48, 288), 9, np.uint8))
+    img[:] = 0  # the map holds a copy
+    assert topo.node(i).has_image and topo.node(i).has_unfolded
+    assert int(topo.image(i)[0, 0]) == 7 and int(topo.unfolded(i)[0, 0]) == 9
+    assert topo.journal[-1] == ("images", i, 1, 1)
+    topo.set_images(j, image=np.zeros((512, 640), np.uint8))  # only the missing kind
+    assert topo.journal[-1] == ("images", j, 1, 0)
+    with pytest.raises(InputError, match="kind 'unfolded'"):
+        topo.set_images(j, unfolded=np.zeros((48, 288), np.uint8))
+    with pytest.raises(InputError, match="kind 'fisheye'"):
+        topo.set_images(i, image=np.zeros((512, 640), np.uint8))
+    with pytest.raises(InputError, match="no image"):
+        topo.set_images(i)
+    k = topo.add_node(Pose2D(0.2, 0, 0), 6, lane)
+    with pytest.raises(ImageFormatError):
+        topo.set_images(k, image=np.zeros((48, 288), np.uint8))
+    assert not topo.node(k).has_image  # a rejected image leaves the node unchanged
+    with pytest.raises(MapIndexError):
+        topo.set_images(99, image=np.zeros((512, 640), np.uint8))
+
+
 def test_edges_blocked_and_unusable() -> None:
     topo = TopoMap()
     lane = topo.add_lane(topo.add_part(None, False), LaneKind.FIRST)

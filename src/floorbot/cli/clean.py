@@ -1,11 +1,13 @@
 """``floorbot clean``: a cleaning run of the robot in a simulated world.
 
 ``floorbot clean WORLD [--seed N] [--vision oracle|minwarping] [--tilt-correction]
-[--images none|nodes] [--max-minutes M] --out DIR`` cleans ``WORLD`` (anything ``floorbot world
-show`` accepts) from its home pose with the robot of ``floorbot.control`` and writes into ``DIR``
-the map file, ``node_truth.csv`` (evaluation only), ``summary.json``, ``lanes.png`` (Figures
-2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and ``coverage.png``. A progress bar shows the
-simulated time, the nodes and the coverage so far.
+[--images none|nodes] [--workers N] [--max-minutes M] --out DIR`` cleans ``WORLD`` (anything
+``floorbot world show`` accepts) from its home pose with the robot of ``floorbot.control`` and
+writes into ``DIR`` the map file, ``node_truth.csv`` (evaluation only), ``summary.json``,
+``lanes.png`` (Figures 2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and ``coverage.png``.
+A progress bar shows the simulated time, the nodes and the coverage so far. ``--images nodes``
+then renders every node's missing images from its true pose into the map file (Section 5.3.1)
+in ``--workers`` processes (default: all cores).
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ def _clean(args: argparse.Namespace) -> int:
         vision=args.vision,
         tilt_correction=args.tilt_correction,
         images=args.images,
+        image_workers=args.workers,
         max_minutes=args.max_minutes,
     )
     world = resolve_world(args.world, seed=args.seed)
@@ -50,7 +53,7 @@ def _clean(args: argparse.Namespace) -> int:
                 refresh=False,
             )
 
-        s = clean(world, args.out, config, progress=progress)
+        s = clean(world, args.out, config, progress=progress, progress_images=shown)
     fail = s["failure"]["reason"] if s["failure"] else "none"
     print(
         f"{args.out}: {s['world']} seed {s['seed']} ({s['vision']}): coverage "
@@ -60,6 +63,11 @@ def _clean(args: argparse.Namespace) -> int:
         f"{100 * s['home_error_m']:.1f} cm, {s['sim_time_s'] / 60:.1f} sim min in "
         f"{s['wall_time_s']:.0f} s, failure {fail}"
     )
+    img = s.get("node_images")
+    if img:
+        median = img["render_median_s"]
+        per = "" if median is None else f", median {1e3 * median:.0f} ms per image"
+        print(f"{args.out}: {img['nodes']} node images rendered in {img['wall_s']:.0f} s{per}")
     return 0
 
 
@@ -74,7 +82,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--tilt-correction", action="store_true", help="tilt-corrected min-warping (Chapter 4)"
     )
-    p.add_argument("--images", choices=IMAGE_MODES, default="none", help="node images")
+    # validated by CleanConfig (one-line error) rather than argparse's usage message
+    p.add_argument(
+        "--images",
+        default="none",
+        metavar="{" + ",".join(IMAGE_MODES) + "}",
+        help="nodes: render each node's images from its true pose after the run (default none)",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="processes rendering the node images (default: all cores)",
+    )
     p.add_argument(
         "--max-minutes", type=float, default=240.0, help="simulated-time limit (default 240)"
     )

@@ -20,7 +20,7 @@ import math
 import os
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +40,7 @@ from floorbot.control.params import ControlParams
 from floorbot.control.planners import MapPlanner
 from floorbot.control.relpose_source import MinWarpingSource, RelativePoseSource
 from floorbot.errors import InputError
+from floorbot.experiments.node_images import AttachReport, attach_node_images
 from floorbot.geometry import Pose2D
 from floorbot.mapping import LaneKind, MapWriter, ObstacleMap, ObstacleMapParams, TopoMap
 from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
@@ -55,7 +56,7 @@ from floorbot.vision.minwarp_tilt import TiltCorrectedMinWarping, TiltMethod
 from floorbot.world.model import World
 
 VISION_MODES = ("oracle", "minwarping")
-IMAGE_MODES = ("none",)
+IMAGE_MODES = ("none", "nodes")
 
 #: Cycles between two map-file transactions during a run (our choice: one second).
 MAP_FLUSH_CYCLES = 10
@@ -75,6 +76,8 @@ class CleanConfig:
     vision: str = "oracle"
     tilt_correction: bool = False
     images: str = "none"
+    # joblib processes rendering the node images (--images nodes); None: all cores
+    image_workers: int | None = None
     # our choice: 4 simulated hours; Sim1 (125 m²) needs more than 90 minutes at 0.25 m/s lanes
     max_minutes: float = 240.0  # simulated minutes
 
@@ -83,6 +86,9 @@ class CleanConfig:
             raise InputError("--vision", f"must be one of {', '.join(VISION_MODES)}", None)
         if self.images not in IMAGE_MODES:
             raise InputError("--images", f"must be one of {', '.join(IMAGE_MODES)}", None)
+        w = self.image_workers
+        if w is not None and (isinstance(w, bool) or not isinstance(w, int) or w < 1):
+            raise InputError("--workers", f"must be an integer >= 1, got {w!r}")
         if not (math.isfinite(self.max_minutes) and self.max_minutes > 0):
             raise InputError("--max-minutes", f"must be positive, got {self.max_minutes}")
         if self.tilt_correction and self.vision != "minwarping":
@@ -98,6 +104,7 @@ class CleanResult:
     sim: Simulator
     robot: Robot
     wall_time_s: float
+    node_images: AttachReport | None = None
 
     @property
     def reachable(self) -> ReachableFloor:
@@ -160,6 +167,7 @@ class CleanResult:
             "table_5_8_nodes": TABLE_5_8_NODES.get(self.world.name),
             "timing_s": self.timing(),
             "relpose_errors_deg": self.relpose_errors(),
+            "node_images": None if self.node_images is None else self.node_images.as_dict(),
         }
 
     @property
@@ -201,6 +209,7 @@ def run_clean(
     progress: Callable[[Robot, Simulator], None] | None = None,
     progress_every: int = 50,
     map_path: str | os.PathLike[str] | None = None,
+    progress_images: bool = False,
 ) -> CleanResult:
     """Clean ``world`` from its home pose until the mission ends or the time limit passes.
 
@@ -208,6 +217,9 @@ def run_clean(
     is small; thread start-up would dominate it, and sweeps run one process per core).
     With ``map_path`` the maps are written as they grow (one SQLite transaction every
     ``MAP_FLUSH_CYCLES``), so a killed run leaves a map file that opens.
+
+    With ``config.images == "nodes"`` every node then gets the images it lacks, rendered from
+    its true pose (:func:`render_true_node_images`; ``progress_images``: a progress bar).
     """
     cfg = config or CleanConfig()
     sim = Simulator(world, sim_params or SimParams(), seed=cfg.seed)
@@ -231,12 +243,51 @@ def run_clean(
                     break
             else:
                 robot.abort(FailureReason.TIME_LIMIT, f"{cfg.max_minutes} simulated minutes")
+            wall = time.perf_counter() - t0
+            images = None
+            if cfg.images == "nodes":
+                images = render_true_node_images(robot.topo, sim, cfg, writer, progress_images)
         finally:
             if writer is not None:
                 writer.flush()
                 writer.close()
-        wall = time.perf_counter() - t0
-    return CleanResult(world, cfg, sim, robot, wall)
+    return CleanResult(world, cfg, sim, robot, wall, images)
+
+
+def true_node_poses(topo: TopoMap, sim: Simulator) -> NDArray[np.float64]:
+    """(N, 3) float64 true pose ``(x, y, theta)`` of every node at its creation cycle."""
+    cycles = np.array([topo.node(i).timestamps[0] for i in range(topo.n_nodes)], np.int64)
+    traj = sim.truth.trajectory()
+    if not len(cycles):
+        return np.zeros((0, 3))
+    return traj[np.clip(cycles, 0, len(traj) - 1)]
+
+
+def render_true_node_images(
+    topo: TopoMap,
+    sim: Simulator,
+    config: CleanConfig,
+    writer: MapWriter | None = None,
+    progress: bool = False,
+) -> AttachReport:
+    """Render and attach the images each node lacks from its true pose at its creation cycle
+    (Section 5.3.1; :func:`floorbot.experiments.node_images.attach_node_images`), one map-file
+    transaction per chunk of nodes. Oracle runs' nodes get both images; min-warping runs'
+    nodes keep the unfolded views the robot stored and get the fisheye image."""
+    true = true_node_poses(topo, sim)
+    heights = np.array(
+        [astuple(sim.truth.tilt(Pose2D(*map(float, p)))) for p in true], np.float64
+    ).reshape(-1, 3)
+    return attach_node_images(
+        topo,
+        sim.world,
+        true,
+        heights,
+        seed=config.seed,
+        workers=config.image_workers,
+        after_chunk=None if writer is None else writer.flush,
+        progress=progress,
+    )
 
 
 @dataclass
@@ -296,8 +347,7 @@ def node_truth_csv(result: CleanResult) -> str:
     """``node_truth.csv``: node id, creation cycle, true and estimated pose, world."""
     topo = result.robot.topo
     n = topo.n_nodes
-    cycles = np.array([topo.node(i).timestamps[0] for i in range(n)], dtype=np.int64)
-    true = result.true_poses_at(cycles) if n else np.zeros((0, 3))
+    true = true_node_poses(topo, result.sim)
     buf = _io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(
@@ -308,7 +358,7 @@ def node_truth_csv(result: CleanResult) -> str:
         w.writerow(
             [
                 i,
-                int(cycles[i]),
+                topo.node(i).timestamps[0],
                 f"{true[i, 0]:.5f}",
                 f"{true[i, 1]:.5f}",
                 f"{true[i, 2]:.6f}",
@@ -446,9 +496,17 @@ def clean(
     config: CleanConfig | None = None,
     params: ControlParams | None = None,
     progress: Callable[[Robot, Simulator], None] | None = None,
+    progress_images: bool = False,
 ) -> dict[str, Any]:
     """Run and write everything into ``out_dir`` (the map file ``map.sqlite`` included)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    result = run_clean(world, config, params, progress=progress, map_path=out / MAP_FILE)
+    result = run_clean(
+        world,
+        config,
+        params,
+        progress=progress,
+        map_path=out / MAP_FILE,
+        progress_images=progress_images,
+    )
     return write_clean(result, out)

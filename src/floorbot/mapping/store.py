@@ -305,6 +305,7 @@ class MapWriter:
         self._completed = 0
         self._last_node: int | None = None
         self._pending: list[tuple[int, str, Future[bytes] | bytes]] = []
+        self._queued: set[tuple[int, str]] = set()  # (node, kind) pending or written
         self._pool = ThreadPoolExecutor(1, "floorbot-map") if self.params.background else None
         self._checkpoint: Future[None] | None = None
         self._wal_bytes = 0
@@ -345,6 +346,7 @@ class MapWriter:
         ):
             return
         new_images: list[tuple[int, str, Future[bytes] | bytes]] = []
+        fresh: set[tuple[int, str]] = set()  # the keys of new_images
         try:
             with _transaction(con):
                 for ch in changes:
@@ -372,15 +374,16 @@ class MapWriter:
                             "INSERT OR IGNORE INTO node_times VALUES (?, ?)",
                             ((node.id, t) for t in node.timestamps),
                         )
-                        for img_kind, img in (
-                            ("fisheye", self._image_to_write(node.id, node.has_image, "fisheye")),
-                            (
-                                "unfolded",
-                                self._image_to_write(node.id, node.has_unfolded, "unfolded"),
-                            ),
+                        for img_kind, has in (
+                            ("fisheye", node.has_image),
+                            ("unfolded", node.has_unfolded),
                         ):
-                            if img is not None:
-                                new_images.append((node.id, img_kind, self._encode(img)))
+                            self._queue_image(node.id, img_kind, has, new_images, fresh)
+                    elif kind == "images":
+                        # attached after the node (TopoMap.set_images); a node flushed after
+                        # the attachment had them queued with its own row already
+                        self._queue_image(ch.a, "fisheye", ch.b == 1, new_images, fresh)
+                        self._queue_image(ch.a, "unfolded", ch.c == 1, new_images, fresh)
                     elif kind == "visit":
                         con.execute("INSERT OR IGNORE INTO node_times VALUES (?, ?)", (ch.a, ch.b))
                     elif kind == "edge":
@@ -456,12 +459,31 @@ class MapWriter:
         self._points_written = n_points
         self._deletions_written += len(deletions)
         self._last_node = last
+        self._queued |= fresh
         done = {(p[0], p[1]) for p in ready}
         self._pending = [p for p in self._pending if (p[0], p[1]) not in done]
         if self.params.release_images:
             topo.release_images(n for n, k in done if k == "fisheye")
         self._wal_bytes += written
         self._maybe_checkpoint()
+
+    def _queue_image(
+        self,
+        node: int,
+        kind: str,
+        has: bool,
+        new_images: list[tuple[int, str, Future[bytes] | bytes]],
+        fresh: set[tuple[int, str]],
+    ) -> None:
+        """Start encoding ``node``'s ``kind`` image for this flush unless it is already on its
+        way to the file (written, pending, or queued earlier in this flush)."""
+        key = (node, kind)
+        if key in self._queued or key in fresh:
+            return
+        img = self._image_to_write(node, has, kind)
+        if img is not None:
+            new_images.append((node, kind, self._encode(img)))
+            fresh.add(key)
 
     def _image_to_write(self, node: int, has: bool, kind: str) -> NDArray[np.uint8] | None:
         if not has:

@@ -135,7 +135,8 @@ class Change(NamedTuple):
     ``kind`` is one of ``"part"`` (a = part), ``"lane"`` (a = lane), ``"lane_done"`` (a = lane),
     ``"node"`` (a = node), ``"edge"`` (a < b), ``"visit"`` (a = node, b = cycle), ``"block"``
     (a < b), ``"unusable"`` (a = node), ``"no_start"`` (a = node, b = 1 for piercing lanes / 0
-    for parallel lanes, c = 1 set / 0 cleared).
+    for parallel lanes, c = 1 set / 0 cleared), ``"images"`` (a = node, b = 1 if a fisheye
+    image was attached, c = 1 if an unfolded one was; :meth:`TopoMap.set_images`).
     """
 
     kind: str
@@ -487,6 +488,51 @@ class TopoMap:
             if img is not None:
                 self._unfolded[node.id] = img
         return img
+
+    def set_images(
+        self, i: int, image: ArrayLike | None = None, unfolded: ArrayLike | None = None
+    ) -> None:
+        """Attach images to the existing node ``i`` (e.g. rendered after the run).
+
+        A node's images are written once: attaching a kind the node already has is an error.
+
+        Parameters
+        ----------
+        i : int
+        image : (512, 640) uint8, optional
+            Fisheye image at half resolution.
+        unfolded : (48, 288) uint8, optional
+            Unfolded panoramic image.
+
+        Raises
+        ------
+        InputError
+            Neither image given, or the node already has an image of a given kind.
+        ImageFormatError
+            An image of the wrong shape or dtype.
+        """
+        node = self.node(i)
+        if image is None and unfolded is None:
+            raise InputError("TopoMap.set_images", f"no image given for node {node.id}")
+        for given, has, kind in (
+            (image, node.has_image, "fisheye"),
+            (unfolded, node.has_unfolded, "unfolded"),
+        ):
+            if given is not None and has:
+                raise InputError(
+                    "TopoMap.set_images",
+                    f"node {node.id} already has an image of kind {kind!r}",
+                    kind,
+                )
+        img = _check_image(image, FISHEYE_SHAPE, "TopoMap.set_images image")
+        unf = _check_image(unfolded, UNFOLDED_SHAPE, "TopoMap.set_images unfolded")
+        if img is not None:
+            self._images[node.id] = img
+            node.has_image = True
+        if unf is not None:
+            self._unfolded[node.id] = unf
+            node.has_unfolded = True
+        self.journal.append(Change("images", node.id, int(img is not None), int(unf is not None)))
 
     def set_image_source(self, source: ImageSource | None) -> None:
         """Where images not held in memory are read from: ``source(node, "fisheye" |
