@@ -87,6 +87,12 @@ def test_uniform_baseline_and_errors(runs, tmp_path, capsys) -> None:
     capsys.readouterr()
     assert main(["rooms", "segment", str(runs[0]), "--out", str(out)]) == 2
     assert "--rooms" in _one_line_error(capsys)
+    # with ground truth and neither --rooms nor a model: the ground truth's room count
+    world = str(runs[2] / "world.yaml")
+    assert main(["rooms", "segment", str(runs[2]), "--world", world, "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["rooms_from"] == "ground truth"
+    assert summary["rooms_requested"] == summary["scores"]["n_rooms"] == 2
     assert (
         main(["rooms", "segment", str(tmp_path / "nope"), "--rooms", "2", "--out", str(out)]) == 2
     )

@@ -13,8 +13,11 @@ from floorbot.experiments.rooms_eval import (
     load_dataset,
     node_rooms,
     read_node_truth,
+    world_of,
 )
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map, write_run
+from floorbot.mapping import MapWriter, load_map
+from floorbot.world.io import save_world
 
 
 @pytest.fixture(scope="module")
@@ -70,3 +73,19 @@ def test_dataset_is_cached(runs, tmp_path) -> None:
     assert key and back.environments == ds.environments
     with pytest.raises(InputError, match="no such map"):
         build_dataset([tmp_path / "nothing"], tmp_path / "x.npz")
+
+
+def test_world_of_prefers_the_runs_world_file(runs, tmp_path) -> None:
+    """A cleaning run names its world (e.g. a furnished R2V plan) by name only; the world.yaml
+    beside the map is the exact world of the run."""
+    syn = synthetic_map(rooms_in_a_row(depth_m=1.8, widths_m=(2.0, 2.0)), np.random.default_rng(0))
+    out = tmp_path / "run"
+    out.mkdir()
+    with MapWriter(out / "map.sqlite", syn.topo, syn.obstacles, {"world": "apt-17"}) as w:
+        w.flush()
+    with load_map(out / "map.sqlite") as loaded:
+        with pytest.raises(InputError):
+            world_of(loaded, None)  # "apt-17" resolves to nothing
+        save_world(syn.world, out / "world.yaml")
+        assert world_of(loaded, None) == syn.world
+        assert len(world_of(loaded, str(runs[1] / "world.yaml")).rooms) == 3  # --world wins

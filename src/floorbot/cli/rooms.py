@@ -177,15 +177,34 @@ def _segment(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     features = compute_edge_features(loaded.topo, loaded.obstacles, params)
     t_features = time.perf_counter() - t0
-    n_rooms = args.rooms
-    estimated = False
-    if n_rooms is None:
-        if model is None or model.room_count is None:
+    world = None
+    truth = None
+    true_poses = None
+    if args.world or args.truth:
+        world = world_of(loaded, args.world)
+        true_poses = read_node_truth(args.truth or path.parent / TRUTH_FILE)
+        if len(true_poses) != features.graph.n_nodes:
             raise InputError(
-                "--rooms", "give the room count (the model has no room-count estimate)"
+                str(args.truth or path.parent / TRUTH_FILE),
+                f"{len(true_poses)} nodes, the map has {features.graph.n_nodes}",
             )
-        n_rooms = int(model.room_count.predict([loaded.topo.n_nodes])[0])
-        estimated = True
+        truth = node_rooms(world, true_poses[:, :2])
+    n_rooms = args.rooms
+    rooms_from = "--rooms"
+    if n_rooms is None:
+        if model is not None and model.room_count is not None:
+            n_rooms = int(model.room_count.predict([loaded.topo.n_nodes])[0])
+            rooms_from = "model estimate"
+        elif truth is not None:
+            # the operator's count of Table 5.8: the rooms the nodes fall into
+            n_rooms = len(np.unique(truth))
+            rooms_from = "ground truth"
+        else:
+            raise InputError(
+                "--rooms",
+                "give the room count (the model has no room-count estimate; with --world the "
+                "ground truth's count is used)",
+            )
     t0 = time.perf_counter()
     seg = segment_features(
         features, n_rooms, model.classifier if model else None, random_state=args.seed
@@ -203,7 +222,8 @@ def _segment(args: argparse.Namespace) -> int:
         "edges": features.graph.n_edges,
         "rooms": len(np.unique(seg.labels)),
         "rooms_requested": int(n_rooms),
-        "rooms_estimated": estimated,
+        "rooms_estimated": rooms_from == "model estimate",
+        "rooms_from": rooms_from,
         "classifier": "uniform (no classifier)" if model is None else "BorderClassifier",
         "model_params": model.classifier.get_params() if model else None,
         "predicted_border_edges": int(seg.predicted_border.sum()),
@@ -215,16 +235,7 @@ def _segment(args: argparse.Namespace) -> int:
         "seconds_segmentation": round(t_segment, 3),
     }
     positions = features.graph.positions
-    world = None
-    if args.world or args.truth:
-        world = world_of(loaded, args.world)
-        true_poses = read_node_truth(args.truth or path.parent / TRUTH_FILE)
-        if len(true_poses) != features.graph.n_nodes:
-            raise InputError(
-                str(args.truth or path.parent / TRUTH_FILE),
-                f"{len(true_poses)} nodes, the map has {features.graph.n_nodes}",
-            )
-        truth = node_rooms(world, true_poses[:, :2])
+    if truth is not None and world is not None and true_poses is not None:
         summary["scores"] = segmentation_scores(seg.labels, truth).as_dict()
         summary["world"] = world.name
         positions = true_poses[:, :2]
@@ -298,7 +309,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     sg = rsub.add_parser("segment", help="segment one map into rooms")
     sg.add_argument("map", metavar="MAP", help="map file or cleaning-run directory")
-    sg.add_argument("--rooms", type=int, help="room count m (default: the model's estimate)")
+    sg.add_argument(
+        "--rooms",
+        type=int,
+        help="room count m (default: the model's estimate, else the ground truth's with --world)",
+    )
     sg.add_argument("--model", help="model file (default: the uniform baseline, no classifier)")
     sg.add_argument("--world", help="world for ground truth and the plot's walls")
     sg.add_argument("--truth", help=f"node truth CSV (default: {TRUTH_FILE} beside the map)")

@@ -5,7 +5,8 @@ in min-warping mode) and a relative-pose source to a :class:`~floorbot.control.l
 cycles the main loop until the mission ends (or the time limit), and keeps the simulator for
 evaluation. :func:`write_clean` writes the outputs of Section 4 of the cleaning-runs issue into a
 directory, each atomically: the map file, ``node_truth.csv`` (every node's true pose and the world,
-for evaluation only: the robot never reads it), ``summary.json``, ``lanes.png`` (Figures
+for evaluation only: the robot never reads it), ``world.yaml`` (the world itself, furnishing
+included, for evaluation), ``summary.json``, ``lanes.png`` (Figures
 2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and ``coverage.png`` (what was missed).
 
 The map frame is the world frame at the start-up pose: the estimate starts at the world's home
@@ -53,6 +54,7 @@ from floorbot.sim.simulator import Simulator, TiltState
 from floorbot.vision.frontend import MinWarpingFrontEnd, TiltCorrectedFrontEnd
 from floorbot.vision.minwarp import MinWarping
 from floorbot.vision.minwarp_tilt import TiltCorrectedMinWarping, TiltMethod
+from floorbot.world.io import save_world
 from floorbot.world.model import World
 
 VISION_MODES = ("oracle", "minwarping")
@@ -63,6 +65,8 @@ MAP_FLUSH_CYCLES = 10
 
 #: Name of the map file in a run's output directory.
 MAP_FILE = "map.sqlite"
+#: The world the run was made in, beside the map (evaluation only: the robot never reads it).
+WORLD_FILE = "world.yaml"
 
 #: Mean node counts of the dissertation's simulated runs (Table 5.8).
 TABLE_5_8_NODES = {"sim1": 2806, "sim2": 1988, "sim3": 787, "sim4": 783, "sim5": 1688}
@@ -263,6 +267,13 @@ def true_node_poses(topo: TopoMap, sim: Simulator) -> NDArray[np.float64]:
     return traj[np.clip(cycles, 0, len(traj) - 1)]
 
 
+def true_wheel_heights(sim: Simulator, poses_world: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(N, 3) float64 floor heights under the left wheel, right wheel and caster at each of the
+    (N, 3) true poses (``SimTruth.tilt``)."""
+    rows = [astuple(sim.truth.tilt(Pose2D(*map(float, p)))) for p in poses_world]
+    return np.array(rows, np.float64).reshape(-1, 3)
+
+
 def render_true_node_images(
     topo: TopoMap,
     sim: Simulator,
@@ -275,14 +286,11 @@ def render_true_node_images(
     transaction per chunk of nodes. Oracle runs' nodes get both images; min-warping runs'
     nodes keep the unfolded views the robot stored and get the fisheye image."""
     true = true_node_poses(topo, sim)
-    heights = np.array(
-        [astuple(sim.truth.tilt(Pose2D(*map(float, p)))) for p in true], np.float64
-    ).reshape(-1, 3)
     return attach_node_images(
         topo,
         sim.world,
         true,
-        heights,
+        true_wheel_heights(sim, true),
         seed=config.seed,
         workers=config.image_workers,
         after_chunk=None if writer is None else writer.flush,
@@ -478,6 +486,7 @@ def write_clean(result: CleanResult, out_dir: str | os.PathLike[str]) -> dict[st
     out.mkdir(parents=True, exist_ok=True)
     summary = result.summary()
     atomic_write_text(out / "node_truth.csv", node_truth_csv(result))
+    save_world(result.world, out / WORLD_FILE)
     log = result.relpose_log
     if log is not None:
         log.write_csv(out / "relpose_log.csv")

@@ -40,6 +40,8 @@ from floorbot.world.resolve import resolve_world
 TRUTH_FILE = "node_truth.csv"
 #: Name of the map file inside a cleaning run's output directory.
 MAP_FILE = "map.sqlite"
+#: File beside a map holding the world the run was made in (written by the cleaning run).
+WORLD_FILE = "world.yaml"
 #: Table 5.3: AUC and Youden's J per feature on the dissertation's maps.
 TABLE_5_3: dict[str, tuple[float, float]] = {
     "length": (0.71, 0.35),
@@ -193,8 +195,11 @@ def map_path(spec: str | Path) -> Path:
 
 
 def world_of(loaded: LoadedMap, world: str | None) -> World:
-    """The world given, or the one named in the map's metadata (``meta["world"]``)."""
-    spec = world or loaded.meta.get("world")
+    """The world given, else the cleaning run's ``world.yaml`` beside the map (the exact world
+    of the run, e.g. an R2V plan furnished with the run's seed), else the one named in the map's
+    metadata (``meta["world"]``, a built-in name or a world file)."""
+    beside = loaded.path.parent / WORLD_FILE
+    spec = world or (str(beside) if beside.is_file() else None) or loaded.meta.get("world")
     if not spec:
         raise InputError(str(loaded.path), "the map names no world; pass --world WORLD")
     return resolve_world(str(spec))
