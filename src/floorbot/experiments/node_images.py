@@ -30,7 +30,7 @@ import hashlib
 import os
 import pickle
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -148,6 +148,8 @@ class _NodeCamera:
         return image, time.perf_counter() - t0
 
 
+_Job = tuple[int, tuple[float, float, float], tuple[float, float, float]]
+
 # one entry per worker process: the renderer of the world the last task asked for
 _WORKER_CAMERA: dict[tuple[str, NodeImageParams], _NodeCamera] = {}
 
@@ -167,10 +169,14 @@ def _render_chunk(
     world: World,
     params: NodeImageParams,
     seed: int,
-    jobs: Sequence[tuple[int, tuple[float, float, float], tuple[float, float, float]]],
+    jobs: Sequence[_Job],
 ) -> list[NodeImage]:
-    """One joblib task: render and unfold the nodes ``jobs`` = ``(node, pose, heights)``."""
-    cam = _camera_for(key, world, params)
+    """One joblib task in a worker process: :func:`_render_jobs` with the process's camera."""
+    return _render_jobs(_camera_for(key, world, params), seed, jobs)
+
+
+def _render_jobs(cam: _NodeCamera, seed: int, jobs: Sequence[_Job]) -> list[NodeImage]:
+    """Render and unfold the nodes ``jobs`` = ``(node, pose, heights)``."""
     out = []
     with threadpool_limits(1):
         for node, (x, y, theta), (hl, hr, hc) in jobs:
@@ -213,15 +219,16 @@ def render_node_images(
     progress : bool
         A progress bar over the chunks.
 
-    Yields
-    ------
-    NodeImage
-        In the order of ``nodes``, chunk by chunk as the workers finish them.
+    Returns
+    -------
+    iterator of NodeImage
+        In the order of ``nodes``, chunk by chunk as the workers finish them (rendering starts
+        when the iterator is first advanced).
 
     Raises
     ------
     InputError
-        Shapes that do not match, or ``workers < 1``.
+        Shapes that do not match, or ``workers < 1`` (at the call, before any rendering).
     """
     p = params or NodeImageParams()
     ids = np.asarray(nodes, dtype=np.int64).reshape(-1)
@@ -246,11 +253,8 @@ def render_node_images(
     n_workers = default_workers() if workers is None else workers
     if isinstance(n_workers, bool) or not isinstance(n_workers, int) or n_workers < 1:
         raise InputError("--workers", f"must be an integer >= 1, got {workers!r}")
-    if not len(ids):
-        return
     # a fresh copy pickles without the caches (renderer scenes) the run may have left on it
     fresh = dataclasses.replace(world)
-    key = hashlib.sha256(pickle.dumps(fresh)).hexdigest()
     jobs = [
         (int(i), (float(x), float(y), float(t)), (float(a), float(b), float(c)))
         for i, (x, y, t), (a, b, c) in zip(
@@ -258,10 +262,31 @@ def render_node_images(
         )
     ]
     chunks = [jobs[k : k + p.chunk_nodes] for k in range(0, len(jobs), p.chunk_nodes)]
-    parts = Parallel(n_jobs=min(n_workers, len(chunks)), return_as="generator")(
-        delayed(_render_chunk)(key, fresh, p, int(seed), c) for c in chunks
-    )
-    desc = f"render {len(ids)} node images"
+    return _images(fresh, p, int(seed), chunks, n_workers, progress)
+
+
+def _images(
+    world: World,
+    p: NodeImageParams,
+    seed: int,
+    chunks: list[list[_Job]],
+    n_workers: int,
+    progress: bool,
+) -> Iterator[NodeImage]:
+    """The images of ``chunks``, in order, in this process or in ``n_workers`` processes."""
+    if not chunks:
+        return
+    parts: Iterable[list[NodeImage]]
+    if min(n_workers, len(chunks)) == 1:
+        # in this process, with a renderer that lives as long as this generator
+        cam = _NodeCamera(world, p)
+        parts = (_render_jobs(cam, seed, c) for c in chunks)
+    else:
+        key = hashlib.sha256(pickle.dumps(world)).hexdigest()  # the workers' cache key
+        parts = Parallel(n_jobs=min(n_workers, len(chunks)), return_as="generator")(
+            delayed(_render_chunk)(key, world, p, seed, c) for c in chunks
+        )
+    desc = f"render {sum(map(len, chunks))} node images"
     for part in progress_bar(parts, total=len(chunks), desc=desc, progress=progress):
         yield from part
 
