@@ -26,7 +26,7 @@ from floorbot.experiments.cleaning import (
     true_node_poses,
     true_wheel_heights,
 )
-from floorbot.experiments.node_images import render_node_images
+from floorbot.experiments.node_images import NodeImageParams, render_node_images
 from floorbot.world.resolve import resolve_world
 
 #: The renderer's target per 640 x 512 image (``floorbot.bench.render``).
@@ -55,15 +55,25 @@ def bench_world(spec: str, seed: int, sample: int, workers: int) -> tuple[list[B
     n = topo.n_nodes
     ids = np.arange(n)
     pick = np.unique(np.linspace(0, n - 1, min(sample, n)).round().astype(np.int64))
+    # one node per chunk in this process; the first image builds the renderer (warm-up)
+    order = np.concatenate([pick[:1], pick])
+    one: list[float] = []
     with single_core():
-        # the first image in a process builds the world's renderer: warm up on one node
-        list(render_node_images(world, ids[:1], true[:1], heights[:1], seed=seed, workers=1))
-        one: list[float] = []
-        for k in pick:
-            t = time.perf_counter()
-            sl = slice(int(k), int(k) + 1)
-            list(render_node_images(world, ids[sl], true[sl], heights[sl], seed=seed, workers=1))
-            one.append(time.perf_counter() - t)
+        images = render_node_images(
+            world,
+            ids[order],
+            true[order],
+            heights[order],
+            seed=seed,
+            params=NodeImageParams(chunk_nodes=1),
+            workers=1,
+        )
+        t = time.perf_counter()
+        for k, _ in enumerate(images):
+            now = time.perf_counter()
+            if k:
+                one.append(now - t)
+            t = now
     t = time.perf_counter()
     rendered = [
         im.render_s
