@@ -140,3 +140,25 @@ def test_a_short_run_with_node_images_stores_them_in_the_map(tmp_path):
         for node in topo.nodes():
             assert topo.image(node.id).shape == FISHEYE_SHAPE
             assert topo.unfolded(node.id).shape == UNFOLDED_SHAPE
+
+
+@pytest.mark.slow
+def test_a_minwarping_run_keeps_its_unfolded_views_and_gets_fisheye_images(tmp_path):
+    out = tmp_path / "mw"
+    s = clean(
+        office(),
+        out,
+        CleanConfig(seed=4, vision="minwarping", images="nodes", image_workers=2, max_minutes=0.3),
+    )
+    with load_map(out / MAP_FILE, images="eager") as loaded:
+        topo = loaded.topo
+        assert topo.n_nodes == s["nodes"] > 0
+        assert all(n.has_image and n.has_unfolded for n in topo.nodes())
+        # the unfolded images are the robot's own views, not the rendered fisheye unfolded
+        unfolder = Unfolder(calibrated_robot_camera("half"))
+        same = [
+            np.array_equal(topo.unfolded(i), unfolder.unfold(topo.image(i)))
+            for i in range(topo.n_nodes)
+        ]
+        assert not any(same)
+    assert s["node_images"]["nodes"] == s["nodes"]
