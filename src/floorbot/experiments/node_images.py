@@ -68,8 +68,9 @@ class NodeImageParams:
         Tilt the camera by the statics model of the floor heights under the wheels at the true
         pose (Equations 4.42/4.43), as the robot's camera would be; False renders level.
     chunk_nodes : int
-        Nodes per joblib task and per map-file transaction. Our choice: 8 (about 2 s of work
-        per task, so that 787 nodes give about 100 tasks to balance over the workers).
+        Nodes per joblib task and per map-file transaction. Our choice: 8 (0.5-1 s of work per
+        task at 60-120 ms per image, so that 787 nodes give about 100 tasks to balance over the
+        workers, while the per-task overhead stays small).
     """
 
     lighting: str = "day"
