@@ -115,5 +115,13 @@ def test_eigengap_room_count() -> None:
         rooms.append(len(sizes))
     est = EigengapRoomCount().fit(lams, rooms)
     np.testing.assert_array_equal(est.predict(lams), rooms)
+    # the eigenvalues of large real maps are ~1e-4 apart: the estimate must not depend on scale;
+    # the first gap classified 1 counts, not the largest (Eq. 5.29)
+    gaps = [[1, 1, 6, 1], [1, 7, 1], [1, 1, 1, 5, 2], [1, 6, 1]]
+    train = [np.concatenate([[0.0], np.cumsum(g)]) for g in gaps]
+    new = [np.concatenate([[0.0], np.cumsum(g)]) for g in ([1, 6, 9], [1, 1, 7, 12])]
+    for scale in (1.0, 1e-4):
+        est = EigengapRoomCount().fit([scale * t for t in train], [3, 2, 4, 2])
+        np.testing.assert_array_equal(est.predict([scale * t for t in new]), [2, 3])
     with pytest.raises(InputError):
         EigengapRoomCount().fit([lams[0]], [1])

@@ -189,6 +189,11 @@ class EigengapRoomCount(BaseEstimator):
     ``fit(X, y)``: X is a list of ascending eigenvalue arrays (one per map, at least m + 1
     values each), y the room counts. ``predict(X)`` takes a list of eigenvalue arrays.
 
+    The gaps are divided by the mean training gap (``scale_``) before the regression: the same
+    model as Eq. (5.28) with ``a`` rescaled, but well conditioned. The eigenvalues of a real
+    map's ~1 000-node graph are ~1e-4 apart, where the solver stopped at a ≈ 0 (every map
+    estimated alike, whatever its gaps).
+
     Parameters
     ----------
     C : float
@@ -218,7 +223,10 @@ class EigengapRoomCount(BaseEstimator):
         labels = np.concatenate(lab)
         if len(np.unique(labels)) < 2:
             raise InputError("EigengapRoomCount.fit", "needs maps with more than one room")
-        self.model_ = LogisticRegression(C=self.C).fit(np.concatenate(g_all)[:, None], labels)
+        g = np.concatenate(g_all)
+        mean = float(g.mean())
+        self.scale_ = mean if mean > 0 else 1.0
+        self.model_ = LogisticRegression(C=self.C).fit(g[:, None] / self.scale_, labels)
         return self
 
     def predict(self, X: list[ArrayLike]) -> NDArray[np.int64]:
@@ -226,7 +234,7 @@ class EigengapRoomCount(BaseEstimator):
         out = []
         for lam in X:
             g = self.gaps(lam)
-            p = self.model_.predict_proba(g[:, None])[:, 1]
+            p = self.model_.predict_proba(g[:, None] / self.scale_)[:, 1]
             hit = np.flatnonzero(p >= 0.5)
             out.append(int(hit[0]) + 1 if len(hit) else int(np.argmax(p)) + 1)
         return np.asarray(out, dtype=np.int64)
