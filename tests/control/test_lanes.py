@@ -73,3 +73,36 @@ def test_extending_lane_ends_at_the_previous_lanes_first_node_and_connects_to_it
         across = [m for m in topo.neighbours(n) if m in set(prev_nodes)]
         assert 1 <= len(across) <= 7
     assert topo.has_edge(nodes[0], prev_nodes[-1])
+
+
+def _edge_setup(role):
+    """A lane along the bottom wall (face at y = 0.05), 2 cm more than r_r from it, crossing the
+    end node of another lane."""
+    y = 0.05 + 0.173 + 0.02
+    world = box_room(4.0, 3.0, home=Pose2D(0.5, y, 0.0))
+    robot, sim = make_robot(world, NoLanes())
+    topo = robot.topo
+    part = topo.add_part(None, False)
+    other = topo.add_lane(part, LaneKind.FIRST)
+    crossing = [add_node_at(robot, other, 1.5, yy, -math.pi / 2) for yy in (0.6, 0.5, 0.4, y)]
+    topo.complete_lane(other)
+    edge_part = topo.add_part(part, False)
+    lane = topo.add_lane(edge_part, LaneKind.PARALLEL)
+    task = LaneTask(lane, role, Pose2D(0.5, y, 0.0), 2.0, crossing[-1], parent_part=part)
+    return robot, sim, lane, set(crossing), _drive(robot, task)
+
+
+def test_edge_lane_runs_along_a_wall_and_over_cleaned_floor():
+    robot, sim, lane, crossing, driver = _edge_setup(LaneRole.EDGE)
+    assert robot.failure is None
+    assert driver.end_reason == "planned length"
+    nodes = robot.topo.lane_nodes(lane)
+    assert robot.topo.positions[nodes[-1], 0] > 2.4
+    assert sim.truth.contacts == 0
+    # each node is connected to its nearest node of another lane within 50 cm
+    assert any(m in crossing for n in nodes for m in robot.topo.neighbours(n))
+
+
+def test_a_new_part_lane_stops_where_the_edge_lane_goes_on():
+    _robot, _sim, _lane, _crossing, driver = _edge_setup(LaneRole.NEW_PART)
+    assert driver.end_reason in {"reached a cleaned part", "obstacle"}

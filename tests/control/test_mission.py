@@ -51,3 +51,35 @@ def test_time_limit_is_a_typed_failure():
     failure = robot.run(50)
     assert failure is not None and failure.reason is FailureReason.TIME_LIMIT
     assert robot.finished
+
+
+class _OneEdgeLane:
+    """After the first lane: one edge lane along the bottom wall, then no lane left."""
+
+    def __init__(self) -> None:
+        self.given = False
+
+    def next_lane(self, ctx, current_part):
+        from floorbot.control.mission import LanePlan
+        from floorbot.geometry import Pose2D
+        from floorbot.mapping import LaneKind
+
+        if self.given:
+            return None
+        self.given = True
+        topo = ctx.topo
+        first = topo.lane_nodes(0)
+        path = ctx.plan_path(topo.last_node, first[0])
+        start = Pose2D(1.0, 0.05 + 0.173 + 0.06, 0.0)
+        return LanePlan(LaneKind.PARALLEL, start, 1.0, first[0], None, path, edge=True)
+
+
+def test_an_edge_plan_is_driven_as_an_edge_lane_of_a_new_part():
+    world = box_room()  # home (1.0, 0.5) facing +x: the first lane runs at y = 0.5
+    robot, _sim = make_robot(world, _OneEdgeLane())
+    robot.run(8000)
+    assert robot.failure is None and robot.mission.returned_home
+    assert robot.mission.edge_lanes == [1]
+    topo = robot.topo
+    assert topo.lane(1).part != topo.lane(0).part
+    assert robot.mission.lanes_driven == 2

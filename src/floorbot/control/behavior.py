@@ -132,6 +132,10 @@ class Context(Protocol):
         """The topo-metric map (read queries: positions, neighbours, lanes, parts)."""
         ...
 
+    def estimated_trajectory(self) -> NDArray[np.float64]:
+        """The robot's estimated pose of every cycle so far, (N, 3) ``(x, y, theta)``."""
+        ...
+
     def drive(self, speed_mps: float, turn_rate_rad_s: float) -> None:
         """Command a forward speed and turn rate for the next cycle."""
         ...

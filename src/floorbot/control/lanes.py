@@ -10,7 +10,8 @@ is requested at the start, every 10 cm and at the end. The lane ends
 * when the obstacle check ahead (dense TIOM points of the last node plus this cycle's) leaves
   1 cm; within 10 cm the robot slows down, and if 1 cm is not reached within 5 s it must have
   passed the obstacle and continues at normal speed;
-* when it reaches a previously cleaned part. The dissertation compares the camera image with the
+* when it reaches a previously cleaned part (not edge lanes, which run beside cleaned floor on
+  purpose). The dissertation compares the camera image with the
   border nodes' images (Horst and Möller [69]); in runs without images we use a substitute on the
   estimated positions (our choice): a node of another lane within 10 cm ahead of the robot.
 
@@ -41,6 +42,9 @@ class LaneRole(enum.Enum):
     EXTEND = "extend"  # a parallel lane extending the current part (Figure 2.25b)
     NEW_PART = "new_part"  # the parallel first lane of a new part (Figure 2.25a)
     PIERCING = "piercing"  # a piercing lane starting a new part (Section 2.5.5.2)
+    # our design (floorbot.planning.edges): a lane along an uncleaned strip beside obstacles,
+    # planned once no part-lane is left; its own part, driven over cleaned floor on purpose
+    EDGE = "edge"
 
 
 @dataclass(frozen=True)
@@ -138,6 +142,20 @@ class LaneDriver:
                 return True
         return False
 
+    def _edge_free_length(self, ctx: Context, ref: list[int]) -> float:
+        """The check ahead of an edge lane (our design): an edge lane runs as close beside a
+        wall as its planner allows, where the wall's scattered laser points would end the
+        ordinary check at once; points more than ``r_r - edge_side_margin_m`` beside the lane
+        line are left out (the bumper still stops a real brush)."""
+        p = ctx.params.lane
+        pose = ctx.pose
+        dense = ctx.dense_points(ref)
+        if len(dense):
+            rel = dense - pose.xy
+            v = rel[:, 1] * self._u[0] - rel[:, 0] * self._u[1]
+            dense = dense[np.abs(v) <= ctx.geometry.radius_m - p.edge_side_margin_m]
+        return ctx.free_length_among(pose.xy, self.task.start.theta, p.check_ahead_m, dense)
+
     def _end(self, ctx: Context, reason: str) -> Status:
         self.end_reason = reason
         ctx.stop()
@@ -168,12 +186,15 @@ class LaneDriver:
             self._last_node_along += p.node_spacing_m * math.floor(
                 (along - self._last_node_along) / p.node_spacing_m
             )
-            if t.role is not LaneRole.FIRST and self._reached_cleaned(ctx):
+            if t.role not in (LaneRole.FIRST, LaneRole.EDGE) and self._reached_cleaned(ctx):
                 return self._end(ctx, "reached a cleaned part")
         self._correction(ctx)
         nodes = ctx.topo.lane_nodes(t.lane)
         ref = nodes[-1:] if nodes else ([] if t.border_node is None else [t.border_node])
-        free = ctx.free_length(pose.xy, t.start.theta, p.check_ahead_m, ref)
+        if t.role is LaneRole.EDGE:
+            free = self._edge_free_length(ctx, ref)
+        else:
+            free = ctx.free_length(pose.xy, t.start.theta, p.check_ahead_m, ref)
         if along >= t.length_m:
             return self._end(ctx, "planned length")
         prev_end = self._previous_end(ctx)
@@ -215,7 +236,8 @@ def connect_lane(ctx: Context, task: LaneTask) -> list[tuple[int, int]]:
     within 50 cm; a lane extending a part connects each node to its nearest node on the previous
     lane and up to 3 predecessors and 3 successors of it. Edges to other lanes are kept only if
     the straight move between the nodes is free of obstacles (our choice of the dissertation's
-    "several checks").
+    "several checks"). An edge lane (our design) connects each node to its nearest node of
+    another lane within 50 cm.
     """
     topo = ctx.topo
     p = ctx.params.lane
@@ -251,6 +273,15 @@ def connect_lane(ctx: Context, task: LaneTask) -> list[tuple[int, int]]:
             for m in topo.nodes_within(pos[n], p.parent_edge_radius_m).tolist():
                 if m in parent:
                     add(n, m, check=True)
+    elif task.role is LaneRole.EDGE:
+        # each node to its nearest node of another lane within 50 cm (checked)
+        own = set(nodes)
+        for n in nodes:
+            near = [m for m in topo.nodes_within(pos[n], p.parent_edge_radius_m).tolist()
+                    if m not in own]  # fmt: skip
+            if near:
+                d = np.hypot(*(pos[near] - pos[n]).T)
+                add(n, near[int(np.argmin(d))], check=True)
     elif task.role is LaneRole.EXTEND and task.previous_lane is not None:
         prev = topo.lane_nodes(task.previous_lane)
         if prev:

@@ -230,6 +230,10 @@ class Robot:
         """The topo-metric map."""
         return self.topo_map
 
+    def estimated_trajectory(self) -> NDArray[np.float64]:
+        """The estimated pose of every cycle so far, (N, 3)."""
+        return self.log.estimates_array()
+
     @property
     def commanded_speed_mps(self) -> float:
         """Forward speed commanded last."""

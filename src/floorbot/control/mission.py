@@ -55,6 +55,9 @@ class LanePlan:
         Node path from the robot's current node to ``l``.
     turn_after_rad : float
         Turn on the spot after the lane (piercing lanes, Section 2.5.5.2); 0 for none.
+    edge : bool
+        An edge lane (:mod:`floorbot.planning.edges`, our design): a new part driven with
+        :attr:`LaneRole.EDGE`.
     """
 
     kind: LaneKind
@@ -64,6 +67,7 @@ class LanePlan:
     extends_part: int | None
     path: list[int]
     turn_after_rad: float = 0.0
+    edge: bool = False
 
 
 class LanePlanner(Protocol):
@@ -123,6 +127,7 @@ class CleaningMission:
         self.home_node: int | None = None
         self.lane_starts: list[tuple[int, int]] = []  # (cycle, lane id) of each lane start
         self.lane_ends: list[int] = []  # cycle of each lane end
+        self.edge_lanes: list[int] = []  # lane ids of the edge lanes (our design)
         self._failures_at: dict[int, int] = {}  # failed travels per border node
         self._failed_starts: list[tuple[float, float]] = []
 
@@ -258,11 +263,17 @@ class CleaningMission:
             piercing = plan.kind is LaneKind.PIERCING
             part = topo.add_part(border_part, piercing)
             lane = topo.add_lane(part, plan.kind)
-            role = LaneRole.PIERCING if piercing else LaneRole.NEW_PART
+            role = (
+                LaneRole.PIERCING
+                if piercing
+                else (LaneRole.EDGE if plan.edge else LaneRole.NEW_PART)
+            )
             task = LaneTask(
                 lane, role, pose, plan.length_m, plan.border_node, parent_part=border_part
             )
         self._part = part
+        if plan.edge:
+            self.edge_lanes.append(lane)
         self.phase = _Phase.LANE
         self._active = LaneDriver(task)
         self.lane_starts.append((ctx.cycle, lane))

@@ -154,6 +154,9 @@ class LaneParams:
     correction_nodes: int = 3  # our choice, as in path following
     piercing_turn_rad: float = 2.0 * math.pi  # our choice: a full turn after a piercing lane
     check_ahead_m: float = 0.6  # our choice: length of the obstacle check ahead (>= 50 cm)
+    # our choice (edge lanes, floorbot.planning.edges): the check ahead ignores points more than
+    # r_r - 2 cm beside the lane line (the planner keeps the line r_r + 2 cm from the points)
+    edge_side_margin_m: float = 0.02
 
     def __post_init__(self) -> None:
         _check_positive(self)

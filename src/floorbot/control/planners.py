@@ -11,22 +11,30 @@ import time
 
 from floorbot.control.behavior import Context
 from floorbot.control.mission import LanePlan
-from floorbot.mapping import ObstacleMap, TopoMap
+from floorbot.mapping import LaneKind, ObstacleMap, TopoMap
 from floorbot.planning import LanePlanner, NoLaneLeft
+from floorbot.planning.edges import EdgeParams, EdgePlanner
 
 
 class MapPlanner:
     """Path (Section 2.4.1) and part-lane planning (Section 2.4.2) on the robot's maps.
 
     A path that can only use a blocked edge counts as no path (Section 2.5.4.2: the edge was
-    found impassable).
+    found impassable). Once the part-lane planner finds no lane, the edge planner
+    (:mod:`floorbot.planning.edges`, our design) proposes edge lanes along the uncleaned strips
+    beside obstacles until none is worth driving; only then is no lane left.
     """
 
-    def __init__(self, topo: TopoMap, obstacles: ObstacleMap) -> None:
+    def __init__(
+        self, topo: TopoMap, obstacles: ObstacleMap, edges: EdgeParams | None = None
+    ) -> None:
         self.lanes = LanePlanner(topo, obstacles)
         self.paths = self.lanes.paths
+        self.edges = EdgePlanner(topo, obstacles, edges or EdgeParams())
         self.lane_plans = 0
+        self.edge_lanes = 0
         self.lane_planning_s = 0.0
+        self.edge_planning_s = 0.0
         self.path_planning_s = 0.0
 
     def plan_path(self, topo: TopoMap, start: int, goal: int) -> list[int] | None:
@@ -47,7 +55,7 @@ class MapPlanner:
         self.lane_planning_s += time.perf_counter() - t0
         self.lane_plans += 1
         if isinstance(result, NoLaneLeft) or result.border_node is None:
-            return None
+            return self.next_edge_lane(ctx)
         path = [int(i) for i in result.path.nodes] if result.path is not None else []
         if not path:
             path = [int(result.border_node)]
@@ -59,4 +67,28 @@ class MapPlanner:
             extends_part=result.extends_part,
             path=path,
             turn_after_rad=float(result.turn_after_rad),
+        )
+
+    def next_edge_lane(self, ctx: Context) -> LanePlan | None:
+        """The next edge lane (a new part along an uncleaned strip), or None."""
+        t0 = time.perf_counter()
+        try:
+            lane = self.edges.plan(ctx.estimated_trajectory(), ctx.pose.xy)
+            if lane is None:
+                return None
+            path = self.paths.plan(ctx.pose.xy, lane.start.xy, goal_node=lane.attach_node)
+        finally:
+            self.edge_planning_s += time.perf_counter() - t0
+        if path is None or path.uses_blocked_edge:
+            return self.next_edge_lane(ctx)  # the strip is remembered: try the next one
+        self.edge_lanes += 1
+        nodes = [int(i) for i in path.nodes] or [lane.attach_node]
+        return LanePlan(
+            kind=LaneKind.PARALLEL,
+            start=lane.start,
+            length_m=float(lane.length_m),
+            border_node=int(lane.attach_node),
+            extends_part=None,
+            path=nodes,
+            edge=True,
         )

@@ -148,6 +148,7 @@ class CleanResult:
             "lanes": len(kinds),
             "parts": topo.n_parts,
             "piercing_lanes": sum(k is LaneKind.PIERCING for k in kinds),
+            "edge_lanes": len(robot.mission.edge_lanes),
             "collisions": robot.collision.collisions,
             "true_contacts": truth.contacts,
             "returned_home": bool(robot.mission.returned_home),
@@ -189,6 +190,7 @@ class CleanResult:
         if isinstance(planner, MapPlanner):
             out["lane_planning"] = round(planner.lane_planning_s, 2)
             out["path_planning"] = round(planner.path_planning_s, 2)
+            out["edge_planning"] = round(planner.edge_planning_s, 2)
         out["obstacle_checks"] = round(robot.obstacle_check_s, 2)
         return out
 
@@ -321,10 +323,12 @@ def node_truth_csv(result: CleanResult) -> str:
     return buf.getvalue()
 
 
-def _lane_segments(result: CleanResult) -> list[tuple[LaneKind, NDArray[np.float64]]]:
-    """True trajectory of every lane, from its first to its last node's creation cycle."""
+def _lane_segments(result: CleanResult) -> list[tuple[str, NDArray[np.float64]]]:
+    """True trajectory of every lane, from its first to its last node's creation cycle, with
+    its colour: piercing green, edge lanes blue, other lanes red."""
     topo = result.robot.topo
     traj = result.sim.truth.trajectory()
+    edges = set(result.robot.mission.edge_lanes)
     out = []
     for li in range(topo.n_lanes):
         nodes = topo.lane_nodes(li)
@@ -332,21 +336,24 @@ def _lane_segments(result: CleanResult) -> list[tuple[LaneKind, NDArray[np.float
             continue
         c0 = topo.node(nodes[0]).timestamps[0]
         c1 = topo.node(nodes[-1]).timestamps[0]
-        out.append((topo.lane(li).kind, traj[c0 : c1 + 1, :2]))
+        kind = topo.lane(li).kind
+        color = (
+            "tab:green" if kind is LaneKind.PIERCING else ("tab:blue" if li in edges else "tab:red")
+        )
+        out.append((color, traj[c0 : c1 + 1, :2]))
     return out
 
 
 def plot_lanes(result: CleanResult) -> Any:
     """Figure 2.26/2.27 style: lanes red, piercing lanes green, a dot at each lane start, the
-    trajectory between lanes black, the true obstacles."""
+    trajectory between lanes black, the true obstacles; edge lanes (our design) blue."""
     from floorbot.world.plot import new_axes, plot_world
 
     ax = new_axes((11.0, 8.0), dpi=110)
     plot_world(result.world, ax, show_lights=False, show_labels=False, show_legend=False)
     traj = result.sim.truth.trajectory()
     ax.plot(traj[:, 0], traj[:, 1], color="black", lw=0.5, zorder=10)
-    for kind, seg in _lane_segments(result):
-        color = "tab:green" if kind is LaneKind.PIERCING else "tab:red"
+    for color, seg in _lane_segments(result):
         ax.plot(seg[:, 0], seg[:, 1], color=color, lw=2.2, zorder=11, solid_capstyle="butt")
         ax.plot(seg[0, 0], seg[0, 1], "o", color=color, ms=3.5, zorder=12)
         if len(seg) >= 2:
@@ -364,7 +371,8 @@ def plot_lanes(result: CleanResult) -> Any:
     fail = s["failure"]["reason"] if s["failure"] else "none"
     ax.set_title(
         f"{s['world']} seed {s['seed']} ({s['vision']}): coverage {100 * s['coverage']:.1f} %, "
-        f"{s['lanes']} lanes ({s['piercing_lanes']} piercing), {s['nodes']} nodes, "
+        f"{s['lanes']} lanes ({s['piercing_lanes']} piercing, {s['edge_lanes']} edge), "
+        f"{s['nodes']} nodes, "
         f"path {s['path_length_m']:.0f} m ({s['path_ratio']}x ideal), home error "
         f"{100 * s['home_error_m']:.1f} cm, failure {fail}",
         fontsize=8,

@@ -1,0 +1,501 @@
+"""Edge lanes: closing the uncleaned strips along obstacles once no part-lane is left.
+
+The part-lane planner of Section 2.4.2 leaves strips along walls and furniture: lanes end where
+the previous lane started (Figure 2.24), the last lane beside a wall parallel to the lanes lies
+up to ``delta_l`` from it, and the 30 cm orifice across the robot's centre never reaches the
+floor in front of a lane that stops at an obstacle. The dissertation leaves complete coverage
+open (Section 2.7); this module is our design, not the dissertation's.
+
+:class:`EdgePlanner` works on what the robot knows: its maps and its own estimated trajectory.
+
+1. Obstacle points (the whole time-indexed obstacle map, merged into 2 cm cells and cleaned by
+   the DBSCAN of Section 2.3.2.1) and the map nodes are rasterised on a grid.
+2. Feasible robot centres keep ``r_r + clearance`` from every obstacle point and lie within
+   ``known_radius_m`` of a node (the explored floor); only the component connected to the
+   robot counts.
+3. The floor the robot could clean is every cell within half the cleaning width of a feasible
+   centre; the floor it has cleaned is the orifice (a segment of the cleaning width across the
+   centre) swept along its estimated trajectory. Their difference, without the strips of edge
+   lanes already tried, is the gap.
+4. Each gap component of at least ``min_gap_m2`` proposes straight lanes: for the principal axis
+   of the component and the map's lane directions (and their normals), every lateral offset in
+   1 cm steps and every run of feasible centres along it; a lane's gain is the gap area its
+   orifice strip covers.
+5. The lane of best ``gain / (travel + length + turn cost)`` is returned if it gains at least
+   ``min_gain_m2`` and the ratio is at least ``min_ratio_m2_per_m``; travel is the straight distance from the robot to the nearer lane end (the
+   lane is driven from there).
+
+Each returned lane's strip joins the tried strips whether or not the robot then cleans it, so
+the edge pass ends: every call either returns a lane with a new strip or nothing.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+from floorbot.errors import InputError
+from floorbot.geometry import Pose2D
+from floorbot.mapping import ObstacleMap, TopoMap, dense_obstacle_mask
+from floorbot.planning import _kernels as K
+from floorbot.planning.points import merge_points
+
+
+@dataclass(frozen=True)
+class EdgeParams:
+    """Edge-lane planning (our design; see the module docstring)."""
+
+    enabled: bool = True
+    cell_m: float = 0.02  # grid of the coverage estimate
+    robot_radius_m: float = 0.173  # r_r, Section 2.2
+    # centres keep r_r + 2 cm from obstacle points: the laser points of a wall scatter by about
+    # a centimetre and the lane controller holds the line to about as much
+    clearance_m: float = 0.02
+    cleaning_width_m: float = 0.30  # the orifice, Chapter 1 footnote 1
+    known_radius_m: float = 0.50  # explored floor: within 50 cm of a node (as Figure 2.13)
+    cluster_radius_m: float = 0.10  # r_o, Section 2.3.2.1
+    cluster_min_weight: float = 2.0  # w_min, Section 2.3.2.1
+    merge_cell_m: float = 0.02
+    smooth_radius_m: float = 0.04  # mean shift of the surface points (surface_points)
+    smooth_iterations: int = 2
+    # carving: obstacle points inside the estimated body (shrunk by 4 cm, which covers the
+    # pose error) along every carve_every-th pose are dropped
+    carve_margin_m: float = 0.04
+    carve_every: int = 2
+    min_gap_m2: float = 0.01  # gap components smaller than 100 cm^2 are ignored
+    min_length_m: float = 0.10  # shortest edge lane
+    min_gain_m2: float = 0.02  # an edge lane must clean at least 200 cm^2 of gap
+    # ... and at least this much gap per metre of travel + lane + lane_cost_m: a lane of the
+    # meander cleans 0.30 m^2 per metre; an edge lane is worth a sixth of that
+    min_ratio_m2_per_m: float = 0.05
+    lateral_step_m: float = 0.01
+    # cost of a lane in metres: travel + length + this per lane (the turns and the approach)
+    lane_cost_m: float = 0.5
+    # obstacle check of the move from the attach node to the lane start: ignore points within
+    # 0.6 r_r of the node (Figure 2.8's rule)
+    sweep_ignore_factor: float = 0.6
+
+    def __post_init__(self) -> None:
+        for name in (
+            "cell_m",
+            "robot_radius_m",
+            "cleaning_width_m",
+            "known_radius_m",
+            "cluster_radius_m",
+            "merge_cell_m",
+            "lateral_step_m",
+        ):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise InputError("EdgeParams", f"must be positive, got {v}", f"EdgeParams.{name}")
+        for name in (
+            "clearance_m",
+            "min_gap_m2",
+            "min_length_m",
+            "min_gain_m2",
+            "min_ratio_m2_per_m",
+            "lane_cost_m",
+        ):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise InputError(
+                    "EdgeParams", f"must be non-negative, got {v}", f"EdgeParams.{name}"
+                )
+
+
+@dataclass(frozen=True)
+class EdgeLane:
+    """One planned edge lane: start pose (estimated frame), length, the node it attaches to,
+    and the gap area its strip covers."""
+
+    start: Pose2D
+    length_m: float
+    attach_node: int
+    gain_m2: float
+
+
+@dataclass
+class _Grid:
+    x0: float
+    y0: float
+    cell: float
+    rows: int
+    cols: int
+
+    def px(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Continuous pixel coordinates (col, row) of world points, (N, 2)."""
+        return (np.asarray(xy)[:, :2] - (self.x0, self.y0)) / self.cell - 0.5
+
+    def centres(self, mask: NDArray[np.bool_]) -> NDArray[np.float64]:
+        r, c = np.nonzero(mask)
+        return np.column_stack(
+            (self.x0 + (c + 0.5) * self.cell, self.y0 + (r + 0.5) * self.cell)
+        ).astype(np.float64)
+
+
+@dataclass
+class EdgePlanner:
+    """Plans edge lanes on the robot's maps (module docstring)."""
+
+    topo: TopoMap
+    obstacles: ObstacleMap
+    params: EdgeParams = field(default_factory=EdgeParams)
+    tried: list[tuple[float, float, float, float]] = field(default_factory=list)
+    last_gap_m2: float = 0.0
+
+    # ------------------------------------------------------------------ rasters
+    def _grid(self, trajectory: NDArray[np.float64]) -> _Grid:
+        p = self.params
+        pts = self.topo.positions
+        if len(trajectory):
+            pts = np.concatenate([pts, trajectory[:, :2]])
+        margin = p.known_radius_m + p.cleaning_width_m
+        lo = pts.min(axis=0) - margin
+        hi = pts.max(axis=0) + margin
+        cols = math.ceil((hi[0] - lo[0]) / p.cell_m)
+        rows = math.ceil((hi[1] - lo[1]) / p.cell_m)
+        return _Grid(float(lo[0]), float(lo[1]), p.cell_m, rows, cols)
+
+    def obstacle_points(self) -> NDArray[np.float64]:
+        """The map's alive obstacle points, merged and cleaned by DBSCAN, (N, 2)."""
+        p, obs = self.params, self.obstacles
+        alive = obs.alive
+        points = obs.points_world[alive]
+        weights = obs.weights[alive]
+        if len(points) == 0:
+            return np.zeros((0, 2))
+        points, weights = merge_points(
+            np.ascontiguousarray(points), np.ascontiguousarray(weights), p.merge_cell_m
+        )
+        mask = dense_obstacle_mask(points, weights, p.cluster_radius_m, p.cluster_min_weight)
+        return np.ascontiguousarray(points[mask])
+
+    def surface_points(self, dense: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Obstacle surfaces for the clearance of edge lanes: ``smooth_iterations`` steps of a
+        mean shift over ``smooth_radius_m`` pull the scattered points of a wall (laser noise
+        and pose error spread them by a few centimetres to both sides) onto its middle; the
+        innermost stray points would otherwise keep edge lanes that far from the wall."""
+        p = self.params
+        if len(dense) == 0 or p.smooth_iterations == 0:
+            return dense
+        tree = cKDTree(dense)
+        pts = dense
+        for _ in range(p.smooth_iterations):
+            nb = tree.query_ball_point(pts, p.smooth_radius_m)
+            pts = np.array([dense[ix].mean(axis=0) for ix in nb])
+        return np.ascontiguousarray(pts)
+
+    def swept(self, grid: _Grid, trajectory: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """Cells swept by the orifice along ``trajectory`` ((N, 3) estimated poses)."""
+        p = self.params
+        img = np.zeros((grid.rows, grid.cols), np.uint8)
+        if len(trajectory) == 0:
+            return img.astype(bool)
+        # keep poses that moved >= 1 cm or turned >= 4 deg since the last kept one
+        keep = [0]
+        last = trajectory[0]
+        for k in range(1, len(trajectory)):
+            q = trajectory[k]
+            dth = abs(math.remainder(float(q[2] - last[2]), 2.0 * math.pi))
+            if math.hypot(q[0] - last[0], q[1] - last[1]) >= 0.01 or dth >= math.radians(4.0):
+                keep.append(k)
+                last = q
+        poses = trajectory[keep]
+        h = 0.5 * p.cleaning_width_m
+        normal = np.column_stack((-np.sin(poses[:, 2]), np.cos(poses[:, 2])))
+        a = grid.px(poses[:, :2] + h * normal)
+        b = grid.px(poses[:, :2] - h * normal)
+        shift = 4
+        scale = float(1 << shift)
+        ai = np.round(a * scale).astype(np.int32)
+        bi = np.round(b * scale).astype(np.int32)
+        for k in range(len(poses)):
+            cv2.line(img, tuple(ai[k]), tuple(bi[k]), 1, 2, cv2.LINE_8, shift)
+            if k:
+                quad = np.array([ai[k - 1], bi[k - 1], bi[k], ai[k]], dtype=np.int32)
+                cv2.fillPoly(img, [quad], 1, cv2.LINE_8, shift)
+        return img.astype(bool)
+
+    def _tried_mask(self, grid: _Grid) -> NDArray[np.bool_]:
+        img = np.zeros((grid.rows, grid.cols), np.uint8)
+        h = 0.5 * self.params.cleaning_width_m
+        for x, y, theta, length in self.tried:
+            u = np.array([math.cos(theta), math.sin(theta)])
+            n = np.array([-u[1], u[0]])
+            s = np.array([x, y])
+            corners = np.array(
+                [s + h * n, s - h * n, s + length * u - h * n, s + length * u + h * n]
+            )
+            px = np.round(grid.px(corners) * 16.0).astype(np.int32)
+            cv2.fillPoly(img, [px], 1, cv2.LINE_8, 4)
+        return img.astype(bool)
+
+    # ------------------------------------------------------------------ planning
+    def gaps(
+        self, trajectory: ArrayLike, robot_xy: ArrayLike
+    ) -> tuple[
+        _Grid, NDArray[np.bool_], NDArray[np.bool_], NDArray[np.float64], NDArray[np.float64]
+    ]:
+        """The grid, the gap mask, the feasible-centre mask, the distance of every cell to the
+        nearest obstacle point and the obstacle points."""
+        p = self.params
+        traj = np.asarray(trajectory, dtype=np.float64).reshape(-1, 3)
+        grid = self._grid(traj)
+        shape = (grid.rows, grid.cols)
+        dense = self.obstacle_points()
+        surface = self.surface_points(dense)
+        if len(surface) and len(traj):
+            # points where the robot's own body has been are not obstacles (stray laser
+            # points; the map has no global metric consistency, so a wall seen from far away
+            # may also land there): carve the body, shrunk by carve_margin_m, out of the map
+            body = np.zeros(shape, np.uint8)
+            ij = np.floor(grid.px(traj[:: max(1, p.carve_every)]) + 0.5).astype(np.int64)
+            ok = (ij[:, 0] >= 0) & (ij[:, 0] < grid.cols) & (ij[:, 1] >= 0) & (ij[:, 1] < grid.rows)
+            body[ij[ok, 1], ij[ok, 0]] = 1
+            d_body = ndimage.distance_transform_edt(body == 0) * grid.cell
+            sj = np.floor(grid.px(surface) + 0.5).astype(np.int64)
+            sj[:, 0] = np.clip(sj[:, 0], 0, grid.cols - 1)
+            sj[:, 1] = np.clip(sj[:, 1], 0, grid.rows - 1)
+            keep = d_body[sj[:, 1], sj[:, 0]] > p.robot_radius_m - p.carve_margin_m
+            surface = surface[keep]
+        occ = np.zeros(shape, np.uint8)
+        if len(surface):
+            ij = np.floor(grid.px(surface) + 0.5).astype(np.int64)
+            ok = (ij[:, 0] >= 0) & (ij[:, 0] < grid.cols) & (ij[:, 1] >= 0) & (ij[:, 1] < grid.rows)
+            occ[ij[ok, 1], ij[ok, 0]] = 1
+        d_obs = ndimage.distance_transform_edt(occ == 0) * grid.cell
+        nodes = np.zeros(shape, np.uint8)
+        ij = np.floor(grid.px(self.topo.positions) + 0.5).astype(np.int64)
+        nodes[ij[:, 1], ij[:, 0]] = 1
+        d_node = ndimage.distance_transform_edt(nodes == 0) * grid.cell
+        centres = (d_obs >= p.robot_radius_m + p.clearance_m) & (d_node <= p.known_radius_m)
+        labels, _ = ndimage.label(centres, structure=np.ones((3, 3)))
+        rc = np.floor(grid.px(np.asarray(robot_xy, dtype=np.float64)[None, :2]) + 0.5)[0]
+        col, row = int(rc[0]), int(rc[1])
+        lab = 0
+        if 0 <= row < grid.rows and 0 <= col < grid.cols:
+            lab = int(labels[row, col])
+        if lab == 0 and labels.any():
+            # the robot stands off the feasible set (near an obstacle): its nearest component
+            idx = ndimage.distance_transform_edt(
+                labels == 0, return_distances=False, return_indices=True
+            )
+            if 0 <= row < grid.rows and 0 <= col < grid.cols:
+                lab = int(labels[idx[0][row, col], idx[1][row, col]])
+        centres = labels == lab if lab else np.zeros(shape, bool)
+        d_centre = ndimage.distance_transform_edt(~centres) * grid.cell
+        cleanable = (d_centre <= 0.5 * p.cleaning_width_m) & (occ == 0)
+        gap = cleanable & ~self.swept(grid, traj) & ~self._tried_mask(grid)
+        return grid, gap, centres, d_obs, dense
+
+    def plan(self, trajectory: ArrayLike, robot_xy: ArrayLike) -> EdgeLane | None:
+        """The next edge lane from ``robot_xy`` or None (no gap worth a lane)."""
+        p = self.params
+        if not p.enabled or self.topo.n_nodes == 0:
+            return None
+        robot = np.asarray(robot_xy, dtype=np.float64)[:2]
+        grid, gap, centres, d_obs, dense = self.gaps(trajectory, robot)
+        cell_a = grid.cell * grid.cell
+        self.last_gap_m2 = float(gap.sum()) * cell_a
+        labels, n = ndimage.label(gap, structure=np.ones((3, 3)))
+        if n == 0:
+            return None
+        sizes = np.bincount(labels.ravel(), minlength=n + 1)
+        lane_dirs = self._lane_directions()
+        best: tuple[float, EdgeLane] | None = None
+        objs = ndimage.find_objects(labels)
+        for k in range(1, n + 1):
+            if sizes[k] * cell_a < p.min_gap_m2:
+                continue
+            sl = objs[k - 1]
+            if sl is None:
+                continue
+            comp = _component_xy(grid, labels, k, sl)
+            for cand in self._component_lanes(grid, comp, centres, d_obs, lane_dirs):
+                if cand.gain_m2 < p.min_gain_m2:
+                    continue
+                lane = self.orient_from(cand, robot)
+                travel = float(np.hypot(*(lane.start.xy - robot)))
+                ratio = lane.gain_m2 / (travel + lane.length_m + p.lane_cost_m)
+                if best is None or ratio > best[0]:
+                    best = (ratio, lane)
+        if best is None or best[0] < p.min_ratio_m2_per_m:
+            return None
+        lane = best[1]
+        attach = self._attach_node(lane.start.xy, dense)
+        if attach is None:
+            # unreachable from the map: remember the strip so it is not proposed again
+            self._remember(lane)
+            return self.plan(trajectory, robot_xy)
+        self._remember(lane)
+        return EdgeLane(lane.start, lane.length_m, attach, lane.gain_m2)
+
+    def _remember(self, lane: EdgeLane) -> None:
+        s = lane.start
+        self.tried.append((float(s.x), float(s.y), float(s.theta), float(lane.length_m)))
+
+    def _lane_directions(self) -> list[float]:
+        """Distinct lane directions of the map modulo pi (5 deg bins)."""
+        topo = self.topo
+        out: list[float] = []
+        for li in range(topo.n_lanes):
+            nodes = topo.lane_nodes(li)
+            if len(nodes) < 2:
+                continue
+            d = topo.positions[nodes[-1]] - topo.positions[nodes[0]]
+            if float(np.hypot(*d)) < 0.2:
+                continue
+            a = math.atan2(d[1], d[0]) % math.pi
+            if all(abs(math.remainder(a - b, math.pi)) > math.radians(5.0) for b in out):
+                out.append(a)
+        return out
+
+    def _component_lanes(
+        self,
+        grid: _Grid,
+        comp: NDArray[np.float64],
+        centres: NDArray[np.bool_],
+        d_obs: NDArray[np.float64],
+        lane_dirs: list[float],
+    ) -> list[EdgeLane]:
+        """The best straight lane per direction for one gap component ((M, 2) cell centres)."""
+        p = self.params
+        h = 0.5 * p.cleaning_width_m
+        mean = comp.mean(axis=0)
+        dirs = list(lane_dirs)
+        if len(comp) >= 3:
+            cov = np.cov((comp - mean).T)
+            _w, v = np.linalg.eigh(cov)
+            dirs.append(math.atan2(v[1, -1], v[0, -1]) % math.pi)
+        dirs += [(a + 0.5 * math.pi) % math.pi for a in list(dirs)]
+        uniq: list[float] = []
+        for a in dirs:
+            if all(abs(math.remainder(a - b, math.pi)) > math.radians(3.0) for b in uniq):
+                uniq.append(a)
+        out: list[EdgeLane] = []
+        step = grid.cell
+        for theta in uniq:
+            u = np.array([math.cos(theta), math.sin(theta)])
+            nrm = np.array([-u[1], u[0]])
+            s = (comp - mean) @ u
+            t = (comp - mean) @ nrm
+            s0, s1 = float(s.min()) - h, float(s.max()) + h
+            ss = np.arange(s0, s1 + 1e-9, step)
+            best_gain, best_near, ref_gain, best_lane = 0.0, math.inf, 0.0, None
+            for c in np.arange(float(t.min()) - h, float(t.max()) + h + 1e-9, p.lateral_step_m):
+                line = mean[None, :] + ss[:, None] * u[None, :] + c * nrm[None, :]
+                ij = np.floor(grid.px(line) + 0.5).astype(np.int64)
+                inside = (
+                    (ij[:, 0] >= 0)
+                    & (ij[:, 0] < grid.cols)
+                    & (ij[:, 1] >= 0)
+                    & (ij[:, 1] < grid.rows)
+                )
+                feas = np.zeros(len(ss), bool)
+                feas[inside] = centres[ij[inside, 1], ij[inside, 0]]
+                d_obs_line = np.full(len(ss), np.inf)
+                d_obs_line[inside] = d_obs[ij[inside, 1], ij[inside, 0]]
+                if not feas.any():
+                    continue
+                band = np.abs(t - c) <= h
+                if not band.any():
+                    continue
+                sb = s[band]
+                for a, b in _runs(feas):
+                    lo, hi = ss[a], ss[b]
+                    if hi - lo < p.min_length_m:
+                        continue
+                    gain = float(np.count_nonzero((sb >= lo) & (sb <= hi))) * grid.cell**2
+                    # near-ties (within two cells of gap) go to the line nearest the
+                    # obstacles: the thin strip right at a wall is what the lanes missed
+                    near = float(d_obs_line[a : b + 1].mean())
+                    tol = 2.0 * grid.cell**2
+                    take = gain > 0.0 and (
+                        gain > ref_gain + tol or (gain >= ref_gain - tol and near < best_near)
+                    )
+                    ref_gain = max(ref_gain, gain)
+                    if take:
+                        best_gain, best_near = gain, near
+                        # trim the run to the gap it covers (with half a width at both ends)
+                        cov_s = sb[(sb >= lo) & (sb <= hi)]
+                        lo2 = max(lo, float(cov_s.min()) - 0.02)
+                        hi2 = min(hi, float(cov_s.max()) + 0.02)
+                        if hi2 - lo2 < p.min_length_m:
+                            mid = 0.5 * (lo2 + hi2)
+                            lo2 = max(lo, mid - 0.5 * p.min_length_m)
+                            hi2 = min(hi, lo2 + p.min_length_m)
+                        best_lane = (lo2, hi2, c)
+            if best_lane is not None:
+                lo, hi, c = best_lane
+                a_xy = mean + lo * u + c * nrm
+                out.append(
+                    EdgeLane(
+                        Pose2D(float(a_xy[0]), float(a_xy[1]), float(theta)), hi - lo, -1, best_gain
+                    )
+                )
+        return out
+
+    def orient_from(self, lane: EdgeLane, robot_xy: ArrayLike) -> EdgeLane:
+        """The lane driven from its end nearer to ``robot_xy``."""
+        robot = np.asarray(robot_xy, dtype=np.float64)[:2]
+        s = lane.start
+        end = s.xy + lane.length_m * np.array([math.cos(s.theta), math.sin(s.theta)])
+        if float(np.hypot(*(end - robot))) < float(np.hypot(*(s.xy - robot))):
+            rev = Pose2D(float(end[0]), float(end[1]), float(s.theta + math.pi))
+            return EdgeLane(rev, lane.length_m, lane.attach_node, lane.gain_m2)
+        return lane
+
+    def _attach_node(self, start_xy: NDArray[np.float64], dense: NDArray[np.float64]) -> int | None:
+        """The nearest node within ``known_radius_m`` of the start whose straight move to the
+        start is free of obstacle points."""
+        p, topo = self.params, self.topo
+        ids = topo.nodes_within(start_xy, p.known_radius_m)
+        if len(ids) == 0:
+            return None
+        pos = topo.positions[ids]
+        order = np.argsort(np.hypot(*(pos - start_xy).T), kind="stable")
+        ign = p.sweep_ignore_factor * p.robot_radius_m
+        for j in order[:8].tolist():
+            a = pos[j]
+            v = start_xy - a
+            dist = float(np.hypot(*v))
+            if dist < 1e-6:
+                return int(ids[j])
+            free = float(
+                K.swept_free_lengths(
+                    a[None, :].copy(),
+                    np.array([math.atan2(v[1], v[0])]),
+                    np.array([dist]),
+                    dense,
+                    p.robot_radius_m,
+                    ign,
+                )[0]
+            )
+            if free >= dist - 1e-6:
+                return int(ids[j])
+        return None
+
+
+def _component_xy(
+    grid: _Grid, labels: NDArray[np.int32], k: int, sl: tuple[slice, slice]
+) -> NDArray[np.float64]:
+    sub = labels[sl] == k
+    r, c = np.nonzero(sub)
+    r = r + sl[0].start
+    c = c + sl[1].start
+    return np.column_stack((grid.x0 + (c + 0.5) * grid.cell, grid.y0 + (r + 0.5) * grid.cell))
+
+
+def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
+    """Inclusive index ranges of the True runs of a 1-D mask."""
+    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    d = np.diff(m)
+    starts = np.flatnonzero(d == 1)
+    ends = np.flatnonzero(d == -1) - 1
+    return list(zip(starts.tolist(), ends.tolist(), strict=True))
