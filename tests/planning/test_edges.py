@@ -104,7 +104,8 @@ def test_a_fully_swept_floor_has_no_edge_lane():
     xs = np.arange(0.19, W - 0.19 + 1e-9, 0.02)
     full = [(float(x), float(y), 0.0) for y in ys for x in xs]
     cols = np.arange(0.19, W - 0.19 + 1e-9, 0.1)
-    full += [(float(x), float(y), math.pi / 2) for x in cols for y in np.arange(0.19, H - 0.19, 0.02)]
+    rows = np.arange(0.19, H - 0.19, 0.02)
+    full += [(float(x), float(y), math.pi / 2) for x in cols for y in rows]
     assert EdgePlanner(topo, obs).plan(np.array(full), traj[-1, :2]) is None
 
 

@@ -22,8 +22,8 @@ open (Section 2.7); this module is our design, not the dissertation's.
    1 cm steps and every run of feasible centres along it; a lane's gain is the gap area its
    orifice strip covers.
 5. The lane of best ``gain / (travel + length + turn cost)`` is returned if it gains at least
-   ``min_gain_m2`` and the ratio is at least ``min_ratio_m2_per_m``; travel is the straight distance from the robot to the nearer lane end (the
-   lane is driven from there).
+   ``min_gain_m2`` and the ratio is at least ``min_ratio_m2_per_m``; travel is the straight
+   distance from the robot to the nearer lane end (the lane is driven from there).
 
 Each returned lane's strip joins the tried strips whether or not the robot then cleans it, so
 the edge pass ends: every call either returns a lane with a new strip or nothing.
