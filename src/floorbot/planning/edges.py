@@ -72,8 +72,8 @@ class EdgeParams:
     min_length_m: float = 0.10  # shortest edge lane
     min_gain_m2: float = 0.02  # an edge lane must clean at least 200 cm^2 of gap
     # ... and at least this much gap per metre of travel + lane + lane_cost_m: a lane of the
-    # meander cleans 0.30 m^2 per metre; an edge lane is worth a sixth of that
-    min_ratio_m2_per_m: float = 0.05
+    # meander cleans 0.30 m^2 per metre; an edge lane is worth a thirtieth of that
+    min_ratio_m2_per_m: float = 0.01
     lateral_step_m: float = 0.01
     # cost of a lane in metres: travel + length + this per lane (the turns and the approach)
     lane_cost_m: float = 0.5

@@ -127,21 +127,11 @@ class LanePlannerParams:
     # part's first lane; without this, the strip of up to delta_l along every wall parallel to
     # the lanes stays uncleaned). From 0.5 up: such a lane adds at least half a cleaning width
     # of new floor (a narrower strip is not worth a lane; a 60 cm corridor stays a chain of
-    # piercing lanes). Empty: no retry.
+    # piercing lanes). In 5 cm steps of eta (1.5 cm of spacing), so the lane fits close to the
+    # wall. Empty: no retry.
     extend_spacing_factors: tuple[float, ...] = (
-        0.4,
-        0.45,
-        0.5,
-        0.55,
-        0.6,
-        0.65,
-        0.7,
-        0.75,
-        0.8,
-        0.85,
-        0.9,
-        0.95,
-    )
+        0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95,
+    )  # fmt: skip
     # our choice: a lane "runs close to" a parent-border node beside it (along the lane) at most
     # delta_l plus half the 5 cm lattice step across: at the full spacing a lane is close to
     # every border node beside it, so a reduced spacing wins only by running beside more of
