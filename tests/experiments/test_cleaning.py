@@ -158,7 +158,8 @@ def test_killed_run_leaves_a_map_that_opens(tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "fault",
-    ["spurious_lasers_x10", "wheel_slip_5_percent", "boxed_start", "glass_partition"],
+    ["spurious_lasers_x10", "wheel_slip_5_percent", "boxed_start", "glass_partition",
+     "unreachable_area"],  # fmt: skip
 )
 def test_faults_end_cleanly(fault, tmp_path):
     """The robot copes or ends in a reported failure state; never an exception."""
@@ -181,6 +182,13 @@ def test_faults_end_cleanly(fault, tmp_path):
         )  # fmt: skip
         world = World(world.name, world.walls, home=world.home, rooms=world.rooms,
                       furniture=world.furniture + box)  # fmt: skip
+    elif fault == "unreachable_area":
+        # a closed 0.8 x 0.8 m enclosure in the room: floor the robot can never reach
+        x0, y0, x1, y1 = 2.2, 0.4, 3.0, 1.2
+        pen = (Wall((x0, y0), (x1, y0)), Wall((x1, y0), (x1, y1)), Wall((x1, y1), (x0, y1)),
+               Wall((x0, y1), (x0, y0)))  # fmt: skip
+        world = World(world.name, world.walls + pen, home=world.home, rooms=world.rooms,
+                      furniture=world.furniture)  # fmt: skip
     else:
         glass = Surface(material="glass", appearance="glass")
         world = World(world.name, (*world.walls, Wall((1.8, 0.0), (1.8, 1.6), surface=glass)),
@@ -191,6 +199,11 @@ def test_faults_end_cleanly(fault, tmp_path):
         "reversing_impossible", "home_unreachable", "time_limit",
     }  # fmt: skip
     assert s["nodes"] >= 1
+    if fault == "unreachable_area":
+        # coverage counts only the reachable floor: the enclosure's inside is not in it
+        inside = result.reachable.grid.cell_of(2.6, 0.8)
+        assert not result.reachable.floor[inside]
+        assert s["coverage"] > 0.6
 
 
 @pytest.mark.slow
