@@ -47,3 +47,16 @@ def test_main_prints_the_table(tmp_path, flat_yaml, capsys):
                str(tmp_path)])  # fmt: skip
     out = capsys.readouterr().out
     assert "| small_flat | 1 |" in out
+
+
+def test_results_page_has_the_table_the_runs_and_their_plots(tmp_path, flat_yaml, capsys):
+    page = tmp_path / "results" / "clean.md"
+    out = tmp_path / "sweep"
+    main(argv=["--worlds", flat_yaml, "--seeds", "1", "--max-minutes", "0.2", "--out", str(out),
+               "--results-page", str(page)])  # fmt: skip
+    text = page.read_text()
+    assert text.startswith("# Cleaning runs (oracle)")
+    assert "| small_flat | 1 |" in text and "## Runs" in text and "| small_flat | 0 |" in text
+    figs = sorted(p.name for p in (tmp_path / "results" / "clean").iterdir())
+    assert figs == ["small_flat-seed0-coverage.png", "small_flat-seed0-lanes.png"]
+    assert "small_flat-seed0-lanes.png" in text

@@ -7,7 +7,8 @@ dask.distributed cluster with ``--scheduler``. A run that raises is recorded as 
 its traceback (``DIR/<world>/seed<k>/traceback.txt``) and never takes the sweep down. It prints,
 per world, the distributions of coverage, path length over the ideal bound, simulated time and
 failures, and the mean node count beside the dissertation's Table 5.8; ``DIR/sweep.json`` holds
-every run's summary.
+every run's summary. ``--results-page PAGE`` also writes the results page (``docs/results/
+clean.md``): the table, one row per run, and every run's lanes and coverage plots.
 """
 
 from __future__ import annotations
@@ -23,8 +24,9 @@ from typing import Any
 import numpy as np
 from joblib import Parallel, delayed
 
-from floorbot.atomic import atomic_write_json, atomic_write_text
+from floorbot.atomic import atomic_write_bytes, atomic_write_json, atomic_write_text
 from floorbot.experiments.cleaning import TABLE_5_8_NODES, CleanConfig, clean
+from floorbot.experiments.results_page import write_results_page
 from floorbot.world.resolve import resolve_world
 
 #: The dissertation's simulated apartments (Table 5.8).
@@ -114,6 +116,61 @@ def table(results: Sequence[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def run_rows(results: Sequence[dict[str, Any]]) -> str:
+    """One row per run: coverage, path, times, lanes, collisions, home and pose errors."""
+    lines = [
+        "| world | seed | coverage | path/ideal | sim min | wall s | nodes | lanes (edge) "
+        "| collisions | home error cm | pose error median/p95 cm | failure |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        if r.get("crashed"):
+            lines.append(
+                f"| {r['world']} | {r['seed']} | - | - | - | - | - | - | - | - | - "
+                f"| crash: {r['failure']['detail']} |"
+            )
+            continue
+        pe = r["pose_error_m"]
+        fail = r["failure"]["reason"] if r.get("failure") else "none"
+        lines.append(
+            f"| {r['world']} | {r['seed']} | {100 * r['coverage']:.1f} % | {r['path_ratio']:.2f} "
+            f"| {r['sim_time_s'] / 60:.1f} | {r['wall_time_s']:.0f} | {r['nodes']} "
+            f"| {r['lanes']} ({r.get('edge_lanes', 0)}) | {r['collisions']} "
+            f"| {100 * r['home_error_m']:.1f} | {100 * pe['median']:.1f} / {100 * pe['p95']:.1f} "
+            f"| {fail} |"
+        )
+    return "\n".join(lines)
+
+
+def write_page(
+    page: str | os.PathLike[str],
+    results: Sequence[dict[str, Any]],
+    out_dir: str | os.PathLike[str],
+    wall_s: float,
+    argv: Sequence[str] | None = None,
+) -> Path:
+    """The results page of a sweep: the table, the runs, and every run's lanes and coverage
+    plots (copied under ``<world>-seed<k>-`` names)."""
+    out = Path(out_dir)
+    figures: list[Path] = []
+    for r in results:
+        run = out / Path(str(r.get("spec", r["world"]))).stem / f"seed{r['seed']}"
+        for name in ("lanes.png", "coverage.png"):
+            src = run / name
+            if src.exists():
+                dst = out / "figures" / f"{r['world']}-seed{r['seed']}-{name}"
+                atomic_write_bytes(dst, src.read_bytes())
+                figures.append(dst)
+    report = (
+        "Oracle-mode cleaning runs (`floorbot clean`), each world × seed; coverage is the "
+        "covered share of the reachable floor (simulator ground truth), the ideal path is the "
+        "reachable area / 0.30 m. Table 5.8 gives the dissertation's mean node counts.\n\n"
+        f"{table(results)}\n\n## Runs\n\n{run_rows(results)}\n\n"
+        f"{len(results)} runs in {wall_s:.0f} s wall.\n"
+    )
+    return write_results_page(page, "Cleaning runs (oracle)", report, figures, argv)
+
+
 def main(repeats: int | None = None, argv: Sequence[str] | None = None) -> None:
     """Run the sweep (``repeats`` is the number of seeds when given) and print the table."""
     p = argparse.ArgumentParser(prog="floorbot bench clean")
@@ -123,12 +180,18 @@ def main(repeats: int | None = None, argv: Sequence[str] | None = None) -> None:
     p.add_argument("--scheduler", default=None, help="dask.distributed scheduler address")
     p.add_argument("--max-minutes", type=float, default=240.0)
     p.add_argument("--out", default="bench-clean")
+    p.add_argument("--results-page", default=None, help="write this results page (Markdown)")
     args = p.parse_args(list(argv or []))
     seeds = repeats if repeats is not None else args.seeds
     t0 = time.perf_counter()
     results = sweep(args.worlds, seeds, args.out, args.workers, args.scheduler, args.max_minutes)
+    wall = time.perf_counter() - t0
     print(table(results))
-    print(f"{len(results)} runs in {time.perf_counter() - t0:.0f} s wall; summaries in {args.out}")
+    print(f"{len(results)} runs in {wall:.0f} s wall; summaries in {args.out}")
+    if args.results_page:
+        cmd = ["bench", "clean", *(argv or [])]
+        page = write_page(args.results_page, results, args.out, wall, cmd)
+        print(f"results page: {page}")
 
 
 if __name__ == "__main__":
