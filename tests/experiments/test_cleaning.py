@@ -217,3 +217,14 @@ def test_minwarping_run_logs_every_estimate(tmp_path):
     rows = (tmp_path / "relpose_log.csv").read_text().splitlines()
     assert len(rows) == errors["n"] + 1
     assert s["pose_error_m"]["median"] < 0.10
+
+
+def test_edge_lanes_add_coverage_after_the_part_lane_plan(flat_run):
+    """The edge pass runs only once no part-lane is left: the run without it is the same run
+    up to there, then goes home."""
+    _out, with_edges = flat_run
+    s = run_clean(small_flat(), CleanConfig(seed=3, max_minutes=30.0, edge_lanes=False)).summary()
+    assert s["edge_lanes"] == 0 and not s["edge_lanes_enabled"]
+    assert with_edges["edge_lanes"] > 0
+    assert with_edges["coverage"] > s["coverage"]
+    assert s["failure"] is None and s["returned_home"]

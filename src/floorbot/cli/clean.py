@@ -1,11 +1,11 @@
 """``floorbot clean``: a cleaning run of the robot in a simulated world.
 
 ``floorbot clean WORLD [--seed N] [--vision oracle|minwarping] [--tilt-correction]
-[--images none|nodes] [--max-minutes M] --out DIR`` cleans ``WORLD`` (anything ``floorbot world
-show`` accepts) from its home pose with the robot of ``floorbot.control`` and writes into ``DIR``
-the map file, ``node_truth.csv`` (evaluation only), ``summary.json``, ``lanes.png`` (Figures
-2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and ``coverage.png``. A progress bar shows the
-simulated time, the nodes and the coverage so far.
+[--images none|nodes] [--max-minutes M] [--no-edge-lanes] --out DIR`` cleans ``WORLD``
+(anything ``floorbot world show`` accepts) from its home pose with the robot of
+``floorbot.control`` and writes into ``DIR`` the map file, ``node_truth.csv`` (evaluation only),
+``summary.json``, ``lanes.png`` (Figures 2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and
+``coverage.png``. A progress bar shows the simulated time, the nodes and the coverage so far.
 """
 
 from __future__ import annotations
@@ -33,6 +33,7 @@ def _clean(args: argparse.Namespace) -> int:
         tilt_correction=args.tilt_correction,
         images=args.images,
         max_minutes=args.max_minutes,
+        edge_lanes=not args.no_edge_lanes,
     )
     world = resolve_world(args.world, seed=args.seed)
     total_s = 60.0 * args.max_minutes
@@ -73,6 +74,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--vision", choices=VISION_MODES, default="oracle", help="relative-pose source")
     p.add_argument(
         "--tilt-correction", action="store_true", help="tilt-corrected min-warping (Chapter 4)"
+    )
+    p.add_argument(
+        "--no-edge-lanes",
+        action="store_true",
+        help="no edge lanes after the part-lane plan (the dissertation's behaviour)",
     )
     p.add_argument("--images", choices=IMAGE_MODES, default="none", help="node images")
     p.add_argument(

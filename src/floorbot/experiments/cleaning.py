@@ -42,6 +42,7 @@ from floorbot.control.relpose_source import MinWarpingSource, RelativePoseSource
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
 from floorbot.mapping import LaneKind, MapWriter, ObstacleMap, ObstacleMapParams, TopoMap
+from floorbot.planning.edges import EdgeParams
 from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
 from floorbot.sim.coverage import ReachableFloor
 from floorbot.sim.oracle import OracleSource
@@ -77,6 +78,9 @@ class CleanConfig:
     images: str = "none"
     # our choice: 4 simulated hours; Sim1 (125 m²) needs more than 90 minutes at 0.25 m/s lanes
     max_minutes: float = 240.0  # simulated minutes
+    # edge lanes (floorbot.planning.edges, our design) after the part-lane plan; False gives
+    # the dissertation's behaviour
+    edge_lanes: bool = True
 
     def __post_init__(self) -> None:
         if self.vision not in VISION_MODES:
@@ -135,6 +139,7 @@ class CleanResult:
             "seed": self.config.seed,
             "vision": self.config.vision,
             "tilt_correction": self.config.tilt_correction,
+            "edge_lanes_enabled": self.config.edge_lanes,
             "coverage": round(cov.coverage, 5),
             "covered_m2": round(cov.covered_m2, 4),
             "reachable_m2": round(cov.reachable_m2, 4),
@@ -289,7 +294,7 @@ def build_robot(world: World, sim: Simulator, config: CleanConfig, params: Contr
     pf = ParticleFilter(LocalizationParams(), world.home, np.random.default_rng([config.seed, 1]))
     localizer = FilterLocalizer(pf, odometry, source)
     topo, obstacles = TopoMap(), ObstacleMap(ObstacleMapParams())
-    planner = MapPlanner(topo, obstacles)
+    planner = MapPlanner(topo, obstacles, EdgeParams(enabled=config.edge_lanes))
     return Robot(io, localizer, planner, planner, params, topo=topo, obstacles=obstacles)
 
 
