@@ -158,8 +158,13 @@ def test_killed_run_leaves_a_map_that_opens(tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "fault",
-    ["spurious_lasers_x10", "wheel_slip_5_percent", "boxed_start", "glass_partition",
-     "unreachable_area"],  # fmt: skip
+    [
+        "spurious_lasers_x10",
+        "wheel_slip_5_percent",
+        "boxed_start",
+        "glass_partition",
+        "unreachable_area",
+    ],
 )
 def test_faults_end_cleanly(fault, tmp_path):
     """The robot copes or ends in a reported failure state; never an exception."""

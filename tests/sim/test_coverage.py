@@ -4,9 +4,15 @@ import numpy as np
 import pytest
 from shapely.geometry import box
 
-from floorbot.errors import InvalidPoseError
+from floorbot.errors import InputError, InvalidPoseError
 from floorbot.geometry import Pose2D
-from floorbot.sim.coverage import GridSpec, rasterise, reachable_floor
+from floorbot.sim.coverage import (
+    GridSpec,
+    clearance_ceiling,
+    missed_by_obstacle_distance,
+    rasterise,
+    reachable_floor,
+)
 from floorbot.world.model import Wall
 
 R, HALF_W = 0.173, 0.15
@@ -61,3 +67,32 @@ def test_home_in_obstacle_raises(make_room):
     world = make_room(5.0, 4.0, home=Pose2D(0.05, 2.0, 0.0))
     with pytest.raises(InvalidPoseError, match="no feasible robot position"):
         reachable_floor(world, GridSpec.around(world.bounds, 0.02))
+
+
+def test_clearance_ceiling_of_a_rectangular_room(make_room):
+    """A centre that keeps c more than r_r from the walls sweeps the rectangle shrunk by c."""
+    world = make_room(5.0, 4.0)
+    reach = reachable_floor(world, GridSpec.around(world.bounds, 0.02))
+    a, b = 5.0 - 0.1, 4.0 - 0.1
+    assert clearance_ceiling(reach, 0.0) == pytest.approx(1.0, abs=0.005)
+    for c in (0.02, 0.04):
+        expect = analytic_reachable(a - 2 * c, b - 2 * c) / analytic_reachable(a, b)
+        assert clearance_ceiling(reach, c) == pytest.approx(expect, abs=0.004)
+    with pytest.raises(InputError, match="clearance_m"):
+        clearance_ceiling(reach, -0.01)
+
+
+def test_missed_floor_by_obstacle_distance(make_room):
+    world = make_room(5.0, 4.0)
+    reach = reachable_floor(world, GridSpec.around(world.bounds, 0.02))
+    grid = reach.grid
+    xs = grid.x0 + (np.arange(grid.cols) + 0.5) * grid.cell_m
+    # everything covered but a band of the 7 cm next to the left wall's face (x = 0.05)
+    covered = (xs[None, :] > 0.12).repeat(grid.rows, axis=0).astype(np.uint8)
+    out = missed_by_obstacle_distance(covered, reach)
+    assert set(out) == {"0.00-0.05", "0.05-0.10", "0.10-0.15", "0.15-0.20", "0.20-0.30",
+                        "0.30-0.50", ">0.50"}  # fmt: skip
+    band = reach.floor & (xs[None, :] <= 0.12)
+    assert sum(out.values()) == pytest.approx(band.sum() / reach.floor.sum(), abs=1e-4)
+    assert out["0.10-0.15"] == 0.0 and out[">0.50"] == 0.0
+    assert out["0.00-0.05"] > 0 and out["0.05-0.10"] > 0

@@ -44,7 +44,11 @@ from floorbot.geometry import Pose2D
 from floorbot.mapping import LaneKind, MapWriter, ObstacleMap, ObstacleMapParams, TopoMap
 from floorbot.planning.edges import EdgeParams
 from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
-from floorbot.sim.coverage import ReachableFloor
+from floorbot.sim.coverage import (
+    ReachableFloor,
+    clearance_ceiling,
+    missed_by_obstacle_distance,
+)
 from floorbot.sim.oracle import OracleSource
 from floorbot.sim.params import SimParams
 from floorbot.sim.relpose_log import LoggedSource
@@ -166,6 +170,15 @@ class CleanResult:
             "table_5_8_nodes": TABLE_5_8_NODES.get(self.world.name),
             "timing_s": self.timing(),
             "relpose_errors_deg": self.relpose_errors(),
+            # what limits coverage (evaluation only): the bound of a perfect cleaner keeping 2 or
+            # 4 cm more than r_r from obstacles, and the missed floor by obstacle distance
+            "coverage_ceiling": {
+                f"clearance_{round(100 * c)}cm": round(clearance_ceiling(self.reachable, c), 5)
+                for c in (0.02, 0.04)
+            },
+            "missed_by_obstacle_distance": missed_by_obstacle_distance(
+                truth.covered, self.reachable
+            ),
         }
 
     @property

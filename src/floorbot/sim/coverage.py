@@ -22,6 +22,8 @@ Coverage is ``|covered & reachable| / |reachable|``.
 
 from __future__ import annotations
 
+import itertools
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -31,7 +33,7 @@ from scipy import ndimage
 from shapely.geometry.base import BaseGeometry
 
 from floorbot.body import RobotGeometry
-from floorbot.errors import InvalidPoseError
+from floorbot.errors import InputError, InvalidPoseError
 from floorbot.geometry import Pose2D
 from floorbot.world.model import World
 
@@ -199,3 +201,49 @@ def coverage_stats(covered: NDArray[np.uint8], reachable: ReachableFloor) -> Cov
         reachable_m2=reachable.area_m2,
         swept_m2=float(cov.sum()) * a,
     )
+
+
+def clearance_ceiling(
+    reachable: ReachableFloor, clearance_m: float, geometry: RobotGeometry | None = None
+) -> float:
+    """Share of the reachable floor a perfect cleaner sweeps if its centre keeps ``clearance_m``
+    more than ``r_r`` from every obstacle: the bound a robot that cannot drive touching the
+    walls (sensor scatter, pose error) works under.
+
+    Raises
+    ------
+    InputError
+        If ``clearance_m`` is negative or not finite.
+    """
+    if not (np.isfinite(clearance_m) and clearance_m >= 0):
+        raise InputError("clearance_ceiling", f"must be >= 0, got {clearance_m}", "clearance_m")
+    geom = geometry or RobotGeometry()
+    grid = reachable.grid
+    if reachable.area_m2 == 0:
+        return 0.0
+    dist = ndimage.distance_transform_edt(reachable.free) * grid.cell_m
+    centres = reachable.centres & (dist > geom.radius_m + clearance_m)
+    near = ndimage.distance_transform_edt(~centres) * grid.cell_m <= 0.5 * geom.cleaning_width_m
+    return float((near & reachable.floor).sum()) / float(reachable.floor.sum())
+
+
+#: Bins (m) of :func:`missed_by_obstacle_distance`.
+MISSED_DISTANCE_BINS_M = (0.0, 0.05, 0.10, 0.15, 0.20, 0.30, 0.50, math.inf)
+
+
+def missed_by_obstacle_distance(
+    covered: NDArray[np.uint8], reachable: ReachableFloor
+) -> dict[str, float]:
+    """The missed reachable floor as shares of the reachable floor, by the distance of each
+    missed cell to the nearest obstacle (bins :data:`MISSED_DISTANCE_BINS_M`; keys like
+    ``"0.05-0.10"``)."""
+    grid = reachable.grid
+    total = float(reachable.floor.sum())
+    missed = reachable.floor & ~covered.astype(bool)
+    dist = ndimage.distance_transform_edt(reachable.free) * grid.cell_m
+    hist, _ = np.histogram(dist[missed], np.array(MISSED_DISTANCE_BINS_M))
+    out = {}
+    for (a, b), n in zip(itertools.pairwise(MISSED_DISTANCE_BINS_M), hist.tolist(), strict=True):
+        key = f"{a:.2f}-{b:.2f}" if math.isfinite(b) else f">{a:.2f}"
+        out[key] = round(n / total, 5) if total else 0.0
+    return out
