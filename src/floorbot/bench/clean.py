@@ -120,24 +120,31 @@ def run_rows(results: Sequence[dict[str, Any]]) -> str:
     """One row per run: coverage, path, times, lanes, collisions, home and pose errors."""
     lines = [
         "| world | seed | coverage | path/ideal | sim min | wall s | nodes | lanes (edge) "
-        "| collisions | home error cm | pose error median/p95 cm | failure |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| collisions | home error cm | pose error median/p95 cm | failure "
+        "| ceiling at 2 / 4 cm clearance |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
         if r.get("crashed"):
             lines.append(
                 f"| {r['world']} | {r['seed']} | - | - | - | - | - | - | - | - | - "
-                f"| crash: {r['failure']['detail']} |"
+                f"| crash: {r['failure']['detail']} | - |"
             )
             continue
         pe = r["pose_error_m"]
         fail = r["failure"]["reason"] if r.get("failure") else "none"
+        ceil = r.get("coverage_ceiling")
+        ceiling = (
+            f"{100 * ceil['clearance_2cm']:.1f} / {100 * ceil['clearance_4cm']:.1f} %"
+            if ceil
+            else "-"
+        )
         lines.append(
             f"| {r['world']} | {r['seed']} | {100 * r['coverage']:.1f} % | {r['path_ratio']:.2f} "
             f"| {r['sim_time_s'] / 60:.1f} | {r['wall_time_s']:.0f} | {r['nodes']} "
             f"| {r['lanes']} ({r.get('edge_lanes', 0)}) | {r['collisions']} "
             f"| {100 * r['home_error_m']:.1f} | {100 * pe['median']:.1f} / {100 * pe['p95']:.1f} "
-            f"| {fail} |"
+            f"| {fail} | {ceiling} |"
         )
     return "\n".join(lines)
 
