@@ -155,13 +155,9 @@ class Context(Protocol):
         heading_rad: float,
         length_m: float,
         nodes: Sequence[int],
-        side_margin_m: float = 0.0,
-        ignore_radius_m: float | None = None,
     ) -> float:
         """Obstacle-free length of a straight move (Section 2.3.2.1), checked against the dense
-        obstacle points of ``nodes`` (plus the current cycle's); with ``side_margin_m``, points
-        more than ``r_r - side_margin_m`` beside the line are left out; points within
-        ``ignore_radius_m`` of the start (default 0.6 r_r, Figure 2.8) are ignored."""
+        obstacle points of ``nodes`` (plus the current cycle's)."""
         ...
 
     def dense_points(self, nodes: Sequence[int]) -> NDArray[np.float64]:
@@ -174,7 +170,6 @@ class Context(Protocol):
         heading_rad: float,
         length_m: float,
         dense_points: NDArray[np.float64],
-        ignore_radius_m: float | None = None,
     ) -> float:
         """Obstacle-free length of a straight move among given dense points."""
         ...

@@ -287,8 +287,6 @@ class Robot:
         heading_rad: float,
         length_m: float,
         nodes: Sequence[int],
-        side_margin_m: float = 0.0,
-        ignore_radius_m: float | None = None,
     ) -> float:
         """Obstacle-free length of a straight move (Section 2.3.2.1, Figure 2.8).
 
@@ -299,9 +297,7 @@ class Robot:
         """
         t0 = time.perf_counter()
         try:
-            return self._free_length(
-                start_xy, heading_rad, length_m, nodes, side_margin_m, ignore_radius_m
-            )
+            return self._free_length(start_xy, heading_rad, length_m, nodes)
         finally:
             self.obstacle_check_s += time.perf_counter() - t0
 
@@ -311,8 +307,6 @@ class Robot:
         heading_rad: float,
         length_m: float,
         nodes: Sequence[int],
-        side_margin_m: float = 0.0,
-        ignore_radius_m: float | None = None,
     ) -> float:
         pts, w = self._reference(nodes)
         length = float(length_m)
@@ -330,12 +324,8 @@ class Robot:
         if not near.any() or float(w[near].sum()) < op.min_cluster_weight:
             return length
         sub, sw = pts[near], w[near]
-        keep = dense_obstacle_mask(sub, sw, op.cluster_radius_m, op.min_cluster_weight)
-        if side_margin_m > 0.0:
-            # narrowed check: points more than r_r - side_margin_m beside the line (after the
-            # clustering, which must see all of them) are left out
-            keep &= np.abs(v[near]) <= r - side_margin_m
-        return self.free_length_among(start, heading_rad, length, sub[keep], ignore_radius_m)
+        dense = sub[dense_obstacle_mask(sub, sw, op.cluster_radius_m, op.min_cluster_weight)]
+        return self.free_length_among(start, heading_rad, length, dense)
 
     def free_length_among(
         self,
@@ -343,18 +333,11 @@ class Robot:
         heading_rad: float,
         length_m: float,
         dense_points: NDArray[np.float64],
-        ignore_radius_m: float | None = None,
     ) -> float:
-        """The swept free length against already-filtered dense points ``(M, 2)``; points within
-        ``ignore_radius_m`` of the start are ignored (default 0.6 r_r, Figure 2.8)."""
+        """The swept free length against already-filtered dense points ``(M, 2)``."""
         if len(dense_points) == 0:
             return float(length_m)
         r = self.geometry.radius_m
-        ignore = (
-            self.obstacles.params.sweep_ignore_factor * r
-            if ignore_radius_m is None
-            else float(ignore_radius_m)
-        )
         return float(
             swept_free_length(
                 np.asarray(start_xy, dtype=np.float64),
@@ -362,7 +345,7 @@ class Robot:
                 float(length_m),
                 dense_points,
                 r,
-                ignore,
+                self.obstacles.params.sweep_ignore_factor * r,
             )
         )
 

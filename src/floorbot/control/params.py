@@ -83,8 +83,6 @@ class PathParams:
     correction_nodes: int = 3  # Section 2.5.4: three map nodes from the vicinity
     correction_radius_m: float = 0.6  # our choice: "the robot's vicinity"
     blocked_distance_m: float = 0.10  # Section 2.5.4: obstacle within 10 cm -> avoidance
-    # our choice: the blocked check leaves out points grazing the body's side by less than 1.5 cm
-    blocked_side_margin_m: float = 0.015
     precise_radius_m: float = 0.05  # Section 2.5.4.1: slow, stationary turns within 5 cm
     goal_tolerance_m: float = 0.02  # our choice: the lane start is reached within 2 cm
     subgoal_tolerance_m: float = 0.08  # our choice: an intermediate node is passed within 8 cm

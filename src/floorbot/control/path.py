@@ -179,22 +179,8 @@ class PathFollower:
         if dist < 1e-3:
             return False
         heading = math.atan2(rel[1], rel[0])
-        # our choice: points grazing the body's side by less than blocked_side_margin_m do not
-        # block (the robot stands within the goal tolerance of where the planner checked the
-        # move; a centimetre sideways moved a wall's scattered points into the swept strip and
-        # failed every second approach to a lane start beside a wall), nor do points inside the
-        # body's footprint (estimation errors: the robot cannot overlap an obstacle; collision
-        # handling ignores them too)
-        p = ctx.params.path
-        free = ctx.free_length(
-            ctx.pose.xy,
-            heading,
-            dist,
-            nodes,
-            p.blocked_side_margin_m,
-            ignore_radius_m=ctx.geometry.radius_m,
-        )
-        return free < dist - 1e-3 and free < p.blocked_distance_m
+        free = ctx.free_length(ctx.pose.xy, heading, dist, nodes)
+        return free < dist - 1e-3 and free < ctx.params.path.blocked_distance_m
 
     # ------------------------------------------------------------------ recovery
     def _start_recovery(self, ctx: Context) -> Status:
