@@ -38,6 +38,7 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import ndimage
+from scipy.sparse import coo_matrix, identity
 from scipy.spatial import cKDTree
 
 from floorbot.errors import InputError
@@ -177,18 +178,22 @@ class EdgePlanner:
         return np.ascontiguousarray(points[mask])
 
     def surface_points(self, dense: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Obstacle surfaces for the clearance of edge lanes: ``smooth_iterations`` steps of a
-        mean shift over ``smooth_radius_m`` pull the scattered points of a wall (laser noise
-        and pose error spread them by a few centimetres to both sides) onto its middle; the
-        innermost stray points would otherwise keep edge lanes that far from the wall."""
+        """Obstacle surfaces for the clearance of edge lanes: ``smooth_iterations`` steps of
+        averaging over each point's neighbours within ``smooth_radius_m`` (the neighbourhoods of
+        the original points, a Laplacian smoothing) pull the scattered points of a wall (laser
+        noise and pose error spread them by a few centimetres to both sides) onto its middle;
+        the innermost stray points would otherwise keep edge lanes that far from the wall."""
         p = self.params
         if len(dense) == 0 or p.smooth_iterations == 0:
             return dense
         tree = cKDTree(dense)
+        adj = tree.sparse_distance_matrix(tree, p.smooth_radius_m, output_type="coo_matrix")
+        a = coo_matrix((np.ones(adj.nnz), (adj.row, adj.col)), shape=adj.shape).tocsr()
+        a = a + identity(len(dense), format="csr")  # every point is its own neighbour
+        rows = np.asarray(a.sum(axis=1)).ravel()
         pts = dense
         for _ in range(p.smooth_iterations):
-            nb = tree.query_ball_point(pts, p.smooth_radius_m)
-            pts = np.array([dense[ix].mean(axis=0) for ix in nb])
+            pts = (a @ pts) / rows[:, None]
         return np.ascontiguousarray(pts)
 
     def swept(self, grid: _Grid, trajectory: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -197,15 +202,14 @@ class EdgePlanner:
         img = np.zeros((grid.rows, grid.cols), np.uint8)
         if len(trajectory) == 0:
             return img.astype(bool)
-        # keep poses that moved >= 1 cm or turned >= 4 deg since the last kept one
-        keep = [0]
-        last = trajectory[0]
-        for k in range(1, len(trajectory)):
-            q = trajectory[k]
-            dth = abs(math.remainder(float(q[2] - last[2]), 2.0 * math.pi))
-            if math.hypot(q[0] - last[0], q[1] - last[1]) >= 0.01 or dth >= math.radians(4.0):
-                keep.append(k)
-                last = q
+        # a pose each time the path grows by 1 cm or the turning by 4 deg (cumulative)
+        step = np.hypot(*np.diff(trajectory[:, :2], axis=0).T)
+        turn = np.abs(np.remainder(np.diff(trajectory[:, 2]) + math.pi, 2.0 * math.pi) - math.pi)
+        dist_k = np.floor(np.concatenate([[0.0], np.cumsum(step)]) / 0.01)
+        turn_k = np.floor(np.concatenate([[0.0], np.cumsum(turn)]) / math.radians(4.0))
+        keep = np.flatnonzero(
+            np.concatenate([[True], (np.diff(dist_k) > 0) | (np.diff(turn_k) > 0)])
+        )
         poses = trajectory[keep]
         h = 0.5 * p.cleaning_width_m
         normal = np.column_stack((-np.sin(poses[:, 2]), np.cos(poses[:, 2])))
@@ -215,11 +219,11 @@ class EdgePlanner:
         scale = float(1 << shift)
         ai = np.round(a * scale).astype(np.int32)
         bi = np.round(b * scale).astype(np.int32)
+        quads = np.stack([ai[:-1], bi[:-1], bi[1:], ai[1:]], axis=1)
         for k in range(len(poses)):
             cv2.line(img, tuple(ai[k]), tuple(bi[k]), 1, 2, cv2.LINE_8, shift)
-            if k:
-                quad = np.array([ai[k - 1], bi[k - 1], bi[k], ai[k]], dtype=np.int32)
-                cv2.fillPoly(img, [quad], 1, cv2.LINE_8, shift)
+        for quad in quads:
+            cv2.fillConvexPoly(img, quad, 1, cv2.LINE_8, shift)
         return img.astype(bool)
 
     def _tried_mask(self, grid: _Grid) -> NDArray[np.bool_]:
@@ -364,14 +368,22 @@ class EdgePlanner:
         d_obs: NDArray[np.float64],
         lane_dirs: list[float],
     ) -> list[EdgeLane]:
-        """The best straight lane per direction for one gap component ((M, 2) cell centres)."""
+        """The best straight lane per direction for one gap component ((M, 2) cell centres).
+
+        Per direction, the lateral offsets ``c_k`` (1 cm steps) and the positions ``s_j`` along
+        the lane (one cell apart) form a lattice; the runs of feasible centres of every offset
+        are the candidate lanes, their gains (gap cells under the strip) and mean obstacle
+        distances come from prefix sums. Among the runs of at least ``min_length_m`` whose gain
+        is within two cells of the best, the one nearest the obstacles wins (the thin strip
+        right at a wall is what the lanes missed).
+        """
         p = self.params
         h = 0.5 * p.cleaning_width_m
+        cell = grid.cell
         mean = comp.mean(axis=0)
         dirs = list(lane_dirs)
         if len(comp) >= 3:
-            cov = np.cov((comp - mean).T)
-            _w, v = np.linalg.eigh(cov)
+            _w, v = np.linalg.eigh(np.cov((comp - mean).T))
             dirs.append(math.atan2(v[1, -1], v[0, -1]) % math.pi)
         dirs += [(a + 0.5 * math.pi) % math.pi for a in list(dirs)]
         uniq: list[float] = []
@@ -379,66 +391,78 @@ class EdgePlanner:
             if all(abs(math.remainder(a - b, math.pi)) > math.radians(3.0) for b in uniq):
                 uniq.append(a)
         out: list[EdgeLane] = []
-        step = grid.cell
+        step = p.lateral_step_m
+        hk = round(h / step)
+        tol = 2.0 * cell * cell
         for theta in uniq:
             u = np.array([math.cos(theta), math.sin(theta)])
             nrm = np.array([-u[1], u[0]])
             s = (comp - mean) @ u
             t = (comp - mean) @ nrm
-            s0, s1 = float(s.min()) - h, float(s.max()) + h
-            ss = np.arange(s0, s1 + 1e-9, step)
-            best_gain, best_near, ref_gain, best_lane = 0.0, math.inf, 0.0, None
-            for c in np.arange(float(t.min()) - h, float(t.max()) + h + 1e-9, p.lateral_step_m):
-                line = mean[None, :] + ss[:, None] * u[None, :] + c * nrm[None, :]
-                ij = np.floor(grid.px(line) + 0.5).astype(np.int64)
-                inside = (
-                    (ij[:, 0] >= 0)
-                    & (ij[:, 0] < grid.cols)
-                    & (ij[:, 1] >= 0)
-                    & (ij[:, 1] < grid.rows)
-                )
-                feas = np.zeros(len(ss), bool)
-                feas[inside] = centres[ij[inside, 1], ij[inside, 0]]
-                d_obs_line = np.full(len(ss), np.inf)
-                d_obs_line[inside] = d_obs[ij[inside, 1], ij[inside, 0]]
-                if not feas.any():
-                    continue
-                band = np.abs(t - c) <= h
-                if not band.any():
-                    continue
-                sb = s[band]
-                for a, b in _runs(feas):
-                    lo, hi = ss[a], ss[b]
-                    if hi - lo < p.min_length_m:
-                        continue
-                    gain = float(np.count_nonzero((sb >= lo) & (sb <= hi))) * grid.cell**2
-                    # near-ties (within two cells of gap) go to the line nearest the
-                    # obstacles: the thin strip right at a wall is what the lanes missed
-                    near = float(d_obs_line[a : b + 1].mean())
-                    tol = 2.0 * grid.cell**2
-                    take = gain > 0.0 and (
-                        gain > ref_gain + tol or (gain >= ref_gain - tol and near < best_near)
-                    )
-                    ref_gain = max(ref_gain, gain)
-                    if take:
-                        best_gain, best_near = gain, near
-                        # trim the run to the gap it covers (with half a width at both ends)
-                        cov_s = sb[(sb >= lo) & (sb <= hi)]
-                        lo2 = max(lo, float(cov_s.min()) - 0.02)
-                        hi2 = min(hi, float(cov_s.max()) + 0.02)
-                        if hi2 - lo2 < p.min_length_m:
-                            mid = 0.5 * (lo2 + hi2)
-                            lo2 = max(lo, mid - 0.5 * p.min_length_m)
-                            hi2 = min(hi, lo2 + p.min_length_m)
-                        best_lane = (lo2, hi2, c)
-            if best_lane is not None:
-                lo, hi, c = best_lane
-                a_xy = mean + lo * u + c * nrm
-                out.append(
-                    EdgeLane(
-                        Pose2D(float(a_xy[0]), float(a_xy[1]), float(theta)), hi - lo, -1, best_gain
-                    )
-                )
+            s0 = float(s.min()) - h
+            t0 = float(t.min()) - h
+            n_s = math.floor((float(s.max()) + h - s0) / cell) + 1
+            n_k = math.floor((float(t.max()) + h - t0) / step) + 1
+            ss = s0 + np.arange(n_s) * cell
+            cs = t0 + np.arange(n_k) * step
+            # gap cells per (lateral bin, along bin), prefix-summed in both
+            ti = np.clip(np.round((t - t0) / step).astype(np.int64), 0, n_k - 1)
+            si = np.clip(np.round((s - s0) / cell).astype(np.int64), 0, n_s - 1)
+            hist = np.zeros((n_k, n_s), np.float64)
+            np.add.at(hist, (ti, si), 1.0)
+            pre = np.zeros((n_k + 1, n_s + 1))
+            pre[1:, 1:] = hist.cumsum(0).cumsum(1)
+            # feasibility and obstacle distance on the lattice
+            line = (
+                mean[None, None, :]
+                + ss[None, :, None] * u[None, None, :]
+                + cs[:, None, None] * nrm[None, None, :]
+            )
+            ij = np.floor(grid.px(line.reshape(-1, 2)) + 0.5).astype(np.int64)
+            inside = (
+                (ij[:, 0] >= 0) & (ij[:, 0] < grid.cols) & (ij[:, 1] >= 0) & (ij[:, 1] < grid.rows)
+            )
+            feas = np.zeros(len(ij), bool)
+            dob = np.full(len(ij), 1e3)
+            feas[inside] = centres[ij[inside, 1], ij[inside, 0]]
+            dob[inside] = d_obs[ij[inside, 1], ij[inside, 0]]
+            feas = feas.reshape(n_k, n_s)
+            dcum = np.zeros((n_k, n_s + 1))
+            dcum[:, 1:] = dob.reshape(n_k, n_s).cumsum(1)
+            # runs of feasible centres per offset: (k, first j, last j)
+            edge = np.diff(np.pad(feas.astype(np.int8), ((0, 0), (1, 1))), axis=1)
+            k1, a = np.nonzero(edge == 1)
+            _k2, b = np.nonzero(edge == -1)
+            if len(a) == 0:
+                continue
+            b = b - 1  # inclusive ends (np.nonzero orders both by row, then column)
+            keep = (b - a) * cell >= p.min_length_m
+            k1, a, b = k1[keep], a[keep], b[keep]
+            if len(a) == 0:
+                continue
+            lo_k = np.clip(k1 - hk, 0, n_k)
+            hi_k = np.clip(k1 + hk + 1, 0, n_k)
+            gain = (pre[hi_k, b + 1] - pre[lo_k, b + 1] - pre[hi_k, a] + pre[lo_k, a]) * cell * cell
+            near = (dcum[k1, b + 1] - dcum[k1, a]) / (b - a + 1)
+            if float(gain.max()) <= 0.0:
+                continue
+            cand = np.flatnonzero((gain >= float(gain.max()) - tol) & (gain > 0.0))
+            pick = int(cand[np.argmin(near[cand])])
+            k, ja, jb = int(k1[pick]), int(a[pick]), int(b[pick])
+            c = float(cs[k])
+            lo, hi = float(ss[ja]), float(ss[jb])
+            # trim the run to the gap it covers (2 cm beyond it at both ends)
+            band = (np.abs(ti - k) <= hk) & (si >= ja) & (si <= jb)  # the cells of the gain
+            cov_s = s[band]
+            lo2 = max(lo, float(cov_s.min()) - 0.02)
+            hi2 = min(hi, float(cov_s.max()) + 0.02)
+            if hi2 - lo2 < p.min_length_m:
+                mid = 0.5 * (lo2 + hi2)
+                lo2 = max(lo, mid - 0.5 * p.min_length_m)
+                hi2 = min(hi, lo2 + p.min_length_m)
+            a_xy = mean + lo2 * u + c * nrm
+            pose = Pose2D(float(a_xy[0]), float(a_xy[1]), float(theta))
+            out.append(EdgeLane(pose, hi2 - lo2, -1, float(gain[pick])))
         return out
 
     def orient_from(self, lane: EdgeLane, robot_xy: ArrayLike) -> EdgeLane:
