@@ -422,33 +422,37 @@ class EdgePlanner:
             inside = (
                 (ij[:, 0] >= 0) & (ij[:, 0] < grid.cols) & (ij[:, 1] >= 0) & (ij[:, 1] < grid.rows)
             )
-            feas = np.zeros(len(ij), bool)
+            flat = np.zeros(len(ij), bool)
             dob = np.full(len(ij), 1e3)
-            feas[inside] = centres[ij[inside, 1], ij[inside, 0]]
+            flat[inside] = centres[ij[inside, 1], ij[inside, 0]]
             dob[inside] = d_obs[ij[inside, 1], ij[inside, 0]]
-            feas = feas.reshape(n_k, n_s)
+            feas = flat.reshape(n_k, n_s)
             dcum = np.zeros((n_k, n_s + 1))
             dcum[:, 1:] = dob.reshape(n_k, n_s).cumsum(1)
             # runs of feasible centres per offset: (k, first j, last j)
             edge = np.diff(np.pad(feas.astype(np.int8), ((0, 0), (1, 1))), axis=1)
-            k1, a = np.nonzero(edge == 1)
-            _k2, b = np.nonzero(edge == -1)
-            if len(a) == 0:
+            k1, ra = np.nonzero(edge == 1)
+            _k2, rb = np.nonzero(edge == -1)
+            if len(ra) == 0:
                 continue
-            b = b - 1  # inclusive ends (np.nonzero orders both by row, then column)
-            keep = (b - a) * cell >= p.min_length_m
-            k1, a, b = k1[keep], a[keep], b[keep]
-            if len(a) == 0:
+            rb = rb - 1  # inclusive ends (np.nonzero orders both by row, then column)
+            keep = (rb - ra) * cell >= p.min_length_m
+            k1, ra, rb = k1[keep], ra[keep], rb[keep]
+            if len(ra) == 0:
                 continue
             lo_k = np.clip(k1 - hk, 0, n_k)
             hi_k = np.clip(k1 + hk + 1, 0, n_k)
-            gain = (pre[hi_k, b + 1] - pre[lo_k, b + 1] - pre[hi_k, a] + pre[lo_k, a]) * cell * cell
-            near = (dcum[k1, b + 1] - dcum[k1, a]) / (b - a + 1)
+            gain = (
+                (pre[hi_k, rb + 1] - pre[lo_k, rb + 1] - pre[hi_k, ra] + pre[lo_k, ra])
+                * cell
+                * cell
+            )
+            near = (dcum[k1, rb + 1] - dcum[k1, ra]) / (rb - ra + 1)
             if float(gain.max()) <= 0.0:
                 continue
             cand = np.flatnonzero((gain >= float(gain.max()) - tol) & (gain > 0.0))
             pick = int(cand[np.argmin(near[cand])])
-            k, ja, jb = int(k1[pick]), int(a[pick]), int(b[pick])
+            k, ja, jb = int(k1[pick]), int(ra[pick]), int(rb[pick])
             c = float(cs[k])
             lo, hi = float(ss[ja]), float(ss[jb])
             # trim the run to the gap it covers (2 cm beyond it at both ends)
