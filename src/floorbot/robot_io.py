@@ -18,6 +18,7 @@ cover (Section 2.5.3), each of weight ``SimParams.contact_point_weight = 1.0``.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,6 +60,46 @@ class ContactReading:
     weights: NDArray[np.float64]
 
 
+class DeferredImage:
+    """A camera image that is taken when first read, then kept.
+
+    A driver may deliver a frame's camera image as an array or, when producing it is expensive
+    and the robot uses only some frames, as a ``DeferredImage``: :meth:`read` calls ``capture``
+    once and returns the same array afterwards. It is always the image of the frame's cycle,
+    whenever it is read. The simulator uses it to render only the frames the robot reads
+    (``floorbot.sim.SimRobotIO(defer_camera=True)``); a triggered camera would too.
+
+    Parameters
+    ----------
+    capture : callable
+        ``() -> (H, W) uint8``, the image of the frame's cycle.
+    """
+
+    __slots__ = ("_capture", "_image")
+
+    def __init__(self, capture: Callable[[], NDArray[np.uint8]]) -> None:
+        self._capture: Callable[[], NDArray[np.uint8]] | None = capture
+        self._image: NDArray[np.uint8] | None = None
+
+    @property
+    def taken(self) -> bool:
+        """Whether the image has been read (captured) yet."""
+        return self._image is not None
+
+    def read(self) -> NDArray[np.uint8]:
+        """The image, captured on the first call."""
+        if self._image is None:
+            assert self._capture is not None, "capture is dropped only after the image is taken"
+            self._image = np.asarray(self._capture())
+            self._capture = None
+        return self._image
+
+
+def camera_image(camera: NDArray[np.uint8] | DeferredImage) -> NDArray[np.uint8]:
+    """The array of a frame's camera image, reading a :class:`DeferredImage` if need be."""
+    return camera.read() if isinstance(camera, DeferredImage) else camera
+
+
 @dataclass(frozen=True, eq=False)
 class SensorFrame:
     """Everything the robot senses in one main-loop cycle.
@@ -77,8 +118,9 @@ class SensorFrame:
         Their weights.
     laser_subset : int or None
         Beam subset of the image (0 or 1), None if no image was taken this cycle.
-    camera : ndarray or None
-        Camera image if one was captured this cycle.
+    camera : ndarray, DeferredImage or None
+        Camera image if one was captured this cycle (a :class:`DeferredImage` is taken when
+        first read; :func:`camera_image` gives the array either way).
     """
 
     cycle: int
@@ -87,7 +129,7 @@ class SensorFrame:
     laser_points_in_robot: NDArray[np.float64]
     laser_weights: NDArray[np.float64]
     laser_subset: int | None
-    camera: np.ndarray | None = None
+    camera: NDArray[np.uint8] | DeferredImage | None = None
 
 
 class RobotIO(ABC):

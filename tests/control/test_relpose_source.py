@@ -22,7 +22,7 @@ from floorbot.control.relpose_source import (
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
 from floorbot.mapping import LaneKind, TopoMap
-from floorbot.robot_io import ContactReading, SensorFrame
+from floorbot.robot_io import ContactReading, DeferredImage, SensorFrame
 from floorbot.vision.frontend import MinWarpingFrontEnd, Prepared
 from floorbot.vision.minwarp import MinWarping, RelativePose
 from floorbot.vision.ransac import RansacFailure
@@ -95,10 +95,33 @@ def test_prediction_is_passed_only_with_the_restricted_search():
     assert fe.predictions == [pred, None]
 
 
+def test_a_deferred_camera_image_is_taken_only_when_the_view_is_used():
+    fe = RecordingFrontEnd()
+    source = MinWarpingSource(fe)
+    taken: list[int] = []
+
+    def capture() -> np.ndarray:
+        taken.append(1)
+        return panorama(7)
+
+    unused = source.observe(frame(4, DeferredImage(capture)))
+    assert unused is not None and unused.has_image and taken == [] and fe.prepared_unfolded == 0
+    deferred = DeferredImage(capture)
+    cur = source.observe(frame(5, deferred))
+    assert cur is not None and source.estimate(cur, node(0, panorama(8))) is not None
+    assert taken == [1] and deferred.taken
+    np.testing.assert_array_equal(cur.unfolded, panorama(7))
+    source.estimate(cur, node(1, panorama(9)))
+    assert taken == [1] and source.counts == {"prepared": 1, "prepared_nodes": 2, "estimates": 2}
+    with pytest.raises(InputError, match="not both"):
+        CurrentView(1, cur.view, prepare=lambda: cur.view)
+
+
 def test_node_images_are_prepared_once_and_cached_lru():
     fe = RecordingFrontEnd()
     source = MinWarpingSource(fe, node_cache_size=2)
     cur = source.observe(frame(5, panorama(2)))
+    assert cur is not None and cur.view is not None  # the current view is prepared on first use
     fe.prepared_unfolded = 0
     images = [panorama(10 + i) for i in range(3)]
     for i in (0, 1, 0, 1, 0):

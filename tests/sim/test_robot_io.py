@@ -4,6 +4,7 @@ import pytest
 from floorbot.body import RobotGeometry
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
+from floorbot.robot_io import DeferredImage, camera_image
 from floorbot.sim import RobotIO, SimParams, SimRobotIO, Simulator, TiltState
 from floorbot.world.model import FloorFeature
 
@@ -55,3 +56,30 @@ def test_camera_source_hook_receives_truth(make_room):
     assert calls[0][1].caster_m == 0.0  # caster at x = 1.05 - r_c, off the threshold
     assert frames[2].camera is not None and frames[2].camera[0, 0] == 3
     assert frames[0].camera is None
+
+
+def test_deferred_camera_renders_only_the_frames_read_with_their_own_pose(make_room):
+    world = make_room(5.0, 4.0, home=Pose2D(1.0, 2.0, 0.0))
+    calls = []
+
+    def source(pose, tilt, cycle):
+        calls.append((pose, cycle))
+        return np.full((4, 4), cycle, np.uint8)
+
+    def run(defer: bool) -> list:
+        sim = Simulator(world, SimParams(), seed=0)
+        io = SimRobotIO(sim, source, camera_every_n_cycles=2, rest_calibration_cycles=0,
+                        defer_camera=defer)  # fmt: skip
+        io.set_wheel_speeds(0.2, 0.2)
+        return [io.step() for _ in range(8)]
+
+    eager = run(False)
+    eager_calls = list(calls)
+    calls.clear()
+    deferred = run(True)
+    assert calls == []  # nothing rendered until read
+    assert isinstance(deferred[3].camera, DeferredImage) and deferred[2].camera is None
+    image = camera_image(deferred[3].camera)  # read after the robot has moved on
+    assert calls == [eager_calls[1]]  # the pose and cycle of frame 4, not of the last step
+    np.testing.assert_array_equal(image, eager[3].camera)
+    assert camera_image(deferred[3].camera) is image and len(calls) == 1

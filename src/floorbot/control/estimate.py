@@ -125,7 +125,7 @@ class FilterLocalizer:
         self.odometry = odometry
         self.source = source
         self._current: CurrentView | None = None
-        self._last_unfolded: NDArray[np.uint8] | None = None
+        self._last_view: CurrentView | None = None
         self._pose: Pose2D | None = None
         self.corrections = 0
         self.observations = 0
@@ -149,8 +149,9 @@ class FilterLocalizer:
         """The unfolded image of the most recent camera view (what a new node stores), if any.
 
         With a camera every n-th cycle, a node created in between stores the latest view (our
-        choice: the robot moved at most n - 1 cycles, 2.5 cm at lane speed for n = 2)."""
-        return self._last_unfolded
+        choice: the robot moved at most n - 1 cycles, 2.5 cm at lane speed for n = 2). A deferred
+        view is prepared (its image taken) now."""
+        return None if self._last_view is None else self._last_view.unfolded
 
     def predict(self, encoder_ticks: NDArray[np.int64]) -> None:
         """Odometry prediction of every particle."""
@@ -163,8 +164,8 @@ class FilterLocalizer:
         """Give the cycle's frame to the source (every cycle)."""
         t0 = time.perf_counter()
         self._current = self.source.observe(frame)
-        if self._current is not None and self._current.unfolded is not None:
-            self._last_unfolded = self._current.unfolded
+        if self._current is not None and self._current.has_image:
+            self._last_view = self._current
         self.timing_s["observe"] += time.perf_counter() - t0
 
     def correct(self, nodes: Sequence[int], topo: Any) -> None:

@@ -21,7 +21,9 @@ dissertation's simulations, Section 2.6).
 
 from __future__ import annotations
 
+import time
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -32,7 +34,7 @@ from floorbot.control.localization import NodeObservation
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
 from floorbot.mapping import TopoMap
-from floorbot.robot_io import SensorFrame
+from floorbot.robot_io import SensorFrame, camera_image
 from floorbot.vision.frontend import PoseFrontEnd, Prepared
 from floorbot.vision.minwarp import RelativePose
 from floorbot.vision.relpose import RelativePoseFailure
@@ -40,25 +42,56 @@ from floorbot.vision.relpose import RelativePoseFailure
 __all__ = ["CurrentView", "MinWarpingSource", "NodeView", "RelativePoseSource"]
 
 
-@dataclass(frozen=True, eq=False)
 class CurrentView:
     """What a source keeps of the current cycle.
 
-    Attributes
+    The prepared view is made on first use when ``prepare`` is given: a cycle's camera image
+    (a :class:`~floorbot.robot_io.DeferredImage` from the simulator) is then unfolded, and
+    rendered, only if a correction or a new node needs it.
+
+    Parameters
     ----------
     cycle : int
         The main-loop cycle of the frame.
     view : Prepared or None
         The prepared camera image (visual sources); None for sources that need no image.
+    prepare : callable, optional
+        ``() -> Prepared``, called once on the first access of :attr:`view` (instead of
+        ``view``).
     """
 
-    cycle: int
-    view: Prepared | None = None
+    __slots__ = ("_prepare", "_view", "cycle")
+
+    def __init__(
+        self,
+        cycle: int,
+        view: Prepared | None = None,
+        prepare: Callable[[], Prepared] | None = None,
+    ) -> None:
+        if view is not None and prepare is not None:
+            raise InputError("CurrentView", "give a view or a way to prepare it, not both")
+        self.cycle = int(cycle)
+        self._view = view
+        self._prepare = prepare
+
+    @property
+    def has_image(self) -> bool:
+        """Whether the view has a camera image (prepared or not yet)."""
+        return self._view is not None or self._prepare is not None
+
+    @property
+    def view(self) -> Prepared | None:
+        """The prepared camera image (prepared now if it was deferred), or None."""
+        if self._prepare is not None:
+            self._view = self._prepare()
+            self._prepare = None
+        return self._view
 
     @property
     def unfolded(self) -> NDArray[np.uint8] | None:
         """The (48, 288) unfolded image a new node stores, or None without an image."""
-        return None if self.view is None else self.view.unfolded
+        view = self.view
+        return None if view is None else view.unfolded
 
 
 @dataclass(frozen=True, eq=False)
@@ -158,6 +191,17 @@ class MinWarpingSource:
         Prepared node images kept (least recently used first out; our choice 128, about 0.35 MB
         each with the search layout: a correction uses nodes near the robot, which recur from
         cycle to cycle).
+
+    Attributes
+    ----------
+    failures : int
+        Estimates the front end could not give.
+    timing_s : dict
+        Wall time (s) in the front end: ``prepare`` (unfolding and min-warping's preprocessing
+        of camera and node images) and ``estimate`` (min-warping of the pairs).
+    counts : dict
+        ``prepared`` camera images, ``prepared_nodes`` node images (cache misses),
+        ``estimates`` pairs estimated.
     """
 
     def __init__(
@@ -170,19 +214,35 @@ class MinWarpingSource:
         self.node_cache_size = int(node_cache_size)
         self._nodes: OrderedDict[int, Prepared] = OrderedDict()
         self.failures = 0
+        self.timing_s = {"prepare": 0.0, "estimate": 0.0}
+        self.counts = {"prepared": 0, "prepared_nodes": 0, "estimates": 0}
 
     def observe(self, frame: SensorFrame) -> CurrentView | None:
-        """Unfold and prepare the frame's camera image; None in cycles without one."""
-        if frame.camera is None:
+        """The frame's camera image, unfolded and prepared on first use; None in cycles without
+        one. A deferred image is taken (rendered) only then."""
+        camera = frame.camera
+        if camera is None:
             return None
-        return CurrentView(frame.cycle, self.front_end.prepare(frame.camera))
+
+        def prepare() -> Prepared:
+            image = camera_image(camera)
+            t0 = time.perf_counter()
+            view = self.front_end.prepare(image)
+            self.timing_s["prepare"] += time.perf_counter() - t0
+            self.counts["prepared"] += 1
+            return view
+
+        return CurrentView(frame.cycle, prepare=prepare)
 
     def _node_view(self, node: NodeView) -> Prepared | None:
         if node.unfolded is None:
             return None
         view = self._nodes.get(node.node_id)
         if view is None:
+            t0 = time.perf_counter()
             view = self.front_end.prepare_unfolded(node.unfolded)
+            self.timing_s["prepare"] += time.perf_counter() - t0
+            self.counts["prepared_nodes"] += 1
             self._nodes[node.node_id] = view
             if len(self._nodes) > self.node_cache_size:
                 self._nodes.popitem(last=False)
@@ -197,11 +257,16 @@ class MinWarpingSource:
         (:class:`~floorbot.vision.relpose.RelativePoseFailure`, counted in :attr:`failures`).
         """
         snapshot = self._node_view(node)
-        if current.view is None or snapshot is None:
+        view = current.view
+        if view is None or snapshot is None:
             return None
         prediction = node.prediction if self.use_prediction else None
+        t0 = time.perf_counter()
         try:
-            return self.front_end.estimate(current.view, snapshot, prediction)
+            return self.front_end.estimate(view, snapshot, prediction)
         except RelativePoseFailure:
             self.failures += 1
             return None
+        finally:
+            self.timing_s["estimate"] += time.perf_counter() - t0
+            self.counts["estimates"] += 1

@@ -20,7 +20,7 @@ import math
 import os
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -62,6 +62,12 @@ MAP_FLUSH_CYCLES = 10
 
 #: Name of the map file in a run's output directory.
 MAP_FILE = "map.sqlite"
+
+#: Main-loop cycles between two visual corrections in min-warping mode: with three nodes per
+#: correction, 2 corrections per second give the "about six estimates per second while extending
+#: the map" of the dissertation's robot (Section 3.2.4.2); the oracle mode keeps
+#: ``ControlParams.correction_every_cycles``.
+MINWARPING_CORRECTION_EVERY_CYCLES = 5
 
 #: Mean node counts of the dissertation's simulated runs (Table 5.8).
 TABLE_5_8_NODES = {"sim1": 2806, "sim2": 1988, "sim3": 787, "sim4": 783, "sim5": 1688}
@@ -159,6 +165,7 @@ class CleanResult:
             else 0.0,
             "table_5_8_nodes": TABLE_5_8_NODES.get(self.world.name),
             "timing_s": self.timing(),
+            "vision_timing": self.vision_timing(),
             "relpose_errors_deg": self.relpose_errors(),
         }
 
@@ -178,6 +185,31 @@ class CleanResult:
         return {
             k: (None if isinstance(v, float) and math.isnan(v) else round(v, 4))
             for k, v in out.items()
+        }
+
+    def vision_timing(self) -> dict[str, float] | None:
+        """Wall time split of a min-warping run's localization (s; None for the oracle):
+        ``render`` (the simulator's camera), ``unfold`` (unfolding and min-warping's
+        preprocessing, camera and node images), ``minwarping`` (the pair estimates), ``filter``
+        (particle-filter prediction and correction), with the counts behind them."""
+        log = self.relpose_log
+        loc = self.robot.localizer
+        if log is None or not isinstance(log.source, MinWarpingSource):
+            return None
+        assert isinstance(loc, FilterLocalizer), "a relative-pose log implies the filter"
+        mw = log.source
+        camera = self.robot.io.camera_source if isinstance(self.robot.io, SimRobotIO) else None
+        sim_s = self.robot.cycle * self.sim.params.cycle_s
+        return {
+            "render": round(camera.seconds, 2) if isinstance(camera, TimedCamera) else 0.0,
+            "frames_rendered": camera.frames if isinstance(camera, TimedCamera) else 0,
+            "unfold": round(mw.timing_s["prepare"], 2),
+            "images_prepared": mw.counts["prepared"],
+            "node_images_prepared": mw.counts["prepared_nodes"],
+            "minwarping": round(mw.timing_s["estimate"], 2),
+            "estimates": mw.counts["estimates"],
+            "estimates_per_sim_s": round(mw.counts["estimates"] / sim_s, 3) if sim_s else 0.0,
+            "filter": round(loc.timing_s["predict"] + loc.timing_s["correct"], 2),
         }
 
     def timing(self) -> dict[str, float]:
@@ -249,6 +281,31 @@ class _Heights:
     caster_m: float
 
 
+class TimedCamera:
+    """The simulator's ``camera_source`` for a :class:`RenderedCamera`, timing every render.
+
+    Attributes
+    ----------
+    frames : int
+        Frames rendered.
+    seconds : float
+        Wall time spent rendering (s).
+    """
+
+    def __init__(self, camera: RenderedCamera) -> None:
+        self.camera = camera
+        self.frames = 0
+        self.seconds = 0.0
+
+    def __call__(self, pose: Pose2D, tilt: TiltState, cycle: int) -> NDArray[np.uint8]:
+        """Render the frame of ``cycle`` at the true ``pose`` and wheel-contact heights."""
+        t0 = time.perf_counter()
+        image = self.camera(pose, _Heights(tilt.left_m, tilt.right_m, tilt.caster_m), cycle)
+        self.seconds += time.perf_counter() - t0
+        self.frames += 1
+        return image
+
+
 def build_robot(world: World, sim: Simulator, config: CleanConfig, params: ControlParams) -> Robot:
     """The robot on the simulator: ``SimRobotIO``, odometry, the particle filter with the
     configured relative-pose source, the maps and planners.
@@ -261,13 +318,11 @@ def build_robot(world: World, sim: Simulator, config: CleanConfig, params: Contr
         io = SimRobotIO(sim)
         source = OracleSource(sim.truth, np.random.default_rng([config.seed, 2]))
     else:
-        # the renderer's camera on the body, one frame per correction cycle
-        camera = RenderedCamera(world, RobotCameraParams(seed=config.seed))
-
-        def frame(pose: Pose2D, tilt: TiltState, cycle: int) -> NDArray[np.uint8]:
-            return camera(pose, _Heights(tilt.left_m, tilt.right_m, tilt.caster_m), cycle)
-
-        io = SimRobotIO(sim, frame, camera_every_n_cycles=params.correction_every_cycles)
+        # the renderer's camera on the body: a frame every cycle, rendered only when the robot
+        # reads it (a correction every MINWARPING_CORRECTION_EVERY_CYCLES, a new node)
+        camera = TimedCamera(RenderedCamera(world, RobotCameraParams(seed=config.seed)))
+        io = SimRobotIO(sim, camera, camera_every_n_cycles=1, defer_camera=True)
+        params = replace(params, correction_every_cycles=MINWARPING_CORRECTION_EVERY_CYCLES)
         model = calibrated_robot_camera("half")
         front: MinWarpingFrontEnd | TiltCorrectedFrontEnd
         if config.tilt_correction:

@@ -14,6 +14,7 @@ cover (Section 2.5.3), each of weight ``SimParams.contact_point_weight = 1.0``.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 
@@ -22,7 +23,7 @@ import numpy as np
 from floorbot.body import RobotGeometry
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
-from floorbot.robot_io import ContactReading, RobotIO, SensorFrame
+from floorbot.robot_io import ContactReading, DeferredImage, RobotIO, SensorFrame
 from floorbot.sim.contact import ContactEstimator
 from floorbot.sim.simulator import Simulator, TiltState
 
@@ -44,6 +45,10 @@ class SimRobotIO(RobotIO):
         ``camera_every_n_cycles``-th cycle, its result goes to :attr:`SensorFrame.camera`.
     camera_every_n_cycles : int
         Camera rate in cycles.
+    defer_camera : bool
+        Deliver each camera image as a :class:`floorbot.robot_io.DeferredImage` that calls
+        ``camera_source`` (with that cycle's true pose and tilt) only when the robot reads it:
+        the same images, rendered only for the frames the robot uses.
     rest_calibration_cycles : int
         Stationary cycles (wheels stopped) averaged for the contact sensor's resting calibration
         at construction, "before each cleaning run" (Section 2.3.2.3); the robot must be clear of
@@ -60,6 +65,7 @@ class SimRobotIO(RobotIO):
         camera_every_n_cycles: int = 1,
         rest_calibration_cycles: int = 10,
         estimator: ContactEstimator | None = None,
+        defer_camera: bool = False,
     ) -> None:
         if camera_every_n_cycles < 1:
             raise InputError(
@@ -70,6 +76,7 @@ class SimRobotIO(RobotIO):
         self.sim = sim
         self.camera_source = camera_source
         self.camera_every_n_cycles = int(camera_every_n_cycles)
+        self.defer_camera = bool(defer_camera)
         self.estimator = estimator or ContactEstimator(
             sim.params.contact.nominal_slope_counts_per_m
         )
@@ -137,10 +144,15 @@ class SimRobotIO(RobotIO):
         contact = ContactReading(raw.ldr_counts, direction, raw_dir, mag, detected, pts, w)
         n = len(raw.laser_points_in_robot)
         lw = np.full(n, self._laser_w) if n else self._empty1
-        camera = None
+        camera: np.ndarray | DeferredImage | None = None
         if self.camera_source is not None and raw.cycle % self.camera_every_n_cycles == 0:
             truth = self.sim.truth
-            camera = self.camera_source(truth.pose, truth.tilt(), raw.cycle)
+            if self.defer_camera:
+                camera = DeferredImage(
+                    functools.partial(self.camera_source, truth.pose, truth.tilt(), raw.cycle)
+                )
+            else:
+                camera = self.camera_source(truth.pose, truth.tilt(), raw.cycle)
         return SensorFrame(
             raw.cycle,
             raw.encoder_ticks,
