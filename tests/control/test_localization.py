@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 import pytest
+from scipy import optimize, stats
 from scipy.special import i0e
 
 from floorbot.control.localization import (
@@ -62,12 +64,16 @@ def run_meander(
     params: LocalizationParams | None = None,
     slip: tuple[float, float] = (0.01, 0.0),
     outlier_window_rad: float = math.pi,
+    error_draw: Callable[[np.random.Generator], tuple[float, float]] | None = None,
+    every: int = 2,
 ) -> Run:
     """Drive the meander with noisy, slipping encoders; create a node every 10 cm (estimated);
     every other cycle correct against up to three nodes 20-60 cm away in directions at least
     60° apart, with the true relative pose plus Gaussian noise (bearing 2°, orientation 0.7°)
     or, with probability ``outlier_fraction``, a wild estimate: uniform within
-    ``outlier_window_rad`` of the truth in each angle (the whole circle by default)."""
+    ``outlier_window_rad`` of the truth in each angle (the whole circle by default). ``error_draw``
+    replaces both: ``rng -> (bearing error, orientation error)``; ``every`` is the correction
+    cadence in cycles."""
     rng = np.random.default_rng(seed)
     odo = Odometry(TPM, TRACK)
     pf = ParticleFilter(params or LocalizationParams(), Pose2D(0.0, 0.0, 0.0), rng.spawn(1)[0])
@@ -87,7 +93,7 @@ def run_meander(
         pf.predict(inc)
         dead = apply_motion(dead, inc.left_m, inc.right_m, TRACK)
         est = pf.pose
-        if cycle % 2 == 0 and nodes:
+        if cycle % every == 0 and nodes:
             pos = np.array([n[2].xy for n in nodes])
             dist = np.hypot(*(pos - est.xy).T)
             chosen: list[tuple[int, float]] = []
@@ -102,7 +108,13 @@ def run_meander(
             current_true = Pose2D(*truth[0])
             for k, _ in chosen:
                 t = RelativePose.from_poses(nodes[k][0], current_true)
-                if rng.random() < outlier_fraction:
+                if error_draw is not None:
+                    eb, eo = error_draw(rng)
+                    m = RelativePose(
+                        float(wrap_angle(t.bearing_rad + eb)),
+                        float(wrap_angle(t.orientation_rad + eo)),
+                    )
+                elif rng.random() < outlier_fraction:
                     w = outlier_window_rad
                     m = RelativePose(
                         float(wrap_angle(t.bearing_rad + rng.uniform(-w, w))),
@@ -258,6 +270,37 @@ def test_survives_outliers_inside_the_restricted_search_window():
         run = run_meander(seed, outlier_fraction=0.4, outlier_window_rad=math.radians(45.0))
         assert run.errors_m.max() < 0.10
         assert run.errors_m[-1] < 0.4 * run.dead_reckoning_errors_m[-1]
+
+
+def student_t_errors(median_deg: float, p95_deg: float) -> Callable[[np.random.Generator], float]:
+    """A draw ``s · T_ν`` (radians) whose absolute value has the given median and p95."""
+    ratio = p95_deg / median_deg
+
+    def excess(nu: float) -> float:
+        return float(stats.t.ppf(0.975, nu) / stats.t.ppf(0.75, nu)) - ratio
+
+    nu = optimize.brentq(excess, 0.05, 50.0)
+    scale = math.radians(median_deg) / float(stats.t.ppf(0.75, nu))
+    return lambda rng: scale * float(rng.standard_t(nu))
+
+
+def test_survives_the_heavy_tails_of_min_warping_in_apartments():
+    """Every estimate with a heavy-tailed error: bearing median 3° and p95 60° (the issue's
+    measurement between renders 25-50 cm apart in R2V apartments: median ≈ 3°, p95 19°-96°),
+    orientation median 1° / p95 20° (our choice: the same tail at a third of the scale), at the
+    min-warping mode's cadence (a correction every 5th cycle). Measured (seeds 0-2): max error
+    9.7-17.6 cm (7.3-8.6 cm with the Gaussian errors of the other tests at this cadence),
+    ending at 29-49 % of the odometry's error; the gate rejected 9-12 % of the estimates.
+    Tighter gates (20°, 15°), a wider bearing core (8°) or a heavier outlier floor (ε = 0.3)
+    moved the errors within the seed-to-seed spread, so the defaults stay."""
+    bearing = student_t_errors(3.0, 60.0)
+    orientation = student_t_errors(1.0, 20.0)
+    for seed in range(3):
+        run = run_meander(seed, 0.0, error_draw=lambda r: (bearing(r), orientation(r)), every=5)
+        rejected = run.observations - run.accepted
+        assert 0.05 * run.observations < rejected < 0.2 * run.observations
+        assert run.errors_m.max() < 0.20
+        assert run.errors_m[-1] < 0.6 * run.dead_reckoning_errors_m[-1]
 
 
 def test_the_mixture_ignores_a_wild_bearing_that_a_pure_core_follows():
