@@ -9,11 +9,20 @@ import sqlite3
 import numpy as np
 import pytest
 
+from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.cli.main import main as cli_main
 from floorbot.errors import InputError
-from floorbot.experiments.cleaning import MAP_FILE, CleanConfig, clean, run_clean
+from floorbot.experiments.cleaning import (
+    MAP_FILE,
+    MINWARPING_CORRECTION_EVERY_CYCLES,
+    CleanConfig,
+    clean,
+    run_clean,
+)
 from floorbot.geometry import Pose2D
 from floorbot.mapping import load_map
+from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
+from floorbot.vision.frontend import MinWarpingFrontEnd
 from floorbot.world import furniture as F
 from floorbot.world.catalog import load_builtin
 from floorbot.world.model import Room, Wall, World
@@ -204,3 +213,26 @@ def test_minwarping_run_logs_every_estimate(tmp_path):
     rows = (tmp_path / "relpose_log.csv").read_text().splitlines()
     assert len(rows) == errors["n"] + 1
     assert s["pose_error_m"]["median"] < 0.10
+
+
+@pytest.mark.slow
+def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
+    """A node's stored image is the robot camera's frame of the node's creation cycle (rendered
+    at the true pose of that cycle), unfolded with the calibrated camera; only the frames the
+    robot read were rendered, the corrections every MINWARPING_CORRECTION_EVERY_CYCLES."""
+    world = load_builtin("office")
+    result = run_clean(world, CleanConfig(vision="minwarping", max_minutes=0.3))
+    topo = result.robot.topo
+    assert topo.n_nodes > 5
+    camera = RenderedCamera(world, RobotCameraParams(seed=0))
+    front = MinWarpingFrontEnd(calibrated_robot_camera("half"))
+    for i in (1, topo.n_nodes // 2, topo.n_nodes - 1):
+        cycle = topo.node(i).timestamps[0]
+        pose = Pose2D(*result.true_poses_at(np.array([cycle]))[0])
+        tilt = result.sim.truth.tilt(pose)
+        image = camera(pose, tilt, cycle)
+        np.testing.assert_array_equal(topo.unfolded(i), front.prepare(image).unfolded)
+    vt = result.summary()["vision_timing"]
+    cycles = result.robot.cycle
+    assert vt["frames_rendered"] < 0.6 * cycles
+    assert result.robot.params.correction_every_cycles == MINWARPING_CORRECTION_EVERY_CYCLES
