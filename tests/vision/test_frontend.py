@@ -162,6 +162,22 @@ def test_tilt_corrected_front_end_unfolds_corrected(images):
     )
 
 
+def test_tilts_below_the_threshold_are_not_corrected(images):
+    camera = calibrated_robot_camera("half")
+    unfolder = Unfolder(camera, UnfoldParams(interpolation="bilinear"))
+    tilt = (math.radians(2.0), math.radians(90.0))
+    corrected = TiltCorrectedMinWarping(MinWarping(), FixedTilt(*tilt), camera, unfolder)
+    img = images[0][1]
+    above = TiltCorrectedFrontEnd(corrected, min_tilt_rad=math.radians(1.0)).prepare(img)
+    np.testing.assert_array_equal(above.unfolded, unfolder.unfold(img, tilt))
+    assert above.tilt == pytest.approx(tilt)
+    below = TiltCorrectedFrontEnd(corrected, min_tilt_rad=math.radians(2.5)).prepare(img)
+    np.testing.assert_array_equal(below.unfolded, unfolder.unfold(img, None))
+    assert below.tilt is None and below.tilt_estimate is not None
+    with pytest.raises(InputError, match="min_tilt_rad"):
+        TiltCorrectedFrontEnd(corrected, min_tilt_rad=-0.1)
+
+
 def test_blank_image_gives_no_estimate(front_end, images):
     camera = calibrated_robot_camera("half")
     blank = front_end.prepare(np.full((camera.height, camera.width), 128, np.uint8))

@@ -69,6 +69,11 @@ MAP_FILE = "map.sqlite"
 #: ``ControlParams.correction_every_cycles``.
 MINWARPING_CORRECTION_EVERY_CYCLES = 5
 
+#: With ``--tilt-correction``, estimated tilts below this are not corrected (our choice, see
+#: :class:`floorbot.vision.frontend.TiltCorrectedFrontEnd`: min-warping's error grows rapidly only
+#: above about 1°, Section 4.3.1, Figure 4.25).
+MIN_CORRECTED_TILT_RAD = math.radians(1.0)
+
 #: Mean node counts of the dissertation's simulated runs (Table 5.8).
 TABLE_5_8_NODES = {"sim1": 2806, "sim2": 1988, "sim3": 787, "sim4": 783, "sim5": 1688}
 
@@ -332,7 +337,8 @@ def build_robot(world: World, sim: Simulator, config: CleanConfig, params: Contr
                     TiltMethod(),
                     model,
                     Unfolder(model, UnfoldParams(interpolation="bilinear")),
-                )
+                ),
+                min_tilt_rad=MIN_CORRECTED_TILT_RAD,
             )
         else:
             front = MinWarpingFrontEnd(model)

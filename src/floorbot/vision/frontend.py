@@ -24,6 +24,7 @@ edge columns than :attr:`FrontEndParams.min_edge_columns` (our choice, not in th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -219,19 +220,42 @@ class TiltCorrectedFrontEnd(_MinWarpingEstimates):
     corrected : TiltCorrectedMinWarping
         The corrected estimator (its camera, unfolder, tilt method and correction policy).
     params : FrontEndParams, optional
+    min_tilt_rad : float
+        Estimated tilts below this angle are not corrected (the image is unfolded as taken).
+        0 corrects every usable estimate (``corrected``'s own policy alone). The robot uses 1°
+        (our choice, ``experiments.cleaning.MIN_CORRECTED_TILT_RAD``): min-warping's error grows
+        rapidly only above about 1° (Section 4.3.1, Figure 4.25), while the best tilt estimate
+        errs by up to 1° on more than 70 % of the images (Figure 4.20), so correcting a level
+        robot would add about the error it removes; the dissertation leaves the in-loop policy
+        to future work.
     """
 
     def __init__(
-        self, corrected: TiltCorrectedMinWarping, params: FrontEndParams | None = None
+        self,
+        corrected: TiltCorrectedMinWarping,
+        params: FrontEndParams | None = None,
+        min_tilt_rad: float = 0.0,
     ) -> None:
+        if not (math.isfinite(min_tilt_rad) and 0.0 <= min_tilt_rad < math.pi / 2):
+            raise InputError("min_tilt_rad", f"must be in [0, pi/2), got {min_tilt_rad!r}")
         self.corrected = corrected
         self.minwarping = corrected.minwarping
         self.params = params or FrontEndParams()
+        self.min_tilt_rad = float(min_tilt_rad)
 
     def prepare(self, camera_image: NDArray[np.uint8]) -> Prepared:
-        """Estimate the image's tilt, unfold it corrected, preprocess it."""
-        c = self.corrected.prepare(camera_image)
-        return Prepared(c.unfolded, c.prepared, c.applied_tilt, c.estimate)
+        """Estimate the image's tilt, unfold it corrected (if the tilt is large enough),
+        preprocess it."""
+        c = self.corrected
+        if self.min_tilt_rad == 0.0:
+            view = c.prepare(camera_image)
+            return Prepared(view.unfolded, view.prepared, view.applied_tilt, view.estimate)
+        est = c.estimate_tilt(camera_image) if c.params.enabled else None
+        tilt = c.correction(est) if est is not None else None
+        if tilt is not None and tilt[0] < self.min_tilt_rad:
+            tilt = None
+        unfolded = c.unfolder.unfold(camera_image, tilt)
+        return Prepared(unfolded, self.minwarping.prepare(unfolded), tilt, est)
 
     def prepare_unfolded(self, unfolded: NDArray[np.uint8]) -> Prepared:
         """Preprocess an unfolded image (already corrected when it came from :meth:`prepare`)."""
