@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import sqlite3
 
 import numpy as np
@@ -19,7 +20,7 @@ from floorbot.experiments.cleaning import (
     clean,
     run_clean,
 )
-from floorbot.geometry import Pose2D
+from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.mapping import load_map
 from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
 from floorbot.vision.frontend import MinWarpingFrontEnd
@@ -232,6 +233,16 @@ def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
         tilt = result.sim.truth.tilt(pose)
         image = camera(pose, tilt, cycle)
         np.testing.assert_array_equal(topo.unfolded(i), front.prepare(image).unfolded)
+    # every in-loop estimate used the restricted search: inside a quarter of each range
+    # (±45°, plus one grid step) around the filter's prediction
+    log = result.relpose_log
+    assert log is not None and len(log.records) > 20
+    for r in log.records:
+        for est, pred in (
+            (r.estimated_bearing_rad, r.predicted_bearing_rad),
+            (r.estimated_orientation_rad, r.predicted_orientation_rad),
+        ):
+            assert abs(float(wrap_angle(est - pred))) <= math.radians(45.0 + 2.5)
     vt = result.summary()["vision_timing"]
     cycles = result.robot.cycle
     assert vt["frames_rendered"] < 0.6 * cycles
