@@ -18,6 +18,7 @@ from floorbot.sim import SimRobotIO, Simulator
 from floorbot.sim.oracle import AngleNoise, OracleNoiseParams, OracleSource, TruthRecorder
 from floorbot.sim.relpose_log import LoggedSource
 from floorbot.vision.minwarp import RelativePose
+from floorbot.world.model import FloorFeature
 
 
 def table_3_1_min_warping() -> dict[str, float]:
@@ -157,6 +158,26 @@ def test_logged_source_records_every_estimate_beside_its_truth(make_room, tmp_pa
     logged.write_csv(path)
     rows = list(csv.DictReader(path.open()))
     assert len(rows) == len(logged.records) and float(rows[0]["distance_m"]) == r.distance_m
+
+
+def test_logged_source_records_the_true_tilt_of_both_views(make_room):
+    """A threshold under the path: estimates whose current view stood on it carry its tilt, and
+    the summary can be restricted to tilted pairs."""
+    step = FloorFeature("threshold", ((1.5, 0.0), (1.6, 0.0), (1.6, 5.0), (1.5, 5.0)), 0.01)
+    room = make_room(6.0, 5.0, floor_features=(step,))
+    sim = Simulator(room, seed=2, start=Pose2D(1.0, 1.0, 0.0))
+    io = SimRobotIO(sim)
+    logged = LoggedSource(OracleSource(sim.truth, np.random.default_rng(9)), sim.truth)
+    views = [v for _, (v,) in drive(io, [logged], [(0.25, 0.25, 40)])]
+    node = NodeView(3, views[0].cycle, Pose2D(0, 0, 0), np.zeros((1, 3)))
+    for v in views[1:]:
+        logged.estimate(v, node)
+    tilts = np.array([r.current_tilt_rad for r in logged.records])
+    assert all(r.node_tilt_rad == 0.0 for r in logged.records)  # the node stood level
+    assert 0 < np.count_nonzero(tilts > math.radians(1.0)) < len(tilts)
+    assert tilts.max() < math.radians(7.0)
+    tilted = logged.error_summary(min_tilt_rad=math.radians(1.0))
+    assert 0 < tilted["n"] == np.count_nonzero(tilts >= math.radians(1.0)) < len(tilts)
 
 
 def meander_waypoints(lanes: int = 6, x0: float = 1.0, x1: float = 4.0, y0: float = 1.0):

@@ -343,7 +343,7 @@ def build_robot(world: World, sim: Simulator, config: CleanConfig, params: Contr
         else:
             front = MinWarpingFrontEnd(model)
         # every in-loop estimate logged beside its true value (evaluation only)
-        source = LoggedSource(MinWarpingSource(front), sim.truth)
+        source = LoggedSource(MinWarpingSource(front), sim.truth, camera.camera.geometry)
     odometry = Odometry.from_robot(io)
     pf = ParticleFilter(LocalizationParams(), world.home, np.random.default_rng([config.seed, 1]))
     localizer = FilterLocalizer(pf, odometry, source)

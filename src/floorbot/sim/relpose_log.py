@@ -19,6 +19,8 @@ from typing import Any
 import numpy as np
 
 from floorbot.atomic import atomic_write_text
+from floorbot.body import RobotGeometry
+from floorbot.camera.tilt import tilt_from_wheel_heights
 from floorbot.control.relpose_source import CurrentView, NodeView, RelativePoseSource
 from floorbot.geometry import wrap_angle
 from floorbot.robot_io import SensorFrame
@@ -44,6 +46,9 @@ class RelativePoseRecord:
         NaN when the source gave no estimate.
     predicted_bearing_rad, predicted_orientation_rad : float
         The prediction handed to the source (NaN without one).
+    current_tilt_rad, node_tilt_rad : float
+        True camera tilt angle α of the current view and of the node's view (the statics model
+        of the wheel-contact heights, Equations 4.42/4.43).
     """
 
     cycle: int
@@ -56,6 +61,8 @@ class RelativePoseRecord:
     estimated_orientation_rad: float
     predicted_bearing_rad: float
     predicted_orientation_rad: float
+    current_tilt_rad: float
+    node_tilt_rad: float
 
     @property
     def bearing_error_rad(self) -> float:
@@ -77,16 +84,28 @@ class LoggedSource:
         The source the robot uses.
     truth : SimGroundTruth
         Ground truth of the simulated robot.
+    geometry : RobotGeometry, optional
+        Wheel layout of the tilt statics model (the rendered camera's, by default the body's).
     """
 
-    def __init__(self, source: RelativePoseSource, truth: SimGroundTruth) -> None:
+    def __init__(
+        self,
+        source: RelativePoseSource,
+        truth: SimGroundTruth,
+        geometry: RobotGeometry | None = None,
+    ) -> None:
         self.source = source
         self.recorder = TruthRecorder(truth)
+        self.geometry = geometry or RobotGeometry()
         self.records: list[RelativePoseRecord] = []
+        self._tilts: dict[int, float] = {}
 
     def observe(self, frame: SensorFrame) -> CurrentView | None:
-        """Record the cycle's true pose, then let the wrapped source observe."""
+        """Record the cycle's true pose and tilt, then let the wrapped source observe."""
         self.recorder.record(frame)
+        h = self.recorder.truth.tilt()
+        alpha, _ = tilt_from_wheel_heights(h.left_m, h.right_m, h.caster_m, self.geometry)
+        self._tilts[frame.cycle] = float(alpha)
         return self.source.observe(frame)
 
     def estimate(self, current: CurrentView, node: NodeView) -> RelativePose | None:
@@ -109,15 +128,21 @@ class LoggedSource:
                 nan if est is None else est.orientation_rad,
                 nan if pred is None else pred.bearing_rad,
                 nan if pred is None else pred.orientation_rad,
+                self._tilts.get(current.cycle, nan),
+                self._tilts.get(node.created_cycle, nan),
             )
         )
         return est
 
     def error_summary(
-        self, min_distance_m: float = 0.0, max_distance_m: float = math.inf
+        self,
+        min_distance_m: float = 0.0,
+        max_distance_m: float = math.inf,
+        min_tilt_rad: float = 0.0,
     ) -> dict[str, Any]:
         """Error statistics in degrees, in Table 3.1's form, over estimates whose true distance
-        lies in ``[min_distance_m, max_distance_m]``.
+        lies in ``[min_distance_m, max_distance_m]`` and where either view's true tilt is at
+        least ``min_tilt_rad`` (0: all).
 
         Returns
         -------
@@ -126,7 +151,12 @@ class LoggedSource:
             ``orient_median``, ``orient_p95``, ``bearing_mean``, ``bearing_median``,
             ``bearing_p95`` (degrees; NaN when there are no estimates).
         """
-        rows = [r for r in self.records if min_distance_m <= r.distance_m <= max_distance_m]
+        rows = [
+            r
+            for r in self.records
+            if min_distance_m <= r.distance_m <= max_distance_m
+            and (min_tilt_rad <= 0.0 or max(r.current_tilt_rad, r.node_tilt_rad) >= min_tilt_rad)
+        ]
         ok = [r for r in rows if not math.isnan(r.estimated_bearing_rad)]
         out: dict[str, Any] = {"n": len(rows), "failures": len(rows) - len(ok)}
         for name, values in (
