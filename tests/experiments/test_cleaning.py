@@ -4,16 +4,26 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import sqlite3
 
 import numpy as np
 import pytest
 
+from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.cli.main import main as cli_main
 from floorbot.errors import InputError
-from floorbot.experiments.cleaning import MAP_FILE, CleanConfig, clean, run_clean
-from floorbot.geometry import Pose2D
+from floorbot.experiments.cleaning import (
+    MAP_FILE,
+    MINWARPING_CORRECTION_EVERY_CYCLES,
+    CleanConfig,
+    clean,
+    run_clean,
+)
+from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.mapping import load_map
+from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
+from floorbot.vision.frontend import MinWarpingFrontEnd
 from floorbot.world import furniture as F
 from floorbot.world.catalog import load_builtin
 from floorbot.world.model import Room, Wall, World
@@ -233,3 +243,36 @@ def test_edge_lanes_add_coverage_after_the_part_lane_plan(flat_run):
     assert with_edges["edge_lanes"] > 0
     assert with_edges["coverage"] > s["coverage"]
     assert s["failure"] is None and s["returned_home"]
+
+
+@pytest.mark.slow
+def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
+    """A node's stored image is the robot camera's frame of the node's creation cycle (rendered
+    at the true pose of that cycle), unfolded with the calibrated camera; only the frames the
+    robot read were rendered, the corrections every MINWARPING_CORRECTION_EVERY_CYCLES."""
+    world = load_builtin("office")
+    result = run_clean(world, CleanConfig(vision="minwarping", max_minutes=0.3))
+    topo = result.robot.topo
+    assert topo.n_nodes > 5
+    camera = RenderedCamera(world, RobotCameraParams(seed=0))
+    front = MinWarpingFrontEnd(calibrated_robot_camera("half"))
+    for i in (1, topo.n_nodes // 2, topo.n_nodes - 1):
+        cycle = topo.node(i).timestamps[0]
+        pose = Pose2D(*result.true_poses_at(np.array([cycle]))[0])
+        tilt = result.sim.truth.tilt(pose)
+        image = camera(pose, tilt, cycle)
+        np.testing.assert_array_equal(topo.unfolded(i), front.prepare(image).unfolded)
+    # every in-loop estimate used the restricted search: inside a quarter of each range
+    # (±45°, plus one grid step) around the filter's prediction
+    log = result.relpose_log
+    assert log is not None and len(log.records) > 20
+    for r in log.records:
+        for est, pred in (
+            (r.estimated_bearing_rad, r.predicted_bearing_rad),
+            (r.estimated_orientation_rad, r.predicted_orientation_rad),
+        ):
+            assert abs(float(wrap_angle(est - pred))) <= math.radians(45.0 + 2.5)
+    vt = result.summary()["vision_timing"]
+    cycles = result.robot.cycle
+    assert vt["frames_rendered"] < 0.6 * cycles
+    assert result.robot.params.correction_every_cycles == MINWARPING_CORRECTION_EVERY_CYCLES
