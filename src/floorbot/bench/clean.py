@@ -8,7 +8,8 @@ its traceback (``DIR/<world>/seed<k>/traceback.txt``) and never takes the sweep 
 per world, the distributions of coverage, path length over the ideal bound, simulated time and
 failures, and the mean node count beside the dissertation's Table 5.8; ``DIR/sweep.json`` holds
 every run's summary. ``--results-page PAGE`` also writes the results page (``docs/results/
-clean.md``): the table, one row per run, and every run's lanes and coverage plots.
+clean.md``): the table, one row per run, and each world's first run's lanes and coverage
+plots.
 """
 
 from __future__ import annotations
@@ -156,11 +157,16 @@ def write_page(
     wall_s: float,
     argv: Sequence[str] | None = None,
 ) -> Path:
-    """The results page of a sweep: the table, the runs, and every run's lanes and coverage
-    plots (copied under ``<world>-seed<k>-`` names)."""
+    """The results page of a sweep: the table, the runs, and the lanes and coverage plots of
+    each world's first run (copied under ``<world>-seed<k>-`` names; every run's plots stay in
+    its output directory)."""
     out = Path(out_dir)
     figures: list[Path] = []
+    shown: set[str] = set()
     for r in results:
+        if str(r["world"]) in shown:
+            continue
+        shown.add(str(r["world"]))
         run = out / Path(str(r.get("spec", r["world"]))).stem / f"seed{r['seed']}"
         for name in ("lanes.png", "coverage.png"):
             src = run / name
