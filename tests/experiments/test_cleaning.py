@@ -276,3 +276,28 @@ def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
     cycles = result.robot.cycle
     assert vt["frames_rendered"] < 0.6 * cycles
     assert result.robot.params.correction_every_cycles == MINWARPING_CORRECTION_EVERY_CYCLES
+
+
+def test_openings_to_the_outside_are_shut_and_doors_between_rooms_stay():
+    from floorbot.experiments.cleaning import shut_entrance_doors
+    from floorbot.world.model import Opening
+
+    w, h = 4.0, 2.0
+    walls = (
+        Wall((0.0, 0.0), (w, 0.0)), Wall((w, 0.0), (w, h)), Wall((w, h), (0.0, h)),
+        Wall((0.0, h), (0.0, 0.0)), Wall((2.0, 0.0), (2.0, h)),
+    )  # fmt: skip
+    rooms = (
+        Room("a", "room", ((0, 0), (2, 0), (2, h), (0, h))),
+        Room("b", "room", ((2, 0), (w, 0), (w, h), (2, h))),
+    )
+    inner = Opening((2.0, 0.6), (2.0, 1.4))
+    entrance = Opening((w, 0.6), (w, 1.4))  # in the outer wall
+    world = World("two", walls, openings=(inner, entrance), home=Pose2D(1.0, 1.0, 0.0),
+                  rooms=rooms)  # fmt: skip
+    shut = shut_entrance_doors(world)
+    assert shut.openings == (inner,)
+    assert len(shut.walls) == len(walls) + 1 and shut.walls[-1].start == entrance.start
+    assert shut_entrance_doors(shut) is shut
+    # the cleaning run uses the shut world (what node_truth.csv and world.yaml record)
+    assert run_clean(world, CleanConfig(seed=0, max_minutes=0.05)).world.openings == (inner,)

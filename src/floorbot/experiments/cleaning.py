@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from shapely.geometry import Point as ShapelyPoint
 from threadpoolctl import threadpool_limits
 
 from floorbot.atomic import atomic_savefig, atomic_write_json, atomic_write_text
@@ -60,7 +61,7 @@ from floorbot.vision.frontend import MinWarpingFrontEnd, TiltCorrectedFrontEnd
 from floorbot.vision.minwarp import MinWarping
 from floorbot.vision.minwarp_tilt import TiltCorrectedMinWarping, TiltMethod
 from floorbot.world.io import save_world
-from floorbot.world.model import World
+from floorbot.world.model import Opening, Wall, World
 
 VISION_MODES = ("oracle", "minwarping")
 IMAGE_MODES = ("none", "nodes")
@@ -262,6 +263,38 @@ class CleanResult:
         return out
 
 
+def shut_entrance_doors(world: World) -> World:
+    """``world`` with every opening to the outside of the plan shut by a wall across it.
+
+    Our choice: a robot cleans a flat with its entrance door closed. Imported R2V plans keep the
+    entrance door (from the entrance, corridor or kitchen) as an opening, and the robot left the
+    flat through it and cleaned the empty plane outside until the time limit. An opening whose
+    midpoint has the outside of the floor polygon 15 cm to one side (beyond a wall's half
+    thickness) is removed and a wall of its depth put along it; openings between rooms (balcony
+    doors included: balconies are part of the plan) stay. Worlds without such openings are
+    returned unchanged.
+    """
+    floor = world.floor_polygon
+    keep: list[Opening] = []
+    shut: list[Wall] = []
+    for o in world.openings:
+        a = np.asarray(o.start, dtype=np.float64)
+        b = np.asarray(o.end, dtype=np.float64)
+        if o.width_m <= 0.0:
+            keep.append(o)
+            continue
+        u = (b - a) / o.width_m
+        n = np.array([-u[1], u[0]])
+        mid = 0.5 * (a + b)
+        if all(floor.covers(ShapelyPoint(*(mid + sgn * 0.15 * n))) for sgn in (1.0, -1.0)):
+            keep.append(o)
+        else:
+            shut.append(Wall(o.start, o.end, thickness_m=o.thickness_m))
+    if not shut:
+        return world
+    return replace(world, walls=world.walls + tuple(shut), openings=tuple(keep))
+
+
 def run_clean(
     world: World,
     config: CleanConfig | None = None,
@@ -283,6 +316,7 @@ def run_clean(
     its true pose (:func:`render_true_node_images`; ``progress_images``: a progress bar).
     """
     cfg = config or CleanConfig()
+    world = shut_entrance_doors(world)
     sim = Simulator(world, sim_params or SimParams(), seed=cfg.seed)
     sim.reachable()  # fail early (typed) if the home pose has no reachable floor
     max_cycles = round(cfg.max_minutes * 60.0 / sim.params.cycle_s)
