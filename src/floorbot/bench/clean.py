@@ -150,6 +150,10 @@ def run_rows(results: Sequence[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+#: Worlds whose plots a results page shows at most (the lowest-coverage ones and the two best).
+MAX_PAGE_WORLDS = 8
+
+
 def write_page(
     page: str | os.PathLike[str],
     results: Sequence[dict[str, Any]],
@@ -159,14 +163,19 @@ def write_page(
 ) -> Path:
     """The results page of a sweep: the table, the runs, and the lanes and coverage plots of
     each world's first run (copied under ``<world>-seed<k>-`` names; every run's plots stay in
-    its output directory)."""
+    its output directory); with more than :data:`MAX_PAGE_WORLDS` worlds, those of the
+    lowest-coverage runs and of the two best."""
     out = Path(out_dir)
     figures: list[Path] = []
-    shown: set[str] = set()
+    firsts: dict[str, dict[str, Any]] = {}
     for r in results:
-        if str(r["world"]) in shown:
-            continue
-        shown.add(str(r["world"]))
+        firsts.setdefault(str(r["world"]), r)
+    chosen = list(firsts.values())
+    if len(chosen) > MAX_PAGE_WORLDS:
+        # many worlds: the plots of the lowest-coverage runs and of the two best
+        ok = sorted((r for r in chosen if not r.get("crashed")), key=lambda r: r["coverage"])
+        chosen = ok[: MAX_PAGE_WORLDS - 2] + ok[-2:]
+    for r in chosen:
         run = out / Path(str(r.get("spec", r["world"]))).stem / f"seed{r['seed']}"
         for name in ("lanes.png", "coverage.png"):
             src = run / name
