@@ -133,12 +133,6 @@ class _Grid:
         """Continuous pixel coordinates (col, row) of world points, (N, 2)."""
         return (np.asarray(xy)[:, :2] - (self.x0, self.y0)) / self.cell - 0.5
 
-    def centres(self, mask: NDArray[np.bool_]) -> NDArray[np.float64]:
-        r, c = np.nonzero(mask)
-        return np.column_stack(
-            (self.x0 + (c + 0.5) * self.cell, self.y0 + (r + 0.5) * self.cell)
-        ).astype(np.float64)
-
 
 @dataclass
 class EdgePlanner:
@@ -149,6 +143,11 @@ class EdgePlanner:
     params: EdgeParams = field(default_factory=EdgeParams)
     tried: list[tuple[float, float, float, float]] = field(default_factory=list)
     last_gap_m2: float = 0.0
+    # (points ever added, points alive) -> (dense points, surface points): both change only
+    # with the obstacle map, which only grows or loses points
+    _points_cache: tuple[tuple[int, int], NDArray[np.float64], NDArray[np.float64]] | None = field(
+        default=None, repr=False
+    )
 
     # ------------------------------------------------------------------ rasters
     def _grid(self, trajectory: NDArray[np.float64]) -> _Grid:
@@ -195,6 +194,15 @@ class EdgePlanner:
         for _ in range(p.smooth_iterations):
             pts = (a @ pts) / rows[:, None]
         return np.ascontiguousarray(pts)
+
+    def _points(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """:meth:`obstacle_points` and their :meth:`surface_points`, kept until the obstacle
+        map changes."""
+        key = (self.obstacles.n_points, self.obstacles.n_alive)
+        if self._points_cache is None or self._points_cache[0] != key:
+            dense = self.obstacle_points()
+            self._points_cache = (key, dense, self.surface_points(dense))
+        return self._points_cache[1], self._points_cache[2]
 
     def swept(self, grid: _Grid, trajectory: NDArray[np.float64]) -> NDArray[np.bool_]:
         """Cells swept by the orifice along ``trajectory`` ((N, 3) estimated poses)."""
@@ -252,8 +260,7 @@ class EdgePlanner:
         traj = np.asarray(trajectory, dtype=np.float64).reshape(-1, 3)
         grid = self._grid(traj)
         shape = (grid.rows, grid.cols)
-        dense = self.obstacle_points()
-        surface = self.surface_points(dense)
+        dense, surface = self._points()
         if len(surface) and len(traj):
             # points where the robot's own body has been are not obstacles (stray laser
             # points; the map has no global metric consistency, so a wall seen from far away
@@ -518,12 +525,3 @@ def _component_xy(
     r = r + sl[0].start
     c = c + sl[1].start
     return np.column_stack((grid.x0 + (c + 0.5) * grid.cell, grid.y0 + (r + 0.5) * grid.cell))
-
-
-def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
-    """Inclusive index ranges of the True runs of a 1-D mask."""
-    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
-    d = np.diff(m)
-    starts = np.flatnonzero(d == 1)
-    ends = np.flatnonzero(d == -1) - 1
-    return list(zip(starts.tolist(), ends.tolist(), strict=True))
