@@ -121,6 +121,9 @@ class SensorFrame:
     camera : ndarray, DeferredImage or None
         Camera image if one was captured this cycle (a :class:`DeferredImage` is taken when
         first read; :func:`camera_image` gives the array either way).
+    laser_origins_in_robot : (N, 2) float64 or None
+        The origin of each laser point's beam (its diode's mount point), or None if the
+        hardware does not report them (the robot then does no beam clearing).
     """
 
     cycle: int
@@ -130,6 +133,7 @@ class SensorFrame:
     laser_weights: NDArray[np.float64]
     laser_subset: int | None
     camera: NDArray[np.uint8] | DeferredImage | None = None
+    laser_origins_in_robot: NDArray[np.float64] | None = None
 
 
 class RobotIO(ABC):

@@ -245,6 +245,32 @@ def test_edge_lanes_add_coverage_after_the_part_lane_plan(flat_run):
     assert s["failure"] is None and s["returned_home"]
 
 
+def test_beam_clearing_removes_phantom_clusters_of_spurious_laser_points():
+    """With spurious returns at ten times the normal rate, the DBSCAN-clustered points in free
+    floor (more than 12 cm from every wall and the cabinet) are what blocks lanes; clearing
+    along the beams and under the body removes most of them (measured: 49 against 162 after
+    3 simulated minutes, coverage 68 % against 12 %)."""
+    from dataclasses import replace
+
+    from floorbot.mapping.checks import dense_obstacle_mask
+    from floorbot.sim.params import LaserParams, SimParams
+
+    sim_params = replace(SimParams(), laser=replace(LaserParams(), spurious_prob=0.2))
+    clustered, coverage = {}, {}
+    for clearing in (True, False):
+        config = CleanConfig(seed=2, max_minutes=3.0, beam_clearing=clearing)
+        result = run_clean(small_flat(), config, sim_params=sim_params)
+        obs = result.robot.obstacles
+        xy, w = obs.points_world[obs.alive], obs.weights[obs.alive]
+        x, y = xy[:, 0], xy[:, 1]
+        free = (x > 0.12) & (x < 3.38) & (y > 0.12) & (y < 2.38) & ~((x > 2.75) & (y > 1.75))
+        clustered[clearing] = int((free & dense_obstacle_mask(xy, w, 0.10, 2.0)).sum())
+        coverage[clearing] = result.summary()["coverage"]
+        assert result.summary()["beam_clearing"] is clearing
+    assert clustered[True] < 0.5 * clustered[False]
+    assert coverage[True] > coverage[False] + 0.2
+
+
 @pytest.mark.slow
 def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
     """A node's stored image is the robot camera's frame of the node's creation cycle (rendered

@@ -174,3 +174,37 @@ def test_from_arrays_round_trip() -> None:
     assert back.n_alive == 18
     with pytest.raises(InputError):
         ObstacleMap.from_arrays(np.zeros((2, 2)), [1, 1], [5, 4], [True, True])
+
+
+def test_clear_beams_deletes_light_points_on_the_free_stretch_only() -> None:
+    p = ObstacleMapParams()
+    obs = ObstacleMap(p)
+    pts = [
+        (0.30, 0.0),  # on the beam, well before the hit: cleared
+        (0.30, 0.012),  # 1.2 cm beside the beam: cleared (half width 1.5 cm)
+        (0.30, 0.02),  # 2 cm beside: kept
+        (0.97, 0.0),  # within the 5 cm end margin before the hit: kept
+        (1.10, 0.0),  # beyond the hit: kept
+        (-0.05, 0.0),  # behind the origin: kept
+    ]
+    obs.add_points(pts, np.full(len(pts), 0.7), 10)
+    obs.add_points([(0.5, 0.0)], [1.0], 11)  # a contact point on the beam: kept
+    before = obs.n_points
+    obs.add_points([(1.0, 0.0)], [0.7], 12)  # the return itself
+    n = obs.clear_beams([(0.0, 0.0)], [(1.0, 0.0)], 12, 0.7, before)
+    assert n == 2
+    np.testing.assert_array_equal(obs.alive, [False, False, True, True, True, True, True, True])
+    assert len(obs.deletions) == 1
+
+
+def test_clear_beams_keeps_points_older_than_the_window() -> None:
+    p = ObstacleMapParams(beam_clear_window_cycles=100)
+    obs = ObstacleMap(p)
+    obs.add_points([(0.3, 0.0)], [0.7], 0)
+    obs.add_points([(0.4, 0.0)], [0.7], 150)
+    assert obs.clear_beams([(0.0, 0.0)], [(1.0, 0.0)], 200, 0.7) == 1
+    np.testing.assert_array_equal(obs.alive, [True, False])
+    with pytest.raises(InputError, match="hits_world"):
+        obs.clear_beams([(0.0, 0.0)], [(1.0, 0.0), (2.0, 0.0)], 200, 0.7)
+    # a return closer than the end margin clears nothing
+    assert obs.clear_beams([(0.0, 0.0)], [(0.04, 0.0)], 200, 0.7) == 0

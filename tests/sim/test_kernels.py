@@ -164,11 +164,12 @@ def _beam(
     nrm: float = 0.0,
     lp: np.ndarray | None = None,
 ) -> np.ndarray:
-    """One forward beam mounted at (mount_radius, 0): the points (robot frame) it reports."""
+    """One forward beam mounted at (mount_radius, 0): the points (robot frame) it reports
+    (the beam origin, columns 2-3, is checked and dropped)."""
     segs = np.array([w[:4] for w in walls], dtype=np.float64)
     mats = np.array([w[4] for w in walls], dtype=np.int64)
     idx = build_index(segs, mats, (-3.0, -3.0, 3.0, 3.0), 0.5)
-    out = np.zeros((8, 2))
+    out = np.zeros((8, 4))
     n = K.cast_beams(
         *pose,
         np.array([0], dtype=np.int64),
@@ -184,7 +185,8 @@ def _beam(
         idx.cell_items,
         out,
     )
-    return out[:n].copy()
+    np.testing.assert_array_equal(out[:n, 2:], np.tile([L.mount_radius_m, 0.0], (n, 1)))
+    return out[:n, :2].copy()
 
 
 WALL_AT_08 = (0.8, -2.0, 0.8, 2.0, K.MAT_ORDINARY)

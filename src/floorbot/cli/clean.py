@@ -1,14 +1,16 @@
 """``floorbot clean``: a cleaning run of the robot in a simulated world.
 
 ``floorbot clean WORLD [--seed N] [--vision oracle|minwarping] [--tilt-correction]
-[--images none|nodes] [--workers N] [--max-minutes M] [--no-edge-lanes] --out DIR`` cleans
+[--images none|nodes] [--workers N] [--max-minutes M] [--no-edge-lanes] [--no-beam-clearing]
+--out DIR`` cleans
 ``WORLD`` (anything ``floorbot world show`` accepts) from its home pose with the robot of
 ``floorbot.control`` and writes into ``DIR`` the map file, ``node_truth.csv`` (evaluation only),
 ``summary.json``, ``lanes.png`` (Figures 2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and
 ``coverage.png``. A progress bar shows the simulated time, the nodes and the coverage so far.
 ``--images nodes`` then renders every node's missing images from its true pose into the map file
 (Section 5.3.1) in ``--workers`` processes (default: all cores). ``--no-edge-lanes`` leaves out
-the edge lanes after the part-lane plan (the dissertation's behaviour).
+the edge lanes after the part-lane plan, ``--no-beam-clearing`` keeps every laser point the
+beams later pass through (each the dissertation's behaviour).
 """
 
 from __future__ import annotations
@@ -38,6 +40,7 @@ def _clean(args: argparse.Namespace) -> int:
         image_workers=args.workers,
         max_minutes=args.max_minutes,
         edge_lanes=not args.no_edge_lanes,
+        beam_clearing=not args.no_beam_clearing,
     )
     world = resolve_world(args.world, seed=args.seed)
     total_s = 60.0 * args.max_minutes
@@ -101,6 +104,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--no-edge-lanes",
         action="store_true",
         help="no edge lanes after the part-lane plan (the dissertation's behaviour)",
+    )
+    p.add_argument(
+        "--no-beam-clearing",
+        action="store_true",
+        help="keep the laser points later beams pass through (the dissertation's obstacle map)",
     )
     p.add_argument(
         "--max-minutes", type=float, default=240.0, help="simulated-time limit (default 240)"

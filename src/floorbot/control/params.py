@@ -170,6 +170,13 @@ class ControlParams:
     # our choice: a visual correction every 2nd cycle (5 per second), near the "about 6
     # estimates per second" min-warping achieves on the robot while the map grows
     correction_every_cycles: int = 2
+    # our design: each laser return deletes the earlier laser points its beam passed through
+    # (ObstacleMap.clear_beams); False gives the dissertation's obstacle map (DBSCAN only)
+    beam_clearing: bool = True
+    # our choice: with beam clearing, the light points within r_r - 3 cm of the estimated
+    # position are deleted at each laser image (ObstacleMap.clear_footprint); 3 cm keeps the
+    # points on an obstacle the bumper touches through a few centimetres of estimate jitter
+    footprint_clear_inset_m: float = 0.03
     drive: DriveParams = field(default_factory=DriveParams)
     collision: CollisionParams = field(default_factory=CollisionParams)
     path: PathParams = field(default_factory=PathParams)

@@ -104,6 +104,9 @@ class CleanConfig:
     # edge lanes (floorbot.planning.edges, our design) after the part-lane plan; False gives
     # the dissertation's behaviour
     edge_lanes: bool = True
+    # beam clearing (ObstacleMap.clear_beams, our design); False gives the dissertation's
+    # obstacle map, where spurious laser points stay once DBSCAN clusters them
+    beam_clearing: bool = True
 
     def __post_init__(self) -> None:
         if self.vision not in VISION_MODES:
@@ -167,6 +170,7 @@ class CleanResult:
             "vision": self.config.vision,
             "tilt_correction": self.config.tilt_correction,
             "edge_lanes_enabled": self.config.edge_lanes,
+            "beam_clearing": self.config.beam_clearing,
             "coverage": round(cov.coverage, 5),
             "covered_m2": round(cov.covered_m2, 4),
             "reachable_m2": round(cov.reachable_m2, 4),
@@ -457,6 +461,7 @@ def build_robot(world: World, sim: Simulator, config: CleanConfig, params: Contr
             front = MinWarpingFrontEnd(model)
         # every in-loop estimate logged beside its true value (evaluation only)
         source = LoggedSource(MinWarpingSource(front), sim.truth, camera.camera.geometry)
+    params = replace(params, beam_clearing=params.beam_clearing and config.beam_clearing)
     odometry = Odometry.from_robot(io)
     pf = ParticleFilter(LocalizationParams(), world.home, np.random.default_rng([config.seed, 1]))
     localizer = FilterLocalizer(pf, odometry, source)

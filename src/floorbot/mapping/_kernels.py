@@ -211,3 +211,80 @@ def first_contact_min(
         if v2 < r2 and u > 0.0 and u * u + v2 > ig2:
             best = min(best, max(u - math.sqrt(r2 - v2), 0.0))
     return best
+
+
+@numba.njit(cache=True)
+def beam_cleared(
+    points: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    alive: NDArray[np.bool_],
+    lo: int,
+    hi: int,
+    origins: NDArray[np.float64],
+    hits: NDArray[np.float64],
+    half_width: float,
+    end_margin: float,
+    max_weight: float,
+) -> NDArray[np.int64]:
+    """Ids in ``[lo, hi)`` of the live points no heavier than ``max_weight`` that lie within
+    ``half_width`` of a beam's free stretch: from its origin to ``end_margin`` short of its hit
+    (``origins``/``hits`` (B, 2), world frame)."""
+    nb = origins.shape[0]
+    ux = np.empty(nb)
+    uy = np.empty(nb)
+    free = np.empty(nb)
+    for b in range(nb):
+        dx = hits[b, 0] - origins[b, 0]
+        dy = hits[b, 1] - origins[b, 1]
+        t = math.sqrt(dx * dx + dy * dy)
+        free[b] = t - end_margin
+        if t > 0.0:
+            ux[b], uy[b] = dx / t, dy / t
+        else:
+            ux[b], uy[b] = 1.0, 0.0
+    ids = np.empty(max(hi - lo, 0), dtype=np.int64)
+    m = 0
+    for i in range(lo, hi):
+        if not alive[i] or weights[i] > max_weight:
+            continue
+        for b in range(nb):
+            if free[b] <= 0.0:
+                continue
+            px = points[i, 0] - origins[b, 0]
+            py = points[i, 1] - origins[b, 1]
+            u = px * ux[b] + py * uy[b]
+            if u <= 0.0 or u >= free[b]:
+                continue
+            if abs(px * uy[b] - py * ux[b]) < half_width:
+                ids[m] = i
+                m += 1
+                break
+    return ids[:m]
+
+
+@numba.njit(cache=True)
+def disc_cleared(
+    points: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    alive: NDArray[np.bool_],
+    lo: int,
+    hi: int,
+    x: float,
+    y: float,
+    radius: float,
+    max_weight: float,
+) -> NDArray[np.int64]:
+    """Ids in ``[lo, hi)`` of the live points no heavier than ``max_weight`` within ``radius``
+    of (x, y)."""
+    r2 = radius * radius
+    ids = np.empty(max(hi - lo, 0), dtype=np.int64)
+    m = 0
+    for i in range(lo, hi):
+        if not alive[i] or weights[i] > max_weight:
+            continue
+        dx = points[i, 0] - x
+        dy = points[i, 1] - y
+        if dx * dx + dy * dy < r2:
+            ids[m] = i
+            m += 1
+    return ids[:m]

@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from floorbot.errors import InputError, MapIndexError
+from floorbot.mapping import _kernels
 from floorbot.mapping.checks import fast_obstacle_check
 from floorbot.mapping.params import ObstacleMapParams
 from floorbot.mapping.topo import TopoMap
@@ -477,6 +478,97 @@ class ObstacleMap:
         for listener in self._listeners:
             listener(xy)
         return len(idx)
+
+    def clear_beams(
+        self,
+        origins_world: ArrayLike,
+        hits_world: ArrayLike,
+        now_cycle: int,
+        max_weight: float,
+        before: int | None = None,
+    ) -> int:
+        """Delete the earlier points that laser beams passed through (beam clearing, our
+        design; parameters and rationale in :class:`ObstacleMapParams`).
+
+        A beam from ``origins_world[b]`` that returned ``hits_world[b]`` crossed free floor up
+        to ``beam_clear_end_margin_m`` short of the return; the live points of the last
+        ``beam_clear_window_cycles`` cycles within ``beam_clear_half_width_m`` of that stretch
+        are deleted, if they weigh at most ``max_weight`` (the laser points' weight: contact
+        points record obstacles the lasers may miss, such as glass, and are never cleared).
+        Spurious laser returns, which DBSCAN keeps once three of them fall within r_o (they
+        gather along the beams of a robot driving straight), are the points this removes.
+
+        Parameters
+        ----------
+        origins_world, hits_world : (B, 2) array_like
+            Beam origins and returns (estimated world frame).
+        now_cycle : int
+        max_weight : float
+        before : int, optional
+            Only points with ids below this are considered (default: all; pass the point
+            count before this image's points were added, so they do not clear each other).
+
+        Returns
+        -------
+        int
+            Number of points deleted.
+        """
+        o = np.ascontiguousarray(origins_world, dtype=np.float64).reshape(-1, 2)
+        h = np.ascontiguousarray(hits_world, dtype=np.float64).reshape(-1, 2)
+        if len(o) != len(h):
+            raise InputError(
+                "ObstacleMap.clear_beams", f"{len(o)} origins but {len(h)} hits", "hits_world"
+            )
+        hi = self._n if before is None else min(int(before), self._n)
+        if len(o) == 0 or hi == 0:
+            return 0
+        p = self.params
+        since = int(now_cycle) - p.beam_clear_window_cycles + 1
+        lo = int(np.searchsorted(self._t[:hi], since, side="left"))
+        ids = _kernels.beam_cleared(
+            self._xy,
+            self._w,
+            self._alive,
+            lo,
+            hi,
+            o,
+            h,
+            p.beam_clear_half_width_m,
+            p.beam_clear_end_margin_m,
+            float(max_weight),
+        )
+        return self.delete_points(ids) if len(ids) else 0
+
+    def clear_footprint(
+        self, xy: ArrayLike, radius_m: float, now_cycle: int, max_weight: float
+    ) -> int:
+        """Delete the light points of the beam-clearing window within ``radius_m`` of ``xy``:
+        where the robot's body is, nothing stands at the lasers' height (footprint clearing,
+        our design, beside :meth:`clear_beams`; the caller passes a radius somewhat below the
+        robot's, so that points on obstacles it touches stay).
+
+        Returns
+        -------
+        int
+            Number of points deleted.
+        """
+        q = np.asarray(xy, dtype=np.float64).reshape(2)
+        if self._n == 0:
+            return 0
+        since = int(now_cycle) - self.params.beam_clear_window_cycles + 1
+        lo = int(np.searchsorted(self._t[: self._n], since, side="left"))
+        ids = _kernels.disc_cleared(
+            self._xy,
+            self._w,
+            self._alive,
+            lo,
+            self._n,
+            float(q[0]),
+            float(q[1]),
+            float(radius_m),
+            float(max_weight),
+        )
+        return self.delete_points(ids) if len(ids) else 0
 
     def delete_points_near(
         self, xy: ArrayLike, radius_m: float, since_cycle: int | None = None

@@ -62,6 +62,17 @@ class ObstacleMapParams:
     sweep_ignore_factor : float
         The swept check ignores points within this factor times r_r of the start
         (Section 2.3.2.1, Figure 2.8).
+    beam_clear_half_width_m, beam_clear_end_margin_m, beam_clear_window_cycles
+        Beam clearing (:meth:`ObstacleMap.clear_beams`, our design; the dissertation relies on
+        DBSCAN alone): a laser return proves its beam's path free, so earlier laser points
+        within ``beam_clear_half_width_m`` of the stretch from the beam's origin to
+        ``beam_clear_end_margin_m`` short of the return are deleted, among the points of the
+        last ``beam_clear_window_cycles`` cycles. Our choices: 1.5 cm, a few times the range
+        noise at close range, so a beam passing beside a real obstacle's points keeps them;
+        5 cm, so a wall point measured short by the range noise (which grows with the range)
+        is not deleted by a later return from the same wall; 3 000 cycles (5 minutes), over
+        which odometry and the corrections keep the robot's estimate locally consistent with
+        its recent points (older points may lie where drift put them).
     """
 
     time_window_cycles: int = 70  # epsilon_tau, Section 2.3.2, Equation (2.1)
@@ -74,9 +85,22 @@ class ObstacleMapParams:
     fast_check_margin_m: float = 0.10  # r_r + 10 cm, Section 2.3.2.1
     fast_check_weight: float = 2.0  # w_min, Section 2.3.2.1
     sweep_ignore_factor: float = 0.6  # 0.6 r_r, Section 2.3.2.1, Figure 2.8
+    beam_clear_half_width_m: float = 0.015  # our choice (beam clearing)
+    beam_clear_end_margin_m: float = 0.05  # our choice (beam clearing)
+    beam_clear_window_cycles: int = 3000  # our choice (beam clearing): 5 minutes
 
     def __post_init__(self) -> None:
-        _check_int(self, ("time_window_cycles", "max_timestamps", "fast_check_cycles"), 1)
+        _check_int(
+            self,
+            (
+                "time_window_cycles",
+                "max_timestamps",
+                "fast_check_cycles",
+                "beam_clear_window_cycles",
+            ),
+            1,
+        )
+        _check_positive(self, ("beam_clear_half_width_m", "beam_clear_end_margin_m"))
         _check_int(self, ("dedup_gap_cycles",), 0)
         _check_positive(self, ("join_distance_m", "cluster_radius_m", "min_cluster_weight"))
         _check_positive(

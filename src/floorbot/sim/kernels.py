@@ -679,7 +679,8 @@ def cast_beams(
     Returns
     -------
     int
-        Number of points written to ``out_pts`` (robot frame, (n, 2)).
+        Number of rows written to ``out_pts`` ((n, 4), robot frame): each point and the
+        origin of its beam (``mount[k]``).
     """
     c, s = math.cos(th), math.sin(th)
     rmax = lp[L_RANGE]
@@ -711,5 +712,6 @@ def cast_beams(
         if px * px + py * py > rmax * rmax:
             continue
         out_pts[n, 0], out_pts[n, 1] = px, py
+        out_pts[n, 2], out_pts[n, 3] = mx, my
         n += 1
     return n

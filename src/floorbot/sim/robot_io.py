@@ -161,4 +161,5 @@ class SimRobotIO(RobotIO):
             lw,
             raw.laser_subset,
             camera,
+            raw.laser_origins_in_robot,
         )

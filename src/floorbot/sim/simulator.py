@@ -16,7 +16,7 @@ trajectory and sensor stream.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -91,6 +91,8 @@ class RawSensors:
         Obstacle points of this cycle's obstacle-detection image (empty without an image).
     laser_subset : int or None
         Active beam subset (0 or 1) if an image was taken this cycle.
+    laser_origins_in_robot : (N, 2) float64
+        The origin (mount point) of each laser point's beam.
     """
 
     cycle: int
@@ -98,6 +100,7 @@ class RawSensors:
     ldr_counts: NDArray[np.float64]
     laser_points_in_robot: NDArray[np.float64]
     laser_subset: int | None
+    laser_origins_in_robot: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 2)))
 
 
 class Simulator:
@@ -211,7 +214,7 @@ class Simulator:
         self._out = np.zeros(B.OUT_SIZE)
         self._ldr = np.zeros(4)
         self._disp = np.zeros(2)
-        self._pts = np.zeros((8, 2))
+        self._pts = np.zeros((8, 4))
         self._nrm = np.empty((0, _N_NORMAL))
         self._uni = np.empty((0, _N_UNIFORM))
         self._row = 0
@@ -324,9 +327,10 @@ class Simulator:
                 li.cell_items,
                 self._pts,
             )
-            pts = self._pts[:n].copy()
+            pts = self._pts[:n, :2].copy()
+            origins = self._pts[:n, 2:].copy()
         else:
-            pts = _EMPTY_PTS
+            pts = origins = _EMPTY_PTS
         self._record()
         return RawSensors(
             self.cycle,
@@ -334,6 +338,7 @@ class Simulator:
             self._ldr.copy(),
             pts,
             subset,
+            origins,
         )
 
     # ------------------------------------------------------------------ derived
