@@ -208,3 +208,14 @@ def test_clear_beams_keeps_points_older_than_the_window() -> None:
         obs.clear_beams([(0.0, 0.0)], [(1.0, 0.0), (2.0, 0.0)], 200, 0.7)
     # a return closer than the end margin clears nothing
     assert obs.clear_beams([(0.0, 0.0)], [(0.04, 0.0)], 200, 0.7) == 0
+
+
+def test_clear_beams_clears_the_footprint_including_this_images_points() -> None:
+    obs = ObstacleMap()
+    obs.add_points([(1.0, 1.0), (1.1, 1.0), (1.2, 1.0)], [0.7, 0.7, 1.0], 5)
+    before = obs.n_points
+    obs.add_points([(1.05, 1.0)], [0.7], 6)  # a spurious return under the body
+    # no beams: only the footprint (radius 0.15) clears, light points only
+    n = obs.clear_beams(np.zeros((0, 2)), np.zeros((0, 2)), 6, 0.7, before, (1.0, 1.0), 0.15)
+    assert n == 3
+    np.testing.assert_array_equal(obs.alive, [False, False, True, False])

@@ -164,15 +164,14 @@ class Robot:
             self.obstacles.add_points(pts, frame.laser_weights, frame.cycle)
             origins = frame.laser_origins_in_robot
             if self.params.beam_clearing and origins is not None and len(origins) == len(pts):
-                light = float(np.max(frame.laser_weights))
                 self.obstacles.clear_beams(
-                    self.pose.transform_points(origins), pts, frame.cycle, light, before
-                )
-                self.obstacles.clear_footprint(
+                    self.pose.transform_points(origins),
+                    pts,
+                    frame.cycle,
+                    float(np.max(frame.laser_weights)),
+                    before,
                     self.pose.xy,
                     self.geometry.radius_m - self.params.footprint_clear_inset_m,
-                    frame.cycle,
-                    light,
                 )
         t2 = time.perf_counter()
         # 4. odometry prediction

@@ -174,7 +174,7 @@ class ControlParams:
     # (ObstacleMap.clear_beams); False gives the dissertation's obstacle map (DBSCAN only)
     beam_clearing: bool = True
     # our choice: with beam clearing, the light points within r_r - 3 cm of the estimated
-    # position are deleted at each laser image (ObstacleMap.clear_footprint); 3 cm keeps the
+    # position are deleted at each laser image (ObstacleMap.clear_beams); 3 cm keeps the
     # points on an obstacle the bumper touches through a few centimetres of estimate jitter
     footprint_clear_inset_m: float = 0.03
     drive: DriveParams = field(default_factory=DriveParams)

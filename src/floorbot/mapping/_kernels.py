@@ -219,20 +219,26 @@ def beam_cleared(
     weights: NDArray[np.float64],
     alive: NDArray[np.bool_],
     lo: int,
+    before: int,
     hi: int,
     origins: NDArray[np.float64],
     hits: NDArray[np.float64],
     half_width: float,
     end_margin: float,
     max_weight: float,
+    bx: float,
+    by: float,
+    body_radius: float,
 ) -> NDArray[np.int64]:
     """Ids in ``[lo, hi)`` of the live points no heavier than ``max_weight`` that lie within
-    ``half_width`` of a beam's free stretch: from its origin to ``end_margin`` short of its hit
-    (``origins``/``hits`` (B, 2), world frame)."""
+    ``half_width`` of a beam's free stretch (ids below ``before`` only): from its origin to
+    ``end_margin`` short of its hit (``origins``/``hits`` (B, 2), world frame); or within
+    ``body_radius`` of (bx, by)."""
     nb = origins.shape[0]
     ux = np.empty(nb)
     uy = np.empty(nb)
     free = np.empty(nb)
+    reach = body_radius
     for b in range(nb):
         dx = hits[b, 0] - origins[b, 0]
         dy = hits[b, 1] - origins[b, 1]
@@ -242,10 +248,23 @@ def beam_cleared(
             ux[b], uy[b] = dx / t, dy / t
         else:
             ux[b], uy[b] = 1.0, 0.0
+        ox, oy = origins[b, 0] - bx, origins[b, 1] - by
+        reach = max(reach, math.sqrt(ox * ox + oy * oy) + t + half_width)
+    r2 = body_radius * body_radius
     ids = np.empty(max(hi - lo, 0), dtype=np.int64)
     m = 0
     for i in range(lo, hi):
         if not alive[i] or weights[i] > max_weight:
+            continue
+        qx = points[i, 0] - bx
+        qy = points[i, 1] - by
+        if abs(qx) > reach or abs(qy) > reach:
+            continue  # beyond every beam and the body
+        if qx * qx + qy * qy < r2:
+            ids[m] = i
+            m += 1
+            continue
+        if i >= before:
             continue
         for b in range(nb):
             if free[b] <= 0.0:
@@ -259,32 +278,4 @@ def beam_cleared(
                 ids[m] = i
                 m += 1
                 break
-    return ids[:m]
-
-
-@numba.njit(cache=True)
-def disc_cleared(
-    points: NDArray[np.float64],
-    weights: NDArray[np.float64],
-    alive: NDArray[np.bool_],
-    lo: int,
-    hi: int,
-    x: float,
-    y: float,
-    radius: float,
-    max_weight: float,
-) -> NDArray[np.int64]:
-    """Ids in ``[lo, hi)`` of the live points no heavier than ``max_weight`` within ``radius``
-    of (x, y)."""
-    r2 = radius * radius
-    ids = np.empty(max(hi - lo, 0), dtype=np.int64)
-    m = 0
-    for i in range(lo, hi):
-        if not alive[i] or weights[i] > max_weight:
-            continue
-        dx = points[i, 0] - x
-        dy = points[i, 1] - y
-        if dx * dx + dy * dy < r2:
-            ids[m] = i
-            m += 1
     return ids[:m]

@@ -486,17 +486,23 @@ class ObstacleMap:
         now_cycle: int,
         max_weight: float,
         before: int | None = None,
+        body_xy: ArrayLike | None = None,
+        body_radius_m: float = 0.0,
     ) -> int:
-        """Delete the earlier points that laser beams passed through (beam clearing, our
-        design; parameters and rationale in :class:`ObstacleMapParams`).
+        """Delete the earlier points that laser beams passed through, and those under the
+        robot's body (beam and footprint clearing, our design; parameters and rationale in
+        :class:`ObstacleMapParams`).
 
         A beam from ``origins_world[b]`` that returned ``hits_world[b]`` crossed free floor up
         to ``beam_clear_end_margin_m`` short of the return; the live points of the last
         ``beam_clear_window_cycles`` cycles within ``beam_clear_half_width_m`` of that stretch
-        are deleted, if they weigh at most ``max_weight`` (the laser points' weight: contact
-        points record obstacles the lasers may miss, such as glass, and are never cleared).
-        Spurious laser returns, which DBSCAN keeps once three of them fall within r_o (they
-        gather along the beams of a robot driving straight), are the points this removes.
+        are deleted, and so are those within ``body_radius_m`` of ``body_xy`` (where the body
+        is, nothing stands at the lasers' height; the caller passes a radius somewhat below
+        the robot's, so that points on an obstacle it touches stay). Only points that weigh at
+        most ``max_weight`` (the laser points' weight) are deleted: contact points record
+        obstacles the lasers may miss, such as glass. Spurious laser returns, which DBSCAN
+        keeps once three of them fall within r_o (they gather along the beams of a robot
+        driving straight), are the points this removes.
 
         Parameters
         ----------
@@ -505,8 +511,11 @@ class ObstacleMap:
         now_cycle : int
         max_weight : float
         before : int, optional
-            Only points with ids below this are considered (default: all; pass the point
-            count before this image's points were added, so they do not clear each other).
+            Beams clear only points with ids below this (default: all; pass the point count
+            before this image's points were added, so they do not clear each other).
+        body_xy : (2,) array_like, optional
+            The robot's estimated position (no footprint clearing without it).
+        body_radius_m : float
 
         Returns
         -------
@@ -519,54 +528,33 @@ class ObstacleMap:
             raise InputError(
                 "ObstacleMap.clear_beams", f"{len(o)} origins but {len(h)} hits", "hits_world"
             )
-        hi = self._n if before is None else min(int(before), self._n)
-        if len(o) == 0 or hi == 0:
+        if self._n == 0:
             return 0
+        if body_xy is None:
+            bx, by, radius = 0.0, 0.0, 0.0
+        else:
+            q = np.asarray(body_xy, dtype=np.float64).reshape(2)
+            bx, by, radius = float(q[0]), float(q[1]), float(body_radius_m)
+        if radius <= 0.0 and len(o):
+            bx, by = float(o[0, 0]), float(o[0, 1])
         p = self.params
         since = int(now_cycle) - p.beam_clear_window_cycles + 1
-        lo = int(np.searchsorted(self._t[:hi], since, side="left"))
+        lo = int(np.searchsorted(self._t[: self._n], since, side="left"))
         ids = _kernels.beam_cleared(
             self._xy,
             self._w,
             self._alive,
             lo,
-            hi,
+            self._n if before is None else min(int(before), self._n),
+            self._n,
             o,
             h,
             p.beam_clear_half_width_m,
             p.beam_clear_end_margin_m,
             float(max_weight),
-        )
-        return self.delete_points(ids) if len(ids) else 0
-
-    def clear_footprint(
-        self, xy: ArrayLike, radius_m: float, now_cycle: int, max_weight: float
-    ) -> int:
-        """Delete the light points of the beam-clearing window within ``radius_m`` of ``xy``:
-        where the robot's body is, nothing stands at the lasers' height (footprint clearing,
-        our design, beside :meth:`clear_beams`; the caller passes a radius somewhat below the
-        robot's, so that points on obstacles it touches stay).
-
-        Returns
-        -------
-        int
-            Number of points deleted.
-        """
-        q = np.asarray(xy, dtype=np.float64).reshape(2)
-        if self._n == 0:
-            return 0
-        since = int(now_cycle) - self.params.beam_clear_window_cycles + 1
-        lo = int(np.searchsorted(self._t[: self._n], since, side="left"))
-        ids = _kernels.disc_cleared(
-            self._xy,
-            self._w,
-            self._alive,
-            lo,
-            self._n,
-            float(q[0]),
-            float(q[1]),
-            float(radius_m),
-            float(max_weight),
+            bx,
+            by,
+            radius,
         )
         return self.delete_points(ids) if len(ids) else 0
 
