@@ -244,6 +244,7 @@ class CleanResult:
         return {
             "render": round(camera.seconds, 2) if isinstance(camera, TimedCamera) else 0.0,
             "frames_rendered": camera.frames if isinstance(camera, TimedCamera) else 0,
+            "dark_frames": camera.camera.dark_frames if isinstance(camera, TimedCamera) else 0,
             "unfold": round(mw.timing_s["prepare"], 2),
             "images_prepared": mw.counts["prepared"],
             "node_images_prepared": mw.counts["prepared_nodes"],

@@ -38,6 +38,10 @@ from floorbot.camera.unfold import Unfolder
 from floorbot.errors import EstimationFailure, ImageFormatError, InputError
 
 
+class NoLightError(EstimationFailure):
+    """The metered region receives no light at all: no gain exposes it."""
+
+
 @dataclass(frozen=True)
 class ExposureParams:
     """Exposure control and sensor noise parameters."""
@@ -168,8 +172,10 @@ def expose(
         Radiance not a 2-D float image of the metering's size.
     InputError
         Negative or non-finite radiance; a mask of the wrong shape or without pixels.
+    NoLightError
+        The metered region is black (no light); an :class:`EstimationFailure`.
     EstimationFailure
-        The metered region is black (no light), or the gain update did not converge.
+        The gain update did not converge.
     """
     p = params or ExposureParams()
     if not isinstance(radiance, np.ndarray) or radiance.ndim != 2 or radiance.dtype.kind != "f":
@@ -232,7 +238,7 @@ def expose(
         iterations += 1
         mean = meter(gain)
         if not mean > 0.0:
-            raise EstimationFailure("exposure: the metered image region is black (no light)")
+            raise NoLightError("exposure: the metered image region is black (no light)")
         if abs(mean - p.target_dn) <= p.tolerance_dn:
             break
         gain = 0.5 * gain * p.max_value_dn / mean * (2.0 * p.target_fraction)

@@ -20,6 +20,7 @@ from floorbot.camera.calibration import robot_lens
 from floorbot.camera.tilt import tilt_from_wheel_heights
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
+from floorbot.render.exposure import NoLightError
 from floorbot.render.render import Renderer, RenderParams
 from floorbot.world.model import LIGHTING_SETS, World
 
@@ -87,6 +88,7 @@ class RenderedCamera:
         self.geometry = geometry or RobotGeometry()
         self.renderer = Renderer(world, robot_lens(self.params.resolution), render_params)
         self.frames_rendered = 0
+        self.dark_frames = 0  # frames without any light (black)
 
     def tilt(self, heights: WheelHeights) -> tuple[float, float]:
         """Camera tilt ``(alpha, beta)`` in radians from the wheel-contact heights."""
@@ -98,12 +100,20 @@ class RenderedCamera:
     def __call__(self, pose: Pose2D, heights: WheelHeights, cycle: int) -> NDArray[np.uint8]:
         """The (H, W) uint8 frame the camera delivers at main-loop cycle ``cycle``."""
         seed = int(np.random.SeedSequence([self.params.seed, int(cycle)]).generate_state(1)[0])
-        result = self.renderer.render(
-            pose,
-            tilt=self.tilt(heights),
-            lighting=self.params.lighting,
-            seed=seed,
-            quality=self.params.quality,
-        )
         self.frames_rendered += 1
+        try:
+            result = self.renderer.render(
+                pose,
+                tilt=self.tilt(heights),
+                lighting=self.params.lighting,
+                seed=seed,
+                quality=self.params.quality,
+            )
+        except NoLightError:
+            # no light reaches the lens (under a bed whose underside the renderer lights by
+            # nothing): a camera at its largest exposure delivers a black frame, which the pose
+            # front end rejects (too few edge columns)
+            self.dark_frames += 1
+            camera = self.renderer.camera
+            return np.zeros((camera.height, camera.width), np.uint8)
         return result.image
