@@ -129,3 +129,19 @@ def test_disabled_planner_plans_nothing():
 def test_bad_params_are_typed_errors(field):
     with pytest.raises(InputError, match=field):
         EdgeParams(**{field: 0.0})
+
+
+def test_the_swept_strip_is_the_cleaning_width_wide():
+    """The orifice is drawn at its width: a straight pass along x sweeps the cells whose centres
+    lie within 15 cm of the line, no wider (a wider model hid the slivers between lanes)."""
+    from floorbot.planning.edges import _Grid
+
+    planner = EdgePlanner(TopoMap(), ObstacleMap())
+    grid = _Grid(-0.5, -0.5, 0.02, 50, 150)
+    xs = np.arange(0.0, 2.0, 0.005)
+    traj = np.column_stack([xs, np.zeros_like(xs), np.zeros_like(xs)])
+    swept = planner.swept(grid, traj)
+    col = int((1.0 - grid.x0) / grid.cell)  # mid-pass, away from the ends
+    ys = grid.y0 + (np.flatnonzero(swept[:, col]) + 0.5) * grid.cell
+    assert ys.min() >= -0.16 and ys.max() <= 0.16
+    assert ys.min() <= -0.13 and ys.max() >= 0.13

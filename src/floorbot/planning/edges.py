@@ -229,7 +229,7 @@ class EdgePlanner:
         bi = np.round(b * scale).astype(np.int32)
         quads = np.stack([ai[:-1], bi[:-1], bi[1:], ai[1:]], axis=1)
         for k in range(len(poses)):
-            cv2.line(img, tuple(ai[k]), tuple(bi[k]), 1, 2, cv2.LINE_8, shift)
+            cv2.line(img, tuple(ai[k]), tuple(bi[k]), 1, 1, cv2.LINE_8, shift)
         for quad in quads:
             cv2.fillConvexPoly(img, quad, 1, cv2.LINE_8, shift)
         return img.astype(bool)
