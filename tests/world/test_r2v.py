@@ -316,3 +316,22 @@ def test_exterior_door_of_a_bedroom_is_a_window(tmp_path: Path) -> None:
     assert w.obstacle_union().buffer(1e-6).contains(gap)
     bedroom = next(r for r in w.rooms if r.label == "bedroom")
     assert bedroom.shape.area == pytest.approx(23.0, abs=1e-3)
+
+
+def test_a_flat_without_windows_is_lit_by_its_lamps_by_day(tmp_path: Path) -> None:
+    """No room of the plan gets windows (no living room or bedroom): the lamps light it by day
+    as well as by night, and its lighting style is interior."""
+    text = SYNTHETIC.replace("bedroom", "bathroom").replace("living_room", "bathroom")
+    p = tmp_path / "dark.txt"
+    p.write_text(text)
+    w = import_r2v(p)
+    assert not w.windows
+    lamps = [light for light in w.lights if light.kind == "lamp"]
+    assert lamps and all(set(light.sets) == {"day", "night"} for light in lamps)
+    assert w.lighting == "interior"
+
+
+def test_lamps_of_a_flat_with_windows_are_night_lamps(synthetic: Path) -> None:
+    w = import_r2v(synthetic)
+    assert w.windows
+    assert all(light.sets == ("night",) for light in w.lights if light.kind == "lamp")

@@ -41,8 +41,10 @@ Pipeline (all choices are ours; the dissertation is silent on imported plans):
 7. **Windows and lights**: R2V has no window category; besides the glazed door segments,
    exterior wall stretches of living rooms and bedrooms get windows (seeded positions and
    widths); each window has a day-set window light 0.4 m inside;
-   every room but balconies gets one night-set ceiling lamp at ``ceiling - 0.1 m``.
-   ``passage_contrast`` and ``lighting`` are drawn uniformly from the seed.
+   every room but balconies gets one night-set ceiling lamp at ``ceiling - 0.1 m`` (in a plan
+   without any window, a day- and night-set lamp: our choice, the flat's only light).
+   ``passage_contrast`` and ``lighting`` are drawn uniformly from the seed (``lighting`` is
+   ``"interior"`` without windows).
 8. **Home**: the most clear point (pole of inaccessibility of the free room area) of the largest
    entrance, corridor or living room, else of the largest other room, with the robot disc
    (0.173 m) clear of all obstacles below robot height.
@@ -304,12 +306,15 @@ def import_r2v(
     )
     furniture = _make_fixtures(fixture_rects, wall_area, params)
     windows, window_lights = _make_windows(walls, openings, glazed, rooms, rng, params)
+    # a flat without any window is lit by its lamps by day too (our choice: otherwise its day
+    # images are black and no view-based localization is possible)
+    lamp_sets = ("night",) if windows else ("day", "night")
     lamps = [
         Light(
             "lamp",
             (*_inside_point(shape), params.ceiling_height_m - params.lamp_below_ceiling_m),
             1.0,
-            ("night",),
+            lamp_sets,
         )
         for _, label, shape in rooms
         if label not in ("balcony", "pipe_shaft")
@@ -318,6 +323,8 @@ def import_r2v(
         Room(name, label, _ring(shape))  # one simple ring each
         for name, label, shape in rooms
     )
+    contrast = str(CONTRASTS[int(rng.integers(len(CONTRASTS)))])
+    lighting = str(LIGHTING_STYLES[int(rng.integers(len(LIGHTING_STYLES)))])
     world = World(
         name=Path(path).stem,
         walls=tuple(walls),
@@ -328,8 +335,8 @@ def import_r2v(
         lights=(*lamps, *window_lights),
         rooms=room_objs,
         ceiling_height_m=params.ceiling_height_m,
-        passage_contrast=str(CONTRASTS[int(rng.integers(len(CONTRASTS)))]),
-        lighting=str(LIGHTING_STYLES[int(rng.integers(len(LIGHTING_STYLES)))]),
+        passage_contrast=contrast,
+        lighting=lighting if windows else "interior",
         description=(
             f"R2V plan {Path(path).name}; scale {scale * 100:.3f} cm/px (median door = "
             f"{params.door_width_m} m, clamped)"
