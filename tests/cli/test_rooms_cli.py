@@ -82,14 +82,15 @@ def test_dataset_train_segment(runs, tmp_path, capsys) -> None:
 
 def test_uniform_baseline_and_errors(runs, tmp_path, capsys) -> None:
     out = tmp_path / "uni"
-    assert main(["rooms", "segment", str(runs[0]), "--rooms", "2", "--out", str(out)]) == 0
+    seg = ["rooms", "segment", "--uniform"]
+    assert main([*seg, str(runs[0]), "--rooms", "2", "--out", str(out)]) == 0
     assert json.loads((out / "summary.json").read_text())["classifier"].startswith("uniform")
     capsys.readouterr()
-    assert main(["rooms", "segment", str(runs[0]), "--out", str(out)]) == 2
+    assert main([*seg, str(runs[0]), "--out", str(out)]) == 2
     assert "--rooms" in _one_line_error(capsys)
     # with ground truth and neither --rooms nor a model: the ground truth's room count
     world = str(runs[2] / "world.yaml")
-    assert main(["rooms", "segment", str(runs[2]), "--world", world, "--out", str(out)]) == 0
+    assert main([*seg, str(runs[2]), "--world", world, "--out", str(out)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["rooms_from"] == "ground truth"
     assert summary["rooms_requested"] == summary["scores"]["n_rooms"] == 2
@@ -155,3 +156,29 @@ def test_eval(runs, tmp_path, capsys) -> None:
     rows = {r["experiment"]: r for r in tables["table_5_10"]}
     assert rows["no-camera"]["mean_x100"] < 5.0 and "unavailable" in rows["default"]
     assert tables["table_5_7"]["eigenvalue gap"]["maps"] == 3
+
+
+def test_eval_results_page(runs, tmp_path, capsys) -> None:
+    ds = tmp_path / "all.npz"
+    assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0
+    seg = tmp_path / "seg-run1"
+    world = str(runs[1] / "world.yaml")
+    assert (
+        main(["rooms", "segment", str(runs[1]), "--uniform", "--world", world, "--out", str(seg)])
+        == 0
+    )
+    page = tmp_path / "docs" / "rooms.md"
+    args = ["rooms", "eval", "--dataset", str(ds), "--out", str(tmp_path / "ev")]
+    extra = ["--segmented", str(seg), "--figures", str(seg), "--results-page", str(page)]
+    assert main([*args, *extra]) == 0
+    text = page.read_text()
+    assert text.startswith("# Room segmentation") and "Table 5.10" in text
+    assert "per map" in text and "| run1 | uniform |" in text
+    assert (tmp_path / "docs" / "rooms" / "seg-run1.png").stat().st_size > 0
+    assert "](rooms/seg-run1.png)" in text
+    tables = json.loads((tmp_path / "ev" / "tables.json").read_text())
+    assert [r["map"] for r in tables["per_map"]] == ["run0", "run1", "run2"]
+    assert tables["segmented"][0]["classifier"] == "uniform"
+    capsys.readouterr()
+    assert main([*args, "--figures", str(tmp_path / "nope")]) == 2
+    assert "no such plot" in _one_line_error(capsys)

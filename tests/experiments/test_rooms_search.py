@@ -13,7 +13,7 @@ from floorbot.experiments.rooms_eval import (
     load_dataset,
     node_rooms,
 )
-from floorbot.experiments.rooms_search import GRIDS, evaluate, search
+from floorbot.experiments.rooms_search import GRIDS, evaluate, grid_subset, search
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map
 from floorbot.rooms import compute_edge_features
 
@@ -71,3 +71,23 @@ def test_bad_search_input(dataset) -> None:
     single = type(dataset)(**{**dataset.__dict__, "environments": ["same"] * dataset.n_maps})
     with pytest.raises(InputError, match="two environments"):
         search(single, "default")
+
+
+def test_grid_subsets() -> None:
+    assert grid_subset("fine", limit=5) == GRIDS["fine"][:5]
+    picked = grid_subset("fine", sample=7, sample_seed=3)
+    assert len(set(picked)) == 7 and set(picked) <= set(GRIDS["fine"])
+    order = [GRIDS["fine"].index(c) for c in picked]
+    assert order == sorted(order)  # kept in grid order
+    assert picked == grid_subset("fine", sample=7, sample_seed=3)
+    assert picked != grid_subset("fine", sample=7, sample_seed=4)
+    assert grid_subset("default", sample=5) == GRIDS["default"]
+    with pytest.raises(InputError, match="not both"):
+        grid_subset("fine", limit=2, sample=2)
+    with pytest.raises(InputError, match="at least 1"):
+        grid_subset("fine", sample=0)
+
+
+def test_search_runs_only_the_subset(dataset) -> None:
+    results = search(dataset, "fine", "no-camera", limit=2)
+    assert {(r.C, r.gamma, r.border_weight, r.rho) for r in results} == set(GRIDS["fine"][:2])

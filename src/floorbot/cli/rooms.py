@@ -9,11 +9,15 @@
 * ``floorbot rooms search --dataset FILE --grid GRID [--features SET] [--jobs N]
   [--scheduler ADDRESS]`` — the leave-one-environment-out parameter search (Tables 5.4-5.6,
   5.9/5.10) ranked by mean held-out impurity, with the uniform baseline beside it;
-* ``floorbot rooms eval --dataset FILE --out DIR [--grid GRID]`` — Tables 5.1, 5.3, 5.7 and
-  5.10 on the dataset beside the dissertation's (``tables.md``, ``tables.json``);
-* ``floorbot rooms segment MAP [--rooms M] [--model FILE] [--world WORLD] --out DIR`` — segment
-  one map; writes ``node_rooms.csv``, ``rooms.png`` and ``summary.json`` (rooms found and, with
-  ground truth, impurity, precision and recall).
+* ``floorbot rooms eval --dataset FILE --out DIR [--grid GRID] [--segmented DIR...]
+  [--figures DIR...] [--results-page PAGE]`` — Tables 5.1, 5.3, 5.7 and 5.10 on the dataset
+  beside the dissertation's, the held-out impurity per map, and a table of ``rooms segment``
+  outputs (``tables.md``, ``tables.json``; with ``--results-page`` also the results page, e.g.
+  ``docs/results/rooms.md``, showing the ``--figures`` directories' plots);
+* ``floorbot rooms segment MAP [--rooms M] [--model FILE | --uniform] [--world WORLD] --out DIR``
+  — segment one map with a model file, the shipped default model, or the uniform baseline;
+  writes ``node_rooms.csv``, ``rooms.png`` and ``summary.json`` (rooms found and, with ground
+  truth, impurity, precision and recall).
 
 MAP is a map file or a cleaning run's directory holding ``map.sqlite``.
 """
@@ -26,8 +30,10 @@ from pathlib import Path
 
 import numpy as np
 
-from floorbot.atomic import atomic_write_json, atomic_write_text
+from floorbot.atomic import atomic_write_bytes, atomic_write_json, atomic_write_text
+from floorbot.cli.db import add_results_page
 from floorbot.errors import InputError
+from floorbot.experiments.results_page import write_results_page
 from floorbot.experiments.rooms_eval import (
     TRUTH_FILE,
     build_dataset,
@@ -44,12 +50,14 @@ from floorbot.experiments.rooms_report import build_report, report_markdown, wri
 from floorbot.experiments.rooms_search import GRIDS, evaluate, search
 from floorbot.mapping import load_map
 from floorbot.rooms import (
+    DEFAULT_MODEL_PATH,
     FEATURE_NAMES,
     FEATURE_SETS,
     BorderClassifier,
     NodeCountRoomCount,
     RoomModel,
     compute_edge_features,
+    load_default_model,
     load_model,
     save_model,
     segment_features,
@@ -117,14 +125,27 @@ def _search(args: argparse.Namespace) -> int:
     ds, _ = load_dataset(args.dataset)
     t0 = time.perf_counter()
     results = search(
-        ds, args.grid, args.features, n_jobs=args.jobs, scheduler=args.scheduler, progress=True
+        ds,
+        args.grid,
+        args.features,
+        n_jobs=args.jobs,
+        scheduler=args.scheduler,
+        progress=True,
+        limit=args.limit,
+        sample=args.sample,
+        sample_seed=args.sample_seed,
     )
     wall = time.perf_counter() - t0
     uniform = evaluate(ds, None)
+    subset = ""
+    if len(results) < len(GRIDS[args.grid]):
+        how = f"first {args.limit}" if args.limit else f"sample of seed {args.sample_seed}"
+        subset = f" of {len(GRIDS[args.grid])} ({how})"
     print(
-        f"{args.grid} grid, {len(results)} combinations, features {args.features}, "
+        f"{args.grid} grid, {len(results)} combinations{subset}, features {args.features}, "
         f"{ds.n_maps} maps in {len(set(ds.environments))} environments: {wall:.1f} s wall "
-        f"({args.jobs} jobs{', ' + args.scheduler if args.scheduler else ''})"
+        f"({args.jobs} jobs{', ' + args.scheduler if args.scheduler else ''}), "
+        f"{wall / len(results):.1f} s per combination"
     )
     print(f"{'log2 C':>7} {'log2 g':>7} {'w':>4} {'rho':>5} {'mean x100':>10} {'median x100':>12}")
     for r in results[: args.top]:
@@ -139,6 +160,10 @@ def _search(args: argparse.Namespace) -> int:
             args.out,
             {
                 "grid": args.grid,
+                "grid_size": len(GRIDS[args.grid]),
+                "limit": args.limit,
+                "sample": args.sample,
+                "sample_seed": args.sample_seed,
                 "features": args.features,
                 "wall_seconds": wall,
                 "jobs": args.jobs,
@@ -162,17 +187,37 @@ def _search(args: argparse.Namespace) -> int:
 
 def _eval(args: argparse.Namespace) -> int:
     ds, _ = load_dataset(args.dataset)
-    report = build_report(ds, args.grid, n_jobs=args.jobs, scheduler=args.scheduler)
+    figures = [Path(d) / "rooms.png" for d in args.figures]
+    for f in figures:
+        if not f.is_file():
+            raise InputError(str(f), "no such plot; run 'floorbot rooms segment' first")
+    report = build_report(
+        ds, args.grid, n_jobs=args.jobs, scheduler=args.scheduler, segmented=args.segmented
+    )
     path = write_report(report, args.out)
     print(report_markdown(report))
     print(f"written: {path}")
+    if args.results_page:
+        # the plots are all called rooms.png: copy each under its directory's name first
+        named = []
+        for f in figures:
+            dst = Path(args.out) / "figures" / f"{f.parent.name}.png"
+            atomic_write_bytes(dst, f.read_bytes())
+            named.append(dst)
+        page = write_results_page(
+            args.results_page,
+            "Room segmentation (Chapter 5): `floorbot rooms eval`",
+            path.read_text(encoding="utf-8"),
+            named,
+        )
+        print(f"written: {page}")
     return 0
 
 
 def _segment(args: argparse.Namespace) -> int:
     path = map_path(args.map)
     loaded = load_map(path)
-    model = load_model(args.model) if args.model else None
+    model = None if args.uniform else load_model(args.model) if args.model else load_default_model()
     params = model.feature_params if model else None
     t0 = time.perf_counter()
     features = compute_edge_features(loaded.topo, loaded.obstacles, params)
@@ -225,6 +270,9 @@ def _segment(args: argparse.Namespace) -> int:
         "rooms_estimated": rooms_from == "model estimate",
         "rooms_from": rooms_from,
         "classifier": "uniform (no classifier)" if model is None else "BorderClassifier",
+        "model_file": None
+        if model is None
+        else str(Path(args.model).resolve() if args.model else DEFAULT_MODEL_PATH),
         "model_params": model.classifier.get_params() if model else None,
         "predicted_border_edges": int(seg.predicted_border.sum()),
         "unclassified_edges": seg.n_unclassified_edges,
@@ -292,6 +340,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     se.add_argument("--jobs", type=int, default=1, help="joblib workers (default 1)")
     se.add_argument("--scheduler", help="dask.distributed scheduler address (default: local)")
     se.add_argument("--top", type=int, default=8, help="rows to print (default 8)")
+    sub_grid = se.add_mutually_exclusive_group()
+    sub_grid.add_argument("--limit", type=int, help="run only the grid's first K combinations")
+    sub_grid.add_argument("--sample", type=int, help="run K combinations drawn at random")
+    se.add_argument("--sample-seed", type=int, default=0, help="seed of --sample (default 0)")
     se.add_argument("--out", help="write all results as JSON")
     se.set_defaults(func=_search)
 
@@ -305,6 +357,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     ev.add_argument("--jobs", type=int, default=1, help="joblib workers for --grid (default 1)")
     ev.add_argument("--scheduler", help="dask.distributed scheduler address for --grid")
+    ev.add_argument(
+        "--segmented",
+        nargs="+",
+        default=[],
+        metavar="DIR",
+        help="'rooms segment' output directories (with ground truth) to tabulate",
+    )
+    ev.add_argument(
+        "--figures",
+        nargs="+",
+        default=[],
+        metavar="DIR",
+        help="'rooms segment' output directories whose rooms.png the results page shows",
+    )
+    add_results_page(ev)
     ev.set_defaults(func=_eval)
 
     sg = rsub.add_parser("segment", help="segment one map into rooms")
@@ -314,7 +381,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=int,
         help="room count m (default: the model's estimate, else the ground truth's with --world)",
     )
-    sg.add_argument("--model", help="model file (default: the uniform baseline, no classifier)")
+    which = sg.add_mutually_exclusive_group()
+    which.add_argument("--model", help="model file (default: the shipped default model)")
+    which.add_argument(
+        "--uniform",
+        action="store_true",
+        help="the uniform baseline of Section 5.3.3 (weights 1 / l, no classifier)",
+    )
     sg.add_argument("--world", help="world for ground truth and the plot's walls")
     sg.add_argument("--truth", help=f"node truth CSV (default: {TRUTH_FILE} beside the map)")
     sg.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")

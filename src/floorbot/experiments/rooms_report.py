@@ -16,8 +16,10 @@ The dissertation's values are the constants below, copied from the shared refere
 
 from __future__ import annotations
 
+import json
 import math
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -64,6 +66,8 @@ class Report:
     n_maps: int
     n_environments: int
     n_edges: int
+    per_map: list[dict[str, Any]] = field(default_factory=list)
+    segmented: list[dict[str, Any]] = field(default_factory=list)
 
 
 def _table_5_1(ds: Dataset) -> dict[str, float]:
@@ -152,11 +156,38 @@ def _table_5_7(ds: Dataset) -> dict[str, dict[str, float]]:
     return out
 
 
-def _table_5_10(
-    ds: Dataset, grid: str | None, n_jobs: int, scheduler: str | None
+def held_out_order(ds: Dataset) -> list[int]:
+    """Map indices in the order :func:`~floorbot.experiments.rooms_search.evaluate` lists their
+    impurities (environments in first-seen order, maps of one environment in dataset order)."""
+    envs = np.asarray(ds.environments)
+    return [int(k) for env in dict.fromkeys(ds.environments) for k in np.flatnonzero(envs == env)]
+
+
+def _per_map(
+    ds: Dataset, uniform: tuple[float, ...], default: tuple[float, ...] | None
 ) -> list[dict[str, Any]]:
     rows = []
+    for i, k in enumerate(held_out_order(ds)):
+        rows.append(
+            {
+                "map": ds.map_names[k],
+                "environment": ds.environments[k],
+                "nodes": int(ds.n_nodes[k]),
+                "rooms": int(ds.n_rooms[k]),
+                "border_edges": int(ds.y[ds.map_edges(k)].sum()),
+                "uniform_x100": 100 * uniform[i],
+                "default_x100": 100 * default[i] if default is not None else math.nan,
+            }
+        )
+    return rows
+
+
+def _table_5_10(
+    ds: Dataset, grid: str | None, n_jobs: int, scheduler: str | None
+) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    rows = []
     uniform = evaluate(ds, None)
+    default: tuple[float, ...] | None = None
     rows.append(
         {
             "experiment": "uniform",
@@ -189,23 +220,75 @@ def _table_5_10(
             median_x100=100 * res.median,
         )
         rows.append(row)
+        if name == "default":
+            default = res.impurities
+    return rows, _per_map(ds, uniform.impurities, default)
+
+
+def read_segmented(dirs: Sequence[str | Path]) -> list[dict[str, Any]]:
+    """One row per ``floorbot rooms segment`` output directory (its ``summary.json``; the
+    scores need ground truth, i.e. ``--world`` or ``--truth``)."""
+    rows = []
+    for d in dirs:
+        path = Path(d) / "summary.json"
+        try:
+            summary = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise InputError(
+                str(path), "no such file; run 'floorbot rooms segment' first"
+            ) from None
+        except (OSError, ValueError) as exc:
+            raise InputError(str(path), f"not a segmentation summary ({exc})") from None
+        scores = summary.get("scores")
+        if not isinstance(scores, dict):
+            raise InputError(str(path), "no scores: segment with --world for ground truth")
+        rows.append(
+            {
+                "dir": Path(d).name,
+                "map": Path(str(summary.get("map", ""))).parent.name,
+                "world": summary.get("world", ""),
+                "classifier": "uniform" if summary.get("model_params") is None else "model",
+                "nodes": summary.get("nodes"),
+                "rooms_truth": scores["n_rooms"],
+                "rooms_requested": summary.get("rooms_requested"),
+                "rooms_from": summary.get("rooms_from"),
+                **{k: scores[k] for k in _SCORE_KEYS},
+            }
+        )
     return rows
 
 
+_SCORE_KEYS = (
+    "impurity",
+    "precision_pooled",
+    "recall_pooled",
+    "precision_per_segment",
+    "recall_per_segment",
+)
+
+
 def build_report(
-    ds: Dataset, grid: str | None = None, n_jobs: int = 1, scheduler: str | None = None
+    ds: Dataset,
+    grid: str | None = None,
+    n_jobs: int = 1,
+    scheduler: str | None = None,
+    segmented: Sequence[str | Path] = (),
 ) -> Report:
-    """All tables for a dataset (see the module docstring)."""
+    """All tables for a dataset (see the module docstring), and a table of the segmentations in
+    the ``floorbot rooms segment`` output directories ``segmented`` (e.g. unseen maps)."""
     if len(set(ds.environments)) < 2:
         raise InputError("dataset", "the tables need maps of at least two environments")
+    table_5_10, per_map = _table_5_10(ds, grid, n_jobs, scheduler)
     return Report(
         table_5_1=_table_5_1(ds),
         table_5_3=_table_5_3(ds),
         table_5_7=_table_5_7(ds),
-        table_5_10=_table_5_10(ds, grid, n_jobs, scheduler),
+        table_5_10=table_5_10,
         n_maps=ds.n_maps,
         n_environments=len(set(ds.environments)),
         n_edges=len(ds.y),
+        per_map=per_map,
+        segmented=read_segmented(segmented),
     )
 
 
@@ -270,7 +353,60 @@ def report_markdown(r: Report) -> str:
             f"| {row['experiment']} | {p} | {mean} | {_f(row.get('median_x100'))} | "
             f"{row['thesis_mean_x100']} | {row['thesis_median_x100']} |"
         )
+    if r.per_map:
+        lines += [
+            "",
+            "### Held-out impurity x100 per map (uniform and default rows of Table 5.10)",
+            "",
+            "| map | environment | nodes | rooms | border edges | uniform | default |",
+            "|---|---|---:|---:|---:|---:|---:|",
+        ]
+        for row in r.per_map:
+            lines.append(
+                f"| {row['map']} | {row['environment']} | {row['nodes']} | {row['rooms']} | "
+                f"{row['border_edges']} | {_f(row['uniform_x100'])} | {_f(row['default_x100'])} |"
+            )
+    if r.segmented:
+        lines += _segmented_markdown(r.segmented)
     return "\n".join(lines) + "\n"
+
+
+def _segmented_markdown(rows: list[dict[str, Any]]) -> list[str]:
+    lines = [
+        "",
+        "## Segmented maps (`floorbot rooms segment`)",
+        "",
+        "Impurity x100; precision and recall of the ipa_room_segmentation measures on the nodes, "
+        "pooled (size-weighted: pooled precision = purity) and per segment / per room "
+        "(unweighted means).",
+        "",
+        "| map | classifier | nodes | rooms (truth / requested) | impurity | P pooled | "
+        "R pooled | P per segment | R per room |",
+        "|---|---|---:|---|---:|---:|---:|---:|---:|",
+    ]
+    for row in rows:
+        lines.append(
+            f"| {row['map']} | {row['classifier']} | {row['nodes']} | {row['rooms_truth']} / "
+            f"{row['rooms_requested']} ({row['rooms_from']}) | {100 * row['impurity']:.2f} | "
+            f"{row['precision_pooled']:.3f} | {row['recall_pooled']:.3f} | "
+            f"{row['precision_per_segment']:.3f} | {row['recall_per_segment']:.3f} |"
+        )
+    lines += [
+        "",
+        "| classifier | maps | mean impurity | median impurity | P pooled | R pooled | "
+        "P per segment | R per room |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for clf in dict.fromkeys(row["classifier"] for row in rows):
+        sel = [row for row in rows if row["classifier"] == clf]
+        imp = np.array([row["impurity"] for row in sel])
+        means = [float(np.mean([row[k] for row in sel])) for k in _SCORE_KEYS[1:]]
+        lines.append(
+            f"| {clf} | {len(sel)} | {100 * imp.mean():.2f} | {100 * np.median(imp):.2f} | "
+            + " | ".join(f"{m:.3f}" for m in means)
+            + " |"
+        )
+    return lines
 
 
 def write_report(r: Report, out_dir: str | Path) -> Path:

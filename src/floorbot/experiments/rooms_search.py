@@ -148,6 +148,32 @@ def _backend(scheduler: str | None) -> Iterator[None]:
         yield
 
 
+def grid_subset(
+    grid: str, *, limit: int | None = None, sample: int | None = None, sample_seed: int = 0
+) -> list[tuple[float, float, float, float]]:
+    """The combinations of ``grid`` to run: all, the first ``limit``, or ``sample`` of them drawn
+    without replacement (``numpy.random.default_rng(sample_seed)``, kept in grid order).
+
+    A subset measures the per-combination cost on real data and probes part of a grid that
+    would not fit in the time available; its best combination is the best *of the subset*.
+    """
+    if grid not in GRIDS:
+        raise InputError("--grid", f"unknown grid {grid!r}; expected one of {sorted(GRIDS)}")
+    combos = GRIDS[grid]
+    if limit is not None and sample is not None:
+        raise InputError("--limit", "give --limit or --sample, not both")
+    for name, k in (("--limit", limit), ("--sample", sample)):
+        if k is not None and k < 1:
+            raise InputError(name, f"must be at least 1, got {k}")
+    if limit is not None:
+        return combos[:limit]
+    if sample is not None and sample < len(combos):
+        rng = np.random.default_rng(sample_seed)
+        picked = np.sort(rng.choice(len(combos), size=sample, replace=False))
+        return [combos[int(i)] for i in picked]
+    return combos
+
+
 def search(
     ds: Dataset,
     grid: str,
@@ -157,16 +183,18 @@ def search(
     scheduler: str | None = None,
     seed: int = 0,
     progress: bool = False,
+    limit: int | None = None,
+    sample: int | None = None,
+    sample_seed: int = 0,
 ) -> list[SearchResult]:
-    """Run a grid; results sorted by mean held-out impurity (best first)."""
-    if grid not in GRIDS:
-        raise InputError("--grid", f"unknown grid {grid!r}; expected one of {sorted(GRIDS)}")
+    """Run a grid (or the subset :func:`grid_subset` picks); results sorted by mean held-out
+    impurity (best first)."""
+    combos = grid_subset(grid, limit=limit, sample=sample, sample_seed=sample_seed)
     if feature_set not in FEATURE_SETS:
         raise InputError("--features", f"unknown feature set {feature_set!r}")
     if len(set(ds.environments)) < 2:
         raise InputError("dataset", "leave-one-environment-out needs maps of two environments")
     features = FEATURE_SETS[feature_set]
-    combos = GRIDS[grid]
     with _backend(scheduler):
         results = joblib.Parallel(n_jobs=n_jobs)(
             joblib.delayed(evaluate)(ds, c, features, seed)

@@ -27,9 +27,11 @@ from floorbot.rooms.measures import (
     segmentation_scores,
 )
 from floorbot.rooms.model import (
+    DEFAULT_MODEL_PATH,
     MODEL_FORMAT,
     MODEL_SCHEMA_VERSION,
     RoomModel,
+    load_default_model,
     load_model,
     save_model,
 )
@@ -47,6 +49,7 @@ from floorbot.rooms.passage import dense_mask, node_point_sets, passage_widths
 from floorbot.rooms.segment import Segmentation, classified_weights, segment_features
 
 __all__ = [
+    "DEFAULT_MODEL_PATH",
     "FEATURE_NAMES",
     "FEATURE_SETS",
     "IMAGE_FEATURES",
@@ -77,6 +80,7 @@ __all__ = [
     "impurity",
     "laplacian_eigen",
     "line_angle_distance",
+    "load_default_model",
     "load_model",
     "node_point_sets",
     "passage_widths",

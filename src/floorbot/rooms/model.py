@@ -24,6 +24,10 @@ from floorbot.rooms.clustering import NodeCountRoomCount
 from floorbot.rooms.params import FeatureParams
 
 MODEL_FORMAT = "floorbot-rooms-model"
+#: The default model shipped as package data: Table 5.5's parameters (C = gamma = 2^-3, w = 40,
+#: rho = 60) trained on all training maps (``docs/rooms.md``, "Default model", says how it was
+#: built and how to rebuild it).
+DEFAULT_MODEL_PATH = Path(__file__).resolve().parent / "data" / "default-model.joblib"
 #: Bump when the pickled contents change shape; older files are refused with a clear message.
 MODEL_SCHEMA_VERSION = 1
 
@@ -64,6 +68,22 @@ def save_model(model: RoomModel, path: str | Path) -> None:
     buf = io.BytesIO()
     joblib.dump(payload, buf)
     atomic_write_bytes(Path(path), buf.getvalue())
+
+
+def load_default_model() -> RoomModel:
+    """The shipped default model (:data:`DEFAULT_MODEL_PATH`).
+
+    Raises
+    ------
+    InputError
+        The package holds no default model (e.g. removed from an installation).
+    """
+    if not DEFAULT_MODEL_PATH.is_file():
+        raise InputError(
+            str(DEFAULT_MODEL_PATH),
+            "no default model in this installation; pass --model FILE (floorbot rooms train)",
+        )
+    return load_model(DEFAULT_MODEL_PATH)
 
 
 def load_model(path: str | Path) -> RoomModel:
