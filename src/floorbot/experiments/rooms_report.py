@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -186,11 +187,13 @@ def _table_5_10(
     ds: Dataset, grid: str | None, n_jobs: int, scheduler: str | None
 ) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
     rows = []
+    t0 = time.perf_counter()
     uniform = evaluate(ds, None)
     default: tuple[float, ...] | None = None
     rows.append(
         {
             "experiment": "uniform",
+            "seconds": time.perf_counter() - t0,
             "mean_x100": 100 * uniform.mean,
             "median_x100": 100 * uniform.median,
             "thesis_mean_x100": TABLE_5_10_UNIFORM[0],
@@ -210,11 +213,13 @@ def _table_5_10(
             row["unavailable"] = "no edge has all features of this set"
             rows.append(row)
             continue
+        t0 = time.perf_counter()
         if grid is None:
             res = evaluate(ds, (2.0 ** ref[0], 2.0 ** ref[1], ref[2], ref[3]), features)
         else:
             res = search(ds, grid, name, n_jobs=n_jobs, scheduler=scheduler)[0]
         row.update(
+            seconds=time.perf_counter() - t0,
             params=[math.log2(res.C), math.log2(res.gamma), res.border_weight, res.rho],
             mean_x100=100 * res.mean,
             median_x100=100 * res.median,
@@ -342,8 +347,12 @@ def report_markdown(r: Report) -> str:
         "",
         "## Table 5.10: held-out impurity x100",
         "",
-        "| experiment | log2 C, log2 gamma, w, rho | mean | median | thesis mean | thesis median |",
-        "|---|---|---:|---:|---:|---:|",
+        "Each row is one leave-one-environment-out evaluation (one SVC training per environment, "
+        "every map segmented); *wall s* is its wall time, i.e. the cost of one search combination.",
+        "",
+        "| experiment | log2 C, log2 gamma, w, rho | mean | median | thesis mean | thesis median "
+        "| wall s |",
+        "|---|---|---:|---:|---:|---:|---:|",
     ]
     for row in r.table_5_10:
         params = row.get("params")
@@ -351,7 +360,8 @@ def report_markdown(r: Report) -> str:
         mean = row.get("unavailable") or _f(row.get("mean_x100"))
         lines.append(
             f"| {row['experiment']} | {p} | {mean} | {_f(row.get('median_x100'))} | "
-            f"{row['thesis_mean_x100']} | {row['thesis_median_x100']} |"
+            f"{row['thesis_mean_x100']} | {row['thesis_median_x100']} | "
+            f"{_f(row.get('seconds'), 0)} |"
         )
     if r.per_map:
         lines += [
