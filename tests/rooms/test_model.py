@@ -8,14 +8,19 @@ import pytest
 
 from floorbot.errors import InputError
 from floorbot.rooms import (
+    FEATURE_NAMES,
     FEATURE_SETS,
     MODEL_FORMAT,
     BorderClassifier,
     NodeCountRoomCount,
     RoomModel,
+    impurity,
+    load_default_model,
     load_model,
     save_model,
+    segment_features,
 )
+from floorbot.rooms import model as model_module
 
 NAMES = FEATURE_SETS["no-camera"]
 
@@ -47,3 +52,25 @@ def test_bad_files(tmp_path) -> None:
     )
     with pytest.raises(InputError, match="no fitted"):
         load_model(tmp_path / "unfitted")
+
+
+def test_shipped_default_model_segments_a_map(rendered_map) -> None:
+    model = load_default_model()
+    clf = model.classifier
+    assert (clf.C, clf.gamma, clf.border_weight, clf.rho) == (2.0**-3, 2.0**-3, 40.0, 60.0)
+    assert clf.features == FEATURE_NAMES and model.room_count is not None
+    assert len(model.trained_on) == 29  # the training maps of docs/rooms.md
+    # the three-room synthetic map, images only at the door edges' nodes and 24 others
+    seg = segment_features(rendered_map.features, 3, clf)
+    assert len(np.unique(seg.labels)) == 3
+    assert impurity(seg.labels, rendered_map.rooms) < 0.05
+    complete = rendered_map.features.complete_rows(FEATURE_NAMES)
+    assert not seg.predicted_border[~complete].any()  # incomplete edges keep 1 / l
+    found = seg.predicted_border[complete & (rendered_map.border == 1)]
+    assert found.mean() >= 0.5, f"{int(found.sum())} of {len(found)} door edges found"
+
+
+def test_missing_default_model_is_one_clear_error(tmp_path, monkeypatch) -> None:
+    monkeypatch.setattr(model_module, "DEFAULT_MODEL_PATH", tmp_path / "none.joblib")
+    with pytest.raises(InputError, match="no default model"):
+        model_module.load_default_model()

@@ -11,10 +11,10 @@ Single-threaded (OpenCV, numba and BLAS on one thread), medians:
 * segmentation with a trained classifier (classification + normalised cut, m = 4; target <= 2 s).
 
 ``--map RUN`` benchmarks a real map instead (a ``floorbot clean --images nodes`` run directory or
-map file, e.g. Sim1's ~3 000 nodes): the features of the loaded map with the same split, the
-map's loading once, and segmentation with the shipped default model (``--model FILE`` for
-another), m = the ground truth's room count when the run's ``node_truth.csv`` and
-``world.yaml`` are beside the map, else ``--rooms``.
+map file, e.g. Sim1's ~3 000 nodes): the features of the loaded map (images decoded when loading,
+``load_map(images="eager")``, timed once) with the same split, and segmentation with the
+shipped default model (``--model FILE`` for another), m = the ground truth's room count when the
+run's ``node_truth.csv`` and ``world.yaml`` are beside the map, else ``--rooms``.
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def main(repeats: int | None = None, argv: Sequence[str] | None = None) -> None:
 def _run_map(spec: str, model_file: str | None, rooms: int, repeats: int) -> None:
     path = map_path(spec)
     t0 = time.perf_counter()
-    loaded = load_map(path)
+    loaded = load_map(path, images="eager")  # decoded once here, not inside the timed features
     load_ms = (time.perf_counter() - t0) * 1000
     topo, obstacles = loaded.topo, loaded.obstacles
     model = load_model(model_file) if model_file else load_default_model()
@@ -113,7 +113,7 @@ def _run_map(spec: str, model_file: str | None, rooms: int, repeats: int) -> Non
         ),
     ]
     print(format_table(f"rooms: features and segmentation of {path} (one core)", rows))
-    print(f"\nload_map (PNG decoding of every image included, once): {load_ms:.0f} ms")
+    print(f"\nload_map, images eager (PNG decoding of every image, once): {load_ms:.0f} ms")
     print(f"per node (features, loaded map): {rows[0].ours.median_ms / n:.2f} ms")
 
 
