@@ -407,14 +407,13 @@ def _segmented_markdown(rows: list[dict[str, Any]]) -> list[str]:
         "P per segment | R per room |",
         "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    for clf in dict.fromkeys(row["classifier"] for row in rows):
-        sel = [row for row in rows if row["classifier"] == clf]
+    for clf, rooms_from in dict.fromkeys((row["classifier"], row["rooms_from"]) for row in rows):
+        sel = [row for row in rows if (row["classifier"], row["rooms_from"]) == (clf, rooms_from)]
         imp = np.array([row["impurity"] for row in sel])
         means = [float(np.mean([row[k] for row in sel])) for k in _SCORE_KEYS[1:]]
         lines.append(
-            f"| {clf} | {len(sel)} | {100 * imp.mean():.2f} | {100 * np.median(imp):.2f} | "
-            + " | ".join(f"{m:.3f}" for m in means)
-            + " |"
+            f"| {clf}, m from {rooms_from} | {len(sel)} | {100 * imp.mean():.2f} | "
+            f"{100 * np.median(imp):.2f} | " + " | ".join(f"{m:.3f}" for m in means) + " |"
         )
     return lines
 
