@@ -87,3 +87,18 @@ def pytest_terminal_summary(terminalreporter: pytest.TerminalReporter) -> None:
         terminalreporter.section("floorbot measurements")
         for line in _LINES:
             terminalreporter.write_line(line)
+
+
+@pytest.fixture
+def dark_room():
+    """A closed 3 x 3 m room without lights or windows: no light reaches the lens anywhere."""
+    from floorbot.geometry import Pose2D
+    from floorbot.world.model import Room, Wall, World
+
+    return World(
+        "dark-room",
+        (Wall((0.0, 0.0), (3.0, 0.0)), Wall((3.0, 0.0), (3.0, 3.0)),
+         Wall((3.0, 3.0), (0.0, 3.0)), Wall((0.0, 3.0), (0.0, 0.0))),
+        Pose2D(1.5, 1.5, 0.0),
+        rooms=(Room("r", "room", ((0, 0), (3, 0), (3, 3), (0, 3))),),
+    )  # fmt: skip

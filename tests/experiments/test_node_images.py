@@ -164,18 +164,10 @@ def test_a_minwarping_run_keeps_its_unfolded_views_and_gets_fisheye_images(tmp_p
     assert s["node_images"]["nodes"] == s["nodes"]
 
 
-def test_a_node_without_light_gets_a_black_image():
+def test_a_node_without_light_gets_a_black_image(dark_room):
     """A node where no light reaches the lens (here a world without lights or windows) gets the
     camera's black frame instead of ending the rendering."""
-    from floorbot.world.model import Room, Wall, World
-
-    dark = World(
-        "dark-room",
-        (Wall((0.0, 0.0), (3.0, 0.0)), Wall((3.0, 0.0), (3.0, 3.0)),
-         Wall((3.0, 3.0), (0.0, 3.0)), Wall((0.0, 3.0), (0.0, 0.0))),
-        Pose2D(1.5, 1.5, 0.0),
-        rooms=(Room("r", "room", ((0, 0), (3, 0), (3, 3), (0, 3))),),
-    )  # fmt: skip
+    dark = dark_room
     (im,) = render_node_images(dark, [0], np.array([[1.5, 1.5, 0.0]]), seed=1, workers=1)
     assert im.fisheye.shape == FISHEYE_SHAPE and not im.fisheye.any()
     assert im.unfolded.shape == UNFOLDED_SHAPE

@@ -73,16 +73,10 @@ def test_bad_settings():
         RobotCameraParams(resolution="quarter")
 
 
-def test_a_frame_without_light_is_black_not_an_error():
+def test_a_frame_without_light_is_black_not_an_error(dark_room):
     """No light reaches the lens (here: a world without lights or windows): the camera at its
     largest exposure delivers a black frame, which the pose front end rejects."""
-    dark = World(
-        "dark-room",
-        (Wall((0.0, 0.0), (3.0, 0.0)), Wall((3.0, 0.0), (3.0, 3.0)),
-         Wall((3.0, 3.0), (0.0, 3.0)), Wall((0.0, 3.0), (0.0, 0.0))),
-        Pose2D(1.5, 1.5, 0.0),
-        rooms=(Room("r", "room", ((0, 0), (3, 0), (3, 3), (0, 3))),),
-    )  # fmt: skip
+    dark = dark_room
     camera = RenderedCamera(dark)
     image = camera(dark.home, TiltState(0.0, 0.0, 0.0), 7)
     assert image.dtype == np.uint8 and image.shape == (camera.renderer.camera.height,

@@ -39,7 +39,7 @@ from floorbot.experiments.rooms_eval import (
 )
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map, write_run
 from floorbot.geometry import Pose2D
-from floorbot.mapping import load_map
+from floorbot.mapping import ObstacleMap, TopoMap, load_map
 from floorbot.render import Renderer
 from floorbot.rooms import (
     BorderClassifier,
@@ -95,15 +95,7 @@ def _run_map(spec: str, model_file: str | None, rooms: int, repeats: int) -> Non
             reference_ms=10_000.0,
             reference_label="issue 29 target",
         ),
-        BenchRow("  graph (Algorithm 1)", time_call(lambda: build_room_graph(topo), repeats)),
-        BenchRow(
-            "  cleaned obstacle points (DBSCAN, O'_k)",
-            time_call(lambda: node_point_sets(topo, obstacles, PassageWidthParams()), repeats),
-        ),
-        BenchRow(
-            "  node images (doorway histograms, unfolded copies)",
-            time_call(lambda: _node_images(topo, None, DoorwayParams(), False), repeats),
-        ),
+        *_feature_parts(topo, obstacles, repeats),
         BenchRow(
             f"segmentation, m = {rooms} (default model + normalised cut, "
             f"{int(seg.predicted_border.sum())} border edges)",
@@ -115,6 +107,21 @@ def _run_map(spec: str, model_file: str | None, rooms: int, repeats: int) -> Non
     print(format_table(f"rooms: features and segmentation of {path} (one core)", rows))
     print(f"\nload_map, images eager (PNG decoding of every image, once): {load_ms:.0f} ms")
     print(f"per node (features, loaded map): {rows[0].ours.median_ms / n:.2f} ms")
+
+
+def _feature_parts(topo: TopoMap, obstacles: ObstacleMap, repeats: int) -> list[BenchRow]:
+    """The rows of the features' parts: graph, cleaned obstacle points, node images."""
+    return [
+        BenchRow("  graph (Algorithm 1)", time_call(lambda: build_room_graph(topo), repeats)),
+        BenchRow(
+            "  cleaned obstacle points (DBSCAN, O'_k)",
+            time_call(lambda: node_point_sets(topo, obstacles, PassageWidthParams()), repeats),
+        ),
+        BenchRow(
+            "  node images (doorway histograms, unfolded copies)",
+            time_call(lambda: _node_images(topo, None, DoorwayParams(), False), repeats),
+        ),
+    ]
 
 
 def _run(repeats: int) -> None:
@@ -143,15 +150,7 @@ def _run(repeats: int) -> None:
             reference_ms=10_000.0,
             reference_label="issue 29 target",
         ),
-        BenchRow("  graph (Algorithm 1)", time_call(lambda: build_room_graph(topo), repeats)),
-        BenchRow(
-            "  cleaned obstacle points (DBSCAN, O'_k)",
-            time_call(lambda: node_point_sets(topo, obstacles, PassageWidthParams()), repeats),
-        ),
-        BenchRow(
-            "  node images (doorway histograms, unfolded copies)",
-            time_call(lambda: _node_images(topo, None, DoorwayParams(), False), repeats),
-        ),
+        *_feature_parts(topo, obstacles, repeats),
         BenchRow(
             f"segmentation, m = 4 (classifier + normalised cut, {n_border} border edges)",
             time_call(lambda: segment_features(features, 4, clf), repeats),

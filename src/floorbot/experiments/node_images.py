@@ -45,7 +45,6 @@ from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
 from floorbot.mapping import TopoMap
 from floorbot.progress import progress_bar
-from floorbot.render.exposure import NoLightError
 from floorbot.render.robot_camera import RenderedCamera, RobotCameraParams
 from floorbot.world.model import LIGHTING_SETS, World
 
@@ -144,19 +143,7 @@ class _NodeCamera:
     def render(self, pose: Pose2D, heights: _Heights, seed: int) -> tuple[NDArray[np.uint8], float]:
         t0 = time.perf_counter()
         tilt = self.camera.tilt(heights) if self.params.tilt else (0.0, 0.0)
-        try:
-            image = self.camera.renderer.render(
-                pose,
-                tilt=tilt,
-                lighting=self.params.lighting,
-                seed=seed,
-                quality=self.params.quality,
-            ).image
-        except NoLightError:
-            # no light reaches the lens (a node in an unlit closet): the camera's black frame,
-            # as the robot's camera delivers (render.robot_camera)
-            lens = self.camera.renderer.camera
-            image = np.zeros((lens.height, lens.width), np.uint8)
+        image = self.camera.frame(pose, tilt, seed)  # black where no light reaches the lens
         return image, time.perf_counter() - t0
 
 

@@ -97,23 +97,28 @@ class RenderedCamera:
         )
         return float(alpha), float(beta)
 
-    def __call__(self, pose: Pose2D, heights: WheelHeights, cycle: int) -> NDArray[np.uint8]:
-        """The (H, W) uint8 frame the camera delivers at main-loop cycle ``cycle``."""
-        seed = int(np.random.SeedSequence([self.params.seed, int(cycle)]).generate_state(1)[0])
+    def frame(self, pose: Pose2D, tilt: tuple[float, float], seed: int) -> NDArray[np.uint8]:
+        """The (H, W) uint8 frame at ``pose`` with camera ``tilt`` and sensor-noise ``seed``.
+
+        Where no light reaches the lens (under a bed whose underside the renderer lights by
+        nothing) a camera at its largest exposure delivers a black frame, which the pose front
+        end rejects (too few edge columns); it is counted in :attr:`dark_frames`.
+        """
         self.frames_rendered += 1
         try:
-            result = self.renderer.render(
+            return self.renderer.render(
                 pose,
-                tilt=self.tilt(heights),
+                tilt=tilt,
                 lighting=self.params.lighting,
                 seed=seed,
                 quality=self.params.quality,
-            )
+            ).image
         except NoLightError:
-            # no light reaches the lens (under a bed whose underside the renderer lights by
-            # nothing): a camera at its largest exposure delivers a black frame, which the pose
-            # front end rejects (too few edge columns)
             self.dark_frames += 1
             camera = self.renderer.camera
             return np.zeros((camera.height, camera.width), np.uint8)
-        return result.image
+
+    def __call__(self, pose: Pose2D, heights: WheelHeights, cycle: int) -> NDArray[np.uint8]:
+        """The (H, W) uint8 frame the camera delivers at main-loop cycle ``cycle``."""
+        seed = int(np.random.SeedSequence([self.params.seed, int(cycle)]).generate_state(1)[0])
+        return self.frame(pose, self.tilt(heights), seed)
