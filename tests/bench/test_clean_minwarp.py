@@ -21,4 +21,5 @@ def test_main_runs_min_warping_and_prints_a_split_that_adds_up(tmp_path, capsys)
     table = split_table(summary)
     walls = [float(m) for m in re.findall(r"^\| [^|*]+ \| ([0-9.]+) \|", table, re.M)]
     assert len(walls) == 5  # four parts and the rest
-    assert abs(sum(walls) - summary["wall_time_s"]) < 0.1
+    # each of the five is printed to 0.1 s, so their sum may miss the total by 5 x 0.05 s
+    assert abs(sum(walls) - summary["wall_time_s"]) <= 5 * 0.05 + 1e-9
