@@ -12,7 +12,7 @@ import pytest
 
 from floorbot.camera.calibration import calibrated_robot_camera
 from floorbot.cli.main import main as cli_main
-from floorbot.errors import InputError
+from floorbot.errors import InputError, InvalidPoseError
 from floorbot.experiments.cleaning import (
     MAP_FILE,
     MINWARPING_CORRECTION_EVERY_CYCLES,
@@ -105,6 +105,30 @@ def test_bad_configuration_is_a_typed_error():
         CleanConfig(tilt_correction=True)
     with pytest.raises(InputError):
         CleanConfig(max_minutes=0.0)
+
+
+def test_a_given_start_pose_is_the_home_of_the_run(tmp_path):
+    """--start (Section 5.3.4's maps from a different start): the robot starts there, its map
+    frame is that pose, and it is the home it returns to and the home of the written world."""
+    start = (2.4, 1.6, math.radians(90.0))
+    result = run_clean(small_flat(), CleanConfig(seed=1, max_minutes=0.3, start=start))
+    assert result.world.home == Pose2D(*start)
+    true_first = result.true_poses_at(np.asarray(result.robot.log.cycles[:1]))[0]
+    assert np.hypot(true_first[0] - 2.4, true_first[1] - 1.6) < 0.05
+    s = result.summary()
+    assert s["start"] == [2.4, 1.6, round(start[2], 6)]
+    with pytest.raises(InvalidPoseError):  # the robot's body in the cabinet
+        run_clean(small_flat(), CleanConfig(seed=1, max_minutes=0.3, start=(3.1, 2.1, 0.0)))
+    with pytest.raises(InputError):
+        CleanConfig(start=(1.0, math.nan, 0.0))
+
+
+@pytest.mark.parametrize("text", ["1,2", "a,b,c", "1,2,inf"])
+def test_cli_rejects_a_bad_start_in_one_line(text, tmp_path, capsys):
+    code = cli_main(["clean", "office", "--start", text, "--out", str(tmp_path / "x")])
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--start" in err[0]
 
 
 def test_cli_reports_bad_input_in_one_line(tmp_path, capsys):

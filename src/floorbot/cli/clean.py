@@ -2,8 +2,9 @@
 
 ``floorbot clean WORLD [--seed N] [--vision oracle|minwarping] [--tilt-correction]
 [--images none|nodes] [--workers N] [--max-minutes M] [--no-edge-lanes] [--no-beam-clearing]
---out DIR`` cleans
-``WORLD`` (anything ``floorbot world show`` accepts) from its home pose with the robot of
+[--start X,Y,HEADING_DEG] --out DIR`` cleans
+``WORLD`` (anything ``floorbot world show`` accepts) from its home pose (or ``--start``, in
+world metres and degrees; Section 5.3.4's maps from a different start) with the robot of
 ``floorbot.control`` and writes into ``DIR`` the map file, ``node_truth.csv`` (evaluation only),
 ``summary.json``, ``lanes.png`` (Figures 2.26/2.27), ``nodes_vs_distance.png`` (Figure 2.31) and
 ``coverage.png``. A progress bar shows the simulated time, the nodes and the coverage so far.
@@ -29,6 +30,22 @@ from floorbot.sim.simulator import Simulator
 from floorbot.world.resolve import resolve_world
 
 
+def parse_start(text: str | None) -> tuple[float, float, float] | None:
+    """``X,Y,HEADING_DEG`` (metres, degrees) as (x, y, heading rad), or None."""
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        x, y, deg = (float(v) for v in parts)
+    except ValueError:
+        raise InputError(
+            "--start", f"must be X,Y,HEADING_DEG (three numbers), got {text!r}"
+        ) from None
+    if not all(math.isfinite(v) for v in (x, y, deg)):
+        raise InputError("--start", f"must be finite numbers, got {text!r}")
+    return (x, y, math.radians(deg))
+
+
 def _clean(args: argparse.Namespace) -> int:
     if not (math.isfinite(args.max_minutes) and args.max_minutes > 0):
         raise InputError("--max-minutes", f"must be a positive number, got {args.max_minutes}")
@@ -41,6 +58,7 @@ def _clean(args: argparse.Namespace) -> int:
         max_minutes=args.max_minutes,
         edge_lanes=not args.no_edge_lanes,
         beam_clearing=not args.no_beam_clearing,
+        start=parse_start(args.start),
     )
     world = resolve_world(args.world, seed=args.seed)
     total_s = 60.0 * args.max_minutes
@@ -112,6 +130,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--max-minutes", type=float, default=240.0, help="simulated-time limit (default 240)"
+    )
+    p.add_argument(
+        "--start",
+        default=None,
+        metavar="X,Y,HEADING_DEG",
+        help="start and home pose in the world frame (m, m, deg) instead of the world's home",
     )
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument(

@@ -107,6 +107,9 @@ class CleanConfig:
     # beam clearing (ObstacleMap.clear_beams, our design); False gives the dissertation's
     # obstacle map, where spurious laser points stay once DBSCAN clusters them
     beam_clearing: bool = True
+    # the start (and home) pose (x m, y m, heading rad) in the world frame instead of the
+    # world's home pose: Section 5.3.4's maps "with a different location and initial heading"
+    start: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         if self.vision not in VISION_MODES:
@@ -120,6 +123,9 @@ class CleanConfig:
             raise InputError("--max-minutes", f"must be positive, got {self.max_minutes}")
         if self.tilt_correction and self.vision != "minwarping":
             raise InputError("--tilt-correction", "needs --vision minwarping")
+        st = self.start
+        if st is not None and (len(st) != 3 or not all(math.isfinite(float(v)) for v in st)):
+            raise InputError("--start", f"must be three finite numbers, got {st!r}")
 
 
 @dataclass(eq=False)
@@ -171,6 +177,7 @@ class CleanResult:
             "tilt_correction": self.config.tilt_correction,
             "edge_lanes_enabled": self.config.edge_lanes,
             "beam_clearing": self.config.beam_clearing,
+            "start": [round(home.x, 4), round(home.y, 4), round(home.theta, 6)],
             "coverage": round(cov.coverage, 5),
             "covered_m2": round(cov.covered_m2, 4),
             "reachable_m2": round(cov.reachable_m2, 4),
@@ -310,7 +317,9 @@ def run_clean(
     map_path: str | os.PathLike[str] | None = None,
     progress_images: bool = False,
 ) -> CleanResult:
-    """Clean ``world`` from its home pose until the mission ends or the time limit passes.
+    """Clean ``world`` from its home pose (or ``config.start``, which then is the home the robot
+    returns to and the world written beside the map) until the mission ends or the time limit
+    passes.
 
     BLAS/OpenMP pools are limited to one thread for the run (the per-cycle obstacle clustering
     is small; thread start-up would dominate it, and sweeps run one process per core).
@@ -321,6 +330,8 @@ def run_clean(
     its true pose (:func:`render_true_node_images`; ``progress_images``: a progress bar).
     """
     cfg = config or CleanConfig()
+    if cfg.start is not None:
+        world = replace(world, home=Pose2D(*(float(v) for v in cfg.start)))
     world = shut_entrance_doors(world)
     sim = Simulator(world, sim_params or SimParams(), seed=cfg.seed)
     sim.reachable()  # fail early (typed) if the home pose has no reachable floor
