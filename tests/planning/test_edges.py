@@ -8,7 +8,7 @@ import pytest
 from floorbot.errors import InputError
 from floorbot.geometry import Pose2D
 from floorbot.mapping import LaneKind, ObstacleMap, TopoMap
-from floorbot.planning.edges import EdgeParams, EdgePlanner
+from floorbot.planning.edges import EdgeParams, EdgePlanner, robot_component
 
 W, H = 2.0, 1.2  # inner faces of the box: x in [0, W], y in [0, H]
 
@@ -145,3 +145,28 @@ def test_the_swept_strip_is_the_cleaning_width_wide():
     ys = grid.y0 + (np.flatnonzero(swept[:, col]) + 0.5) * grid.cell
     assert ys.min() >= -0.16 and ys.max() <= 0.16
     assert ys.min() <= -0.13 and ys.max() >= 0.13
+
+
+def test_a_robot_off_the_feasible_set_belongs_to_the_component_it_came_from():
+    labels = np.zeros((40, 40), np.int32)
+    labels[5:35, 15:35] = 1  # the floor's component (600 cells)
+    labels[20, 10:12] = 2  # a two-cell sliver right beside the robot
+    labels[2:4, 2:4] = 3  # a small island
+    trail = np.array([[20, 25], [20, 18], [20, 14], [20, 11], [20, 10]])  # drove in from the floor
+    assert robot_component(labels, (20, 12), trail, 50) == 1  # not the nearer sliver
+    assert robot_component(labels, (20, 20), trail, 50) == 1  # on the floor: its own component
+    assert robot_component(labels, (20, 11), trail, 50) == 1  # in the sliver: where it came from
+    assert robot_component(labels, (20, 11), trail, 2) == 2  # a sliver big enough counts
+    assert robot_component(labels, (20, 12), trail, 2) == 2  # ... and its cells are the latest
+    assert robot_component(labels, (20, 12), trail[:0], 50) == 0  # no trail
+    assert robot_component(labels, (-50, -50), np.array([[3, 3]]), 50) == 0  # island too small
+    assert robot_component(labels, (-50, -50), np.array([[3, 3], [-9, 99]]), 4) == 3
+
+
+def test_the_edge_pass_goes_on_when_the_robot_ends_beside_a_wall():
+    """The last lane ends closer than r_r + clearance to a wall: the edge planner still finds
+    the strips of the whole room (not of a sliver beside the robot)."""
+    topo, obs, traj = _box_map()
+    robot = np.array([W - 0.18, 0.6])  # 18 cm from the right wall: off the feasible centres
+    lane = EdgePlanner(topo, obs).plan(traj, robot)
+    assert lane is not None and lane.gain_m2 > 0.05

@@ -13,7 +13,8 @@ from floorbot.control.behavior import Context
 from floorbot.control.mission import LanePlan
 from floorbot.mapping import LaneKind, ObstacleMap, TopoMap
 from floorbot.planning import LanePlanner, NoLaneLeft
-from floorbot.planning.edges import EdgeParams, EdgePlanner
+from floorbot.planning.edges import EdgeLane, EdgeParams, EdgePlanner
+from floorbot.planning.path import Path
 
 
 class MapPlanner:
@@ -72,15 +73,22 @@ class MapPlanner:
     def next_edge_lane(self, ctx: Context) -> LanePlan | None:
         """The next edge lane (a new part along an uncleaned strip), or None."""
         t0 = time.perf_counter()
-        try:
-            lane = self.edges.plan(ctx.estimated_trajectory(), ctx.pose.xy)
-            if lane is None:
-                return None
+        found: list[Path] = []
+
+        def reachable(lane: EdgeLane) -> bool:
             path = self.paths.plan(ctx.pose.xy, lane.start.xy, goal_node=lane.attach_node)
+            if path is None or path.uses_blocked_edge:
+                return False  # the strip is remembered: the planner tries the next one
+            found.append(path)
+            return True
+
+        try:
+            lane = self.edges.plan(ctx.estimated_trajectory(), ctx.pose.xy, accept=reachable)
         finally:
             self.edge_planning_s += time.perf_counter() - t0
-        if path is None or path.uses_blocked_edge:
-            return self.next_edge_lane(ctx)  # the strip is remembered: try the next one
+        if lane is None:
+            return None
+        path = found[-1]
         self.edge_lanes += 1
         nodes = [int(i) for i in path.nodes] or [lane.attach_node]
         return LanePlan(

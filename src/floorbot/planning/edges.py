@@ -12,7 +12,7 @@ open (Section 2.7); this module is our design, not the dissertation's.
    the DBSCAN of Section 2.3.2.1) and the map nodes are rasterised on a grid.
 2. Feasible robot centres keep ``r_r + clearance`` from every obstacle point and lie within
    ``known_radius_m`` of a node (the explored floor); only the component connected to the
-   robot counts.
+   robot counts (:func:`robot_component`).
 3. The floor the robot could clean is every cell within half the cleaning width of a feasible
    centre; the floor it has cleaned is the orifice (a segment of the cleaning width across the
    centre) swept along its estimated trajectory. Their difference, without the strips of edge
@@ -32,6 +32,7 @@ the edge pass ends: every call either returns a lane with a new strip or nothing
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import cv2
@@ -78,6 +79,11 @@ class EdgeParams:
     lateral_step_m: float = 0.01
     # cost of a lane in metres: travel + length + this per lane (the turns and the approach)
     lane_cost_m: float = 0.5
+    # a robot standing off the feasible centres (closer than r_r + clearance to an obstacle)
+    # or in a smaller component belongs to the component of the latest pose of its trajectory
+    # that lies in a component of at least this area (robot_component): the nearest cells can
+    # be a sliver, a pocket behind a chair leg
+    min_component_m2: float = 0.25
     # obstacle check of the move from the attach node to the lane start: ignore points within
     # 0.6 r_r of the node (Figure 2.8's rule)
     sweep_ignore_factor: float = 0.6
@@ -91,6 +97,7 @@ class EdgeParams:
             "cluster_radius_m",
             "merge_cell_m",
             "lateral_step_m",
+            "min_component_m2",
         ):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
@@ -121,6 +128,11 @@ class EdgeLane:
     gain_m2: float
 
 
+_SweptCache = tuple[
+    tuple[float, float, float, int, int], int, NDArray[np.float64], NDArray[np.uint8]
+]
+
+
 @dataclass
 class _Grid:
     x0: float
@@ -148,6 +160,8 @@ class EdgePlanner:
     _points_cache: tuple[tuple[int, int], NDArray[np.float64], NDArray[np.float64]] | None = field(
         default=None, repr=False
     )
+    # (grid key, kept poses drawn, the first and last of them (2, 3), the raster): see swept
+    _swept_cache: _SweptCache | None = field(default=None, repr=False)
 
     # ------------------------------------------------------------------ rasters
     def _grid(self, trajectory: NDArray[np.float64]) -> _Grid:
@@ -205,11 +219,15 @@ class EdgePlanner:
         return self._points_cache[1], self._points_cache[2]
 
     def swept(self, grid: _Grid, trajectory: NDArray[np.float64]) -> NDArray[np.bool_]:
-        """Cells swept by the orifice along ``trajectory`` ((N, 3) estimated poses)."""
+        """Cells swept by the orifice along ``trajectory`` ((N, 3) estimated poses).
+
+        The estimated trajectory only grows: while the grid stays the same, the raster of the
+        previous call is kept and only the poses since then are drawn (the same cells as
+        drawing all of them).
+        """
         p = self.params
-        img = np.zeros((grid.rows, grid.cols), np.uint8)
         if len(trajectory) == 0:
-            return img.astype(bool)
+            return np.zeros((grid.rows, grid.cols), bool)
         # a pose each time the path grows by 1 cm or the turning by 4 deg (cumulative)
         step = np.hypot(*np.diff(trajectory[:, :2], axis=0).T)
         turn = np.abs(np.remainder(np.diff(trajectory[:, 2]) + math.pi, 2.0 * math.pi) - math.pi)
@@ -218,7 +236,21 @@ class EdgePlanner:
         keep = np.flatnonzero(
             np.concatenate([[True], (np.diff(dist_k) > 0) | (np.diff(turn_k) > 0)])
         )
-        poses = trajectory[keep]
+        key = (grid.x0, grid.y0, grid.cell, grid.rows, grid.cols)
+        c = self._swept_cache
+        first = 0
+        if (
+            c is not None
+            and c[0] == key
+            and c[1] <= len(keep)
+            and np.array_equal(trajectory[keep[[0, c[1] - 1]]], c[2])
+        ):
+            img = c[3]
+            first = c[1] - 1  # the last pose drawn starts the next quad
+        else:
+            img = np.zeros((grid.rows, grid.cols), np.uint8)
+        self._swept_cache = (key, len(keep), trajectory[keep[[0, -1]]].copy(), img)
+        poses = trajectory[keep[first:]]
         h = 0.5 * p.cleaning_width_m
         normal = np.column_stack((-np.sin(poses[:, 2]), np.cos(poses[:, 2])))
         a = grid.px(poses[:, :2] + h * normal)
@@ -236,17 +268,28 @@ class EdgePlanner:
 
     def _tried_mask(self, grid: _Grid) -> NDArray[np.bool_]:
         img = np.zeros((grid.rows, grid.cols), np.uint8)
-        h = 0.5 * self.params.cleaning_width_m
-        for x, y, theta, length in self.tried:
-            u = np.array([math.cos(theta), math.sin(theta)])
-            n = np.array([-u[1], u[0]])
-            s = np.array([x, y])
-            corners = np.array(
-                [s + h * n, s - h * n, s + length * u - h * n, s + length * u + h * n]
-            )
-            px = np.round(grid.px(corners) * 16.0).astype(np.int32)
-            cv2.fillPoly(img, [px], 1, cv2.LINE_8, 4)
+        for strip in self.tried:
+            self._draw_strip(img, grid, strip)
         return img.astype(bool)
+
+    def _strip_mask(self, grid: _Grid, lane: EdgeLane) -> NDArray[np.bool_]:
+        """The cells of ``lane``'s strip, as :meth:`_tried_mask` draws it once tried."""
+        img = np.zeros((grid.rows, grid.cols), np.uint8)
+        s = lane.start
+        self._draw_strip(img, grid, (float(s.x), float(s.y), float(s.theta), float(lane.length_m)))
+        return img.astype(bool)
+
+    def _draw_strip(
+        self, img: NDArray[np.uint8], grid: _Grid, strip: tuple[float, float, float, float]
+    ) -> None:
+        x, y, theta, length = strip
+        h = 0.5 * self.params.cleaning_width_m
+        u = np.array([math.cos(theta), math.sin(theta)])
+        n = np.array([-u[1], u[0]])
+        s = np.array([x, y])
+        corners = np.array([s + h * n, s - h * n, s + length * u - h * n, s + length * u + h * n])
+        px = np.round(grid.px(corners) * 16.0).astype(np.int32)
+        cv2.fillPoly(img, [px], 1, cv2.LINE_8, 4)
 
     # ------------------------------------------------------------------ planning
     def gaps(
@@ -288,64 +331,108 @@ class EdgePlanner:
         centres = (d_obs >= p.robot_radius_m + p.clearance_m) & (d_node <= p.known_radius_m)
         labels, _ = ndimage.label(centres, structure=np.ones((3, 3)))
         rc = np.floor(grid.px(np.asarray(robot_xy, dtype=np.float64)[None, :2]) + 0.5)[0]
-        col, row = int(rc[0]), int(rc[1])
-        lab = 0
-        if 0 <= row < grid.rows and 0 <= col < grid.cols:
-            lab = int(labels[row, col])
-        if lab == 0 and labels.any():
-            # the robot stands off the feasible set (near an obstacle): its nearest component
-            idx = ndimage.distance_transform_edt(
-                labels == 0, return_distances=False, return_indices=True
-            )
-            if 0 <= row < grid.rows and 0 <= col < grid.cols:
-                lab = int(labels[idx[0][row, col], idx[1][row, col]])
+        trail = np.floor(grid.px(traj[:: max(1, p.carve_every)]) + 0.5).astype(np.int64)[:, ::-1]
+        min_cells = math.ceil(p.min_component_m2 / (grid.cell * grid.cell))
+        lab = robot_component(labels, (int(rc[1]), int(rc[0])), trail, min_cells)
         centres = labels == lab if lab else np.zeros(shape, bool)
         d_centre = ndimage.distance_transform_edt(~centres) * grid.cell
         cleanable = (d_centre <= 0.5 * p.cleaning_width_m) & (occ == 0)
         gap = cleanable & ~self.swept(grid, traj) & ~self._tried_mask(grid)
         return grid, gap, centres, d_obs, dense
 
-    def plan(self, trajectory: ArrayLike, robot_xy: ArrayLike) -> EdgeLane | None:
-        """The next edge lane from ``robot_xy`` or None (no gap worth a lane)."""
+    def plan(
+        self,
+        trajectory: ArrayLike,
+        robot_xy: ArrayLike,
+        accept: Callable[[EdgeLane], bool] | None = None,
+    ) -> EdgeLane | None:
+        """The next edge lane from ``robot_xy`` or None (no gap worth a lane).
+
+        Every proposed lane's strip is remembered. A lane with no node to attach to, or one
+        that ``accept`` (e.g. the path planner: can the robot get there?) turns down, is
+        followed by the next best lane of the same gaps without its strip — what planning
+        again would find, since nothing else changed.
+        """
         p = self.params
         if not p.enabled or self.topo.n_nodes == 0:
             return None
         robot = np.asarray(robot_xy, dtype=np.float64)[:2]
         grid, gap, centres, d_obs, dense = self.gaps(trajectory, robot)
+        dist = ndimage.distance_transform_edt(~_robot_cell_mask(grid, robot), return_distances=True)
+        lane_dirs = self._lane_directions()
+        while True:
+            self.last_gap_m2 = float(gap.sum()) * grid.cell * grid.cell
+            lane = self._best_lane(grid, gap, centres, d_obs, dist, lane_dirs, robot)
+            if lane is None:
+                return None
+            self._remember(lane)
+            attach = self._attach_node(lane.start.xy, dense)
+            if attach is not None:
+                out = EdgeLane(lane.start, lane.length_m, attach, lane.gain_m2)
+                if accept is None or accept(out):
+                    return out
+            gap &= ~self._strip_mask(grid, lane)
+
+    def _best_lane(
+        self,
+        grid: _Grid,
+        gap: NDArray[np.bool_],
+        centres: NDArray[np.bool_],
+        d_obs: NDArray[np.float64],
+        dist: NDArray[np.float64],
+        lane_dirs: list[float],
+        robot: NDArray[np.float64],
+    ) -> EdgeLane | None:
+        """The lane of the best ratio over the gap's components (``dist``: cells from the
+        robot's cell), or None if none reaches the thresholds."""
+        p = self.params
         cell_a = grid.cell * grid.cell
-        self.last_gap_m2 = float(gap.sum()) * cell_a
         labels, n = ndimage.label(gap, structure=np.ones((3, 3)))
         if n == 0:
             return None
         sizes = np.bincount(labels.ravel(), minlength=n + 1)
-        lane_dirs = self._lane_directions()
-        best: tuple[float, EdgeLane] | None = None
         objs = ndimage.find_objects(labels)
-        for k in range(1, n + 1):
-            if sizes[k] * cell_a < p.min_gap_m2:
-                continue
-            sl = objs[k - 1]
-            if sl is None:
-                continue
-            comp = _component_xy(grid, labels, k, sl)
+        # A component's lanes gain at most its area, and start within `slack` of one of its
+        # cells (half the orifice and the lateral step, the 2 cm end margin, half the
+        # shortest lane, two cells): `area / (max(0, distance - slack) + lane_cost_m)` bounds
+        # their ratio. Components are searched by decreasing bound until it falls below the
+        # best ratio found, ties going to the lower label as in a search of all of them.
+        slack = (
+            0.5 * p.cleaning_width_m
+            + p.lateral_step_m
+            + 0.02
+            + 0.5 * p.min_length_m
+            + 2.0 * grid.cell
+        )
+        # a lane must gain min_gain_m2 of its component's cells
+        ks = [
+            k
+            for k in range(1, n + 1)
+            if sizes[k] * cell_a >= max(p.min_gap_m2, p.min_gain_m2) and objs[k - 1] is not None
+        ]
+        d_mins = ndimage.minimum(dist, labels, ks) if ks else []
+        bounds: list[tuple[float, int]] = []
+        for k, d_min in zip(ks, d_mins, strict=True):
+            ub = float(sizes[k]) * cell_a / (max(0.0, d_min * grid.cell - slack) + p.lane_cost_m)
+            if ub >= p.min_ratio_m2_per_m:
+                bounds.append((ub, k))
+        bounds.sort(key=lambda b: (-b[0], b[1]))
+        best: tuple[float, int, EdgeLane] | None = None
+        for ub, k in bounds:
+            if best is not None and ub < best[0]:
+                break
+            comp = _component_xy(grid, labels, k, objs[k - 1])
             for cand in self._component_lanes(grid, comp, centres, d_obs, lane_dirs):
                 if cand.gain_m2 < p.min_gain_m2:
                     continue
                 lane = self.orient_from(cand, robot)
                 travel = float(np.hypot(*(lane.start.xy - robot)))
                 ratio = lane.gain_m2 / (travel + lane.length_m + p.lane_cost_m)
-                if best is None or ratio > best[0]:
-                    best = (ratio, lane)
+                if best is None or ratio > best[0] or (ratio == best[0] and k < best[1]):
+                    best = (ratio, k, lane)
         if best is None or best[0] < p.min_ratio_m2_per_m:
             return None
-        lane = best[1]
-        attach = self._attach_node(lane.start.xy, dense)
-        if attach is None:
-            # unreachable from the map: remember the strip so it is not proposed again
-            self._remember(lane)
-            return self.plan(trajectory, robot_xy)
-        self._remember(lane)
-        return EdgeLane(lane.start, lane.length_m, attach, lane.gain_m2)
+        return best[2]
 
     def _remember(self, lane: EdgeLane) -> None:
         s = lane.start
@@ -515,6 +602,47 @@ class EdgePlanner:
             if free >= dist - 1e-6:
                 return int(ids[j])
         return None
+
+
+def robot_component(
+    labels: NDArray[np.int32],
+    robot_rc: tuple[int, int],
+    trail_rc: NDArray[np.int64],
+    min_cells: int,
+) -> int:
+    """The label of the robot's feasible-centre component in ``labels`` ((rows, cols), 0 =
+    infeasible), or 0 for none.
+
+    The component at the robot's cell ``robot_rc`` (row, col) if it has at least
+    ``min_cells`` cells; otherwise (the cell is infeasible or off the grid because the robot
+    stands closer than r_r + clearance to obstacles, as in a narrow slot it drove into, or it
+    stands in a pocket cut off from the floor by a pinch between two obstacles) the component
+    of the latest cell of its trail ``trail_rc`` ((N, 2) rows and columns, oldest first) that
+    lies in a component of at least ``min_cells`` cells: the floor it came from is where it can
+    go back to.
+    """
+    rows, cols = labels.shape
+    sizes = np.bincount(labels.ravel())
+    r, c = robot_rc
+    if 0 <= r < rows and 0 <= c < cols and sizes[labels[r, c]] >= min_cells and labels[r, c]:
+        return int(labels[r, c])
+    t = np.asarray(trail_rc, dtype=np.int64).reshape(-1, 2)
+    ok = (t[:, 0] >= 0) & (t[:, 0] < rows) & (t[:, 1] >= 0) & (t[:, 1] < cols)
+    t = t[ok]
+    if len(t) == 0:
+        return 0
+    lab = labels[t[:, 0], t[:, 1]]
+    big = (lab > 0) & (sizes[lab] >= min_cells)
+    hit = np.flatnonzero(big)
+    return int(lab[hit[-1]]) if len(hit) else 0
+
+
+def _robot_cell_mask(grid: _Grid, robot_xy: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """A grid mask true at the cell nearest to ``robot_xy`` (clipped onto the grid)."""
+    m = np.zeros((grid.rows, grid.cols), bool)
+    cr = np.floor(grid.px(np.asarray(robot_xy, dtype=np.float64)[None, :2]) + 0.5)[0]
+    m[int(np.clip(cr[1], 0, grid.rows - 1)), int(np.clip(cr[0], 0, grid.cols - 1))] = True
+    return m
 
 
 def _component_xy(
