@@ -94,6 +94,15 @@ def test_uniform_baseline_and_errors(runs, tmp_path, capsys) -> None:
     summary = json.loads((out / "summary.json").read_text())
     assert summary["rooms_from"] == "ground truth"
     assert summary["rooms_requested"] == summary["scores"]["n_rooms"] == 2
+    assert summary["min_room_area_m2"] == 2.0
+    # a minimum room area above every room's: the ground truth is one room
+    big = ["--min-room-area", "100", "--rooms", "2"]
+    assert main([*seg, str(runs[2]), "--world", world, *big, "--out", str(out)]) == 0
+    assert json.loads((out / "summary.json").read_text())["scores"]["n_rooms"] == 1
+    capsys.readouterr()
+    bad = ["--min-room-area", "-1", "--rooms", "2"]
+    assert main([*seg, str(runs[2]), "--world", world, *bad, "--out", str(out)]) == 2
+    assert "min_room_area_m2" in _one_line_error(capsys)
     assert (
         main(["rooms", "segment", str(tmp_path / "nope"), "--rooms", "2", "--out", str(out)]) == 2
     )

@@ -7,16 +7,20 @@ import pytest
 
 from floorbot.errors import InputError
 from floorbot.experiments.rooms_eval import (
+    RoomTruthParams,
     build_dataset,
     feature_rocs,
     labelled_map,
     load_dataset,
+    merge_small_rooms,
     node_rooms,
     read_node_truth,
+    truth_rooms,
     world_of,
 )
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map, write_run
 from floorbot.mapping import MapWriter, load_map
+from floorbot.rooms import build_room_graph
 from floorbot.world.io import save_world
 
 
@@ -54,6 +58,75 @@ def test_node_rooms_uses_polygons_then_nearest() -> None:
     assert rooms.tolist() == [0, 1, 0, 1]
 
 
+def _chain(sizes: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    """Rooms of consecutive node blocks along a path graph (one edge between neighbours)."""
+    rooms = np.repeat(np.arange(len(sizes)), sizes)
+    n = len(rooms)
+    return rooms, np.stack([np.arange(n - 1), np.arange(1, n)], axis=1)
+
+
+def test_a_three_node_closet_joins_the_room_it_shares_most_edges_with() -> None:
+    # kitchen (0), bedroom (1), closet (2): the closet's 3 nodes hang off the bedroom by two
+    # edges and touch the kitchen by one
+    rooms = np.array([0] * 6 + [1] * 6 + [2] * 3)
+    edges = np.array(
+        [[i, i + 1] for i in range(5)]
+        + [[i, i + 1] for i in range(6, 11)]
+        + [[5, 6], [12, 13], [13, 14], [10, 12], [11, 13], [0, 14]]
+    )
+    areas = np.array([8.0, 12.0, 0.4])
+    out = merge_small_rooms(rooms, edges, areas, 2.0)
+    assert out.tolist() == [0] * 6 + [1] * 9
+    # the ground truth's border edges follow: the closet's edges to the bedroom are no border
+    assert (out[edges[:, 0]] != out[edges[:, 1]]).sum() == 2  # kitchen-bedroom, kitchen-closet
+
+
+def test_small_rooms_merge_smallest_first_and_through_each_other() -> None:
+    # hall (0, 10 m²) - restroom (1, 1.2 m²) - closet (2, 0.4 m²) at the end of a path: the
+    # closet joins the restroom, the pair (1.6 m²) is still small and joins the hall
+    rooms, edges = _chain([10, 4, 3])
+    out = merge_small_rooms(rooms, edges, np.array([10.0, 1.2, 0.4]), 2.0)
+    assert out.tolist() == [0] * 17
+    # a limit between the two: only the closet merges
+    out = merge_small_rooms(rooms, edges, np.array([10.0, 1.2, 0.4]), 1.0)
+    assert out.tolist() == [0] * 10 + [1] * 7
+
+
+def test_large_rooms_stay_and_the_last_room_is_kept() -> None:
+    rooms, edges = _chain([5, 7, 6])
+    areas = np.array([6.0, 9.0, 3.0])
+    np.testing.assert_array_equal(merge_small_rooms(rooms, edges, areas, 2.0), rooms)
+    np.testing.assert_array_equal(merge_small_rooms(rooms, edges, areas, 0.0), rooms)
+    # every room small: they merge into one room, never into none
+    out = merge_small_rooms(rooms, edges, areas, 100.0)
+    assert len(np.unique(out)) == 1
+    # a small room without edges to any other room stays a room of its own
+    rooms2 = np.array([0, 0, 0, 1, 1])
+    edges2 = np.array([[0, 1], [1, 2], [3, 4]])
+    out2 = merge_small_rooms(rooms2, edges2, np.array([9.0, 0.5]), 2.0)
+    np.testing.assert_array_equal(out2, rooms2)
+
+
+@pytest.mark.parametrize("bad", [-0.5, float("nan"), float("inf"), "2", True])
+def test_room_truth_params_reject_bad_values(bad) -> None:
+    with pytest.raises(InputError, match="min_room_area_m2"):
+        RoomTruthParams(bad)
+
+
+def test_truth_rooms_merges_a_closet_of_a_synthetic_world() -> None:
+    world = rooms_in_a_row((2.0, 2.0, 0.9), depth_m=1.8)  # the last room is 1.62 m²
+    syn = synthetic_map(world, np.random.default_rng(3))
+    graph = build_room_graph(syn.topo)
+    xy = syn.true_poses[:, :2]
+    polygons = node_rooms(world, xy)
+    assert set(polygons.tolist()) == {0, 1, 2}
+    rooms = truth_rooms(world, xy, graph.edges)
+    assert set(rooms.tolist()) == {0, 1}
+    np.testing.assert_array_equal(rooms[polygons != 2], polygons[polygons != 2])
+    unchanged = truth_rooms(world, xy, graph.edges, RoomTruthParams(0.0))
+    np.testing.assert_array_equal(unchanged, polygons)
+
+
 def test_labelled_map_and_rocs(runs) -> None:
     lm = labelled_map(runs[1])
     assert lm.n_rooms == 3 and lm.border.sum() >= 2
@@ -66,11 +139,16 @@ def test_dataset_is_cached(runs, tmp_path) -> None:
     ds, reused = build_dataset(runs, tmp_path / "ds.npz")
     assert not reused and len(ds.map_names) == 2 and ds.n_rooms.tolist() == [2, 3]
     assert ds.X.shape == (len(ds.y), 5) and set(np.unique(ds.edge_map)) == {0, 1}
+    assert ds.n_polygon_rooms.tolist() == [2, 3]
     again, reused = build_dataset(runs, tmp_path / "ds.npz")
     assert reused
     np.testing.assert_array_equal(again.X, ds.X)
     back, key = load_dataset(tmp_path / "ds.npz")
     assert key and back.environments == ds.environments
+    # another ground-truth rule is another dataset: every room of these maps is < 4 m²
+    merged, reused = build_dataset(runs, tmp_path / "ds.npz", truth_params=RoomTruthParams(4.0))
+    assert not reused and merged.n_rooms.tolist() == [1, 1] and merged.y.sum() == 0
+    np.testing.assert_array_equal(merged.X, ds.X)
     with pytest.raises(InputError, match="no such map"):
         build_dataset([tmp_path / "nothing"], tmp_path / "x.npz")
 

@@ -34,7 +34,9 @@ def dataset():
             f = compute_edge_features(syn.topo, syn.obstacles)
             rooms = node_rooms(world, syn.true_poses[:, :2])
             maps.append(
-                LabelledMap(f"m{k}{seed}", world.name, f, rooms, border_labels(f.graph, rooms))
+                LabelledMap(
+                    f"m{k}{seed}", world.name, f, rooms, border_labels(f.graph, rooms), rooms
+                )
             )
     return dataset_from_maps(maps)
 

@@ -34,8 +34,8 @@ from floorbot.experiments.rooms_eval import (
     WORLD_FILE,
     border_labels,
     map_path,
-    node_rooms,
     read_node_truth,
+    truth_rooms,
 )
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map, write_run
 from floorbot.geometry import Pose2D
@@ -81,7 +81,8 @@ def _run_map(spec: str, model_file: str | None, rooms: int, repeats: int) -> Non
     truth, world_file = path.parent / TRUTH_FILE, path.parent / WORLD_FILE
     if truth.is_file() and world_file.is_file():
         true_xy = read_node_truth(truth)[:, :2]
-        rooms = len(np.unique(node_rooms(resolve_world(str(world_file)), true_xy)))
+        world = resolve_world(str(world_file))
+        rooms = len(np.unique(truth_rooms(world, true_xy, features.graph.edges)))
     n = topo.n_nodes
     seg = segment_features(features, rooms, model.classifier)
     rows = [
@@ -139,7 +140,7 @@ def _run(repeats: int) -> None:
     topo, obstacles = syn.topo, syn.obstacles
     n = topo.n_nodes
     features = compute_edge_features(topo, obstacles)  # warm-up (numba compilation)
-    rooms = node_rooms(world, syn.true_poses[:, :2])
+    rooms = truth_rooms(world, syn.true_poses[:, :2], features.graph.edges)
     border = border_labels(features.graph, rooms)
     clf = BorderClassifier().fit(features.values, border)
     n_border = int(clf.predict(features.values).sum())

@@ -36,14 +36,15 @@ from floorbot.errors import InputError
 from floorbot.experiments.results_page import write_results_page
 from floorbot.experiments.rooms_eval import (
     TRUTH_FILE,
+    RoomTruthParams,
     build_dataset,
     feature_rocs,
     labelled_map,
     load_dataset,
     map_path,
-    node_rooms,
     plot_segmentation,
     read_node_truth,
+    truth_rooms,
     world_of,
 )
 from floorbot.experiments.rooms_report import build_report, report_markdown, write_report
@@ -70,12 +71,15 @@ def _fmt(x: float) -> str:
 
 
 def _features(args: argparse.Namespace) -> int:
-    lm = labelled_map(args.map, args.world, truth=args.truth)
+    lm = labelled_map(
+        args.map, args.world, truth=args.truth, truth_params=RoomTruthParams(args.min_room_area)
+    )
     rocs = feature_rocs(lm.features, lm.border)
     g = lm.features.graph
     print(
         f"{lm.name}: {g.n_nodes} nodes, {g.n_edges} edges after Algorithm 1, "
-        f"{int(lm.border.sum())} room-border edges, {lm.n_rooms} rooms ({lm.environment})"
+        f"{int(lm.border.sum())} room-border edges, {lm.n_rooms} rooms "
+        f"({lm.n_polygon_rooms} room polygons; {lm.environment})"
     )
     print(f"{'feature':<14} {'edges':>6} {'border':>6} {'AUC':>6} {'J':>6}   Table 5.3 AUC / J")
     for r in rocs:
@@ -92,7 +96,12 @@ def _features(args: argparse.Namespace) -> int:
 
 
 def _dataset(args: argparse.Namespace) -> int:
-    ds, reused = build_dataset(list(args.maps), args.out, world=args.world)
+    ds, reused = build_dataset(
+        list(args.maps),
+        args.out,
+        world=args.world,
+        truth_params=RoomTruthParams(args.min_room_area),
+    )
     state = "reused (same maps and parameters)" if reused else "written"
     print(
         f"{args.out}: {len(ds.map_names)} maps, {len(ds.y)} edges, {int(ds.y.sum())} border "
@@ -233,7 +242,9 @@ def _segment(args: argparse.Namespace) -> int:
                 str(args.truth or path.parent / TRUTH_FILE),
                 f"{len(true_poses)} nodes, the map has {features.graph.n_nodes}",
             )
-        truth = node_rooms(world, true_poses[:, :2])
+        truth = truth_rooms(
+            world, true_poses[:, :2], features.graph.edges, RoomTruthParams(args.min_room_area)
+        )
     n_rooms = args.rooms
     rooms_from = "--rooms"
     if n_rooms is None:
@@ -241,7 +252,7 @@ def _segment(args: argparse.Namespace) -> int:
             n_rooms = int(model.room_count.predict([loaded.topo.n_nodes])[0])
             rooms_from = "model estimate"
         elif truth is not None:
-            # the operator's count of Table 5.8: the rooms the nodes fall into
+            # the operator's count of Table 5.8: the ground truth's rooms the nodes fall into
             n_rooms = len(np.unique(truth))
             rooms_from = "ground truth"
         else:
@@ -286,6 +297,7 @@ def _segment(args: argparse.Namespace) -> int:
     if truth is not None and world is not None and true_poses is not None:
         summary["scores"] = segmentation_scores(seg.labels, truth).as_dict()
         summary["world"] = world.name
+        summary["min_room_area_m2"] = args.min_room_area
         positions = true_poses[:, :2]
     plot_segmentation(positions, seg.labels, out / "rooms.png", world, title=path.parent.name)
     atomic_write_json(out / "summary.json", summary)
@@ -298,6 +310,17 @@ def _segment(args: argparse.Namespace) -> int:
         )
     print(f"{out}: {summary['rooms']} rooms{extra}")
     return 0
+
+
+def _add_min_room_area(parser: argparse.ArgumentParser) -> None:
+    default = RoomTruthParams().min_room_area_m2
+    parser.add_argument(
+        "--min-room-area",
+        type=float,
+        default=default,
+        metavar="M2",
+        help=f"ground truth: rooms below this floor area join a neighbour (default {default})",
+    )
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -315,12 +338,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     fe.add_argument("map", metavar="MAP", help="map file or cleaning-run directory")
     fe.add_argument("--world", help="world of the run (default: the map's metadata)")
     fe.add_argument("--truth", help=f"node truth CSV (default: {TRUTH_FILE} beside the map)")
+    _add_min_room_area(fe)
     fe.set_defaults(func=_features)
 
     ds = rsub.add_parser("dataset", help="the feature table of many maps (cached)")
     ds.add_argument("--maps", nargs="+", required=True, metavar="DIR", help="maps or run dirs")
     ds.add_argument("--out", required=True, help="dataset file (.npz)")
     ds.add_argument("--world", help="world of every map (default: each map's metadata)")
+    _add_min_room_area(ds)
     ds.set_defaults(func=_dataset)
 
     tr = rsub.add_parser("train", help="train the border classifier on a dataset")
@@ -392,4 +417,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     sg.add_argument("--truth", help=f"node truth CSV (default: {TRUTH_FILE} beside the map)")
     sg.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")
     sg.add_argument("--out", required=True, help="output directory")
+    _add_min_room_area(sg)
     sg.set_defaults(func=_segment)

@@ -3,8 +3,11 @@
 Ground truth is our adaptation of Section 5.3.1.1: instead of an operator drawing borders on the
 map, every node gets the world room polygon that contains its *true* position (from
 ``node_truth.csv``, written beside the map by the cleaning run); a node in no polygon (a door
-gap between two polygons) gets the nearest polygon. An edge is a room border when its two nodes'
-rooms differ; the room count m is the number of rooms the map's nodes fall into.
+gap between two polygons) gets the nearest polygon. Rooms a person would not name as rooms
+(closets, restrooms, balconies smaller than :attr:`RoomTruthParams.min_room_area_m2`) are then
+merged into the neighbouring room they share the most map-graph edges with
+(:func:`merge_small_rooms`). An edge is a room border when its two nodes' rooms differ; the room
+count m is the number of rooms the map's nodes fall into after the merge.
 
 This module may use worlds; :mod:`floorbot.rooms` never imports it.
 """
@@ -15,6 +18,7 @@ import csv
 import hashlib
 import io
 import json
+import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -59,7 +63,38 @@ FEATURE_SIGN: dict[str, int] = {
     "d_s": 1,
 }
 DATASET_FORMAT = "floorbot-rooms-dataset"
-DATASET_VERSION = 2
+DATASET_VERSION = 3
+
+
+@dataclass(frozen=True)
+class RoomTruthParams:
+    """How the world's room polygons become the ground truth's rooms (Section 5.3.1.1, adapted).
+
+    The dissertation's operator drew the borders a person would draw and gave "the correct
+    number of rooms" (Table 5.8: e.g. Real2 has 4 rooms, Real3 2); the world's polygons also
+    outline closets, restrooms and small balconies the robot entered with a few nodes.
+
+    Attributes
+    ----------
+    min_room_area_m2 : float
+        Our choice (the dissertation is silent), 2.0 m²: a room whose polygon's floor area is
+        below this is not a room of its own but part of the neighbouring room it shares the most
+        map-graph edges with (:func:`merge_small_rooms`). The floor area is the world's, so the
+        rule gives every map of an environment the same rooms (Table 5.8 gives one count per
+        environment) whatever the robot covered. 2 m² keeps every named room of Sim1–Sim5 (the
+        smallest are Sim2's WC and storage room, 2.2 m², and Sim5's WC, 2.4 m²: Table 5.8's
+        counts 9, 9, 5, 5, 7 are unchanged) and merges the R2V plans' closets (0.4–1.3 m²), the
+        1.2–1.7 m² restrooms and a 0.7 m² balcony. 0 disables the merge.
+    """
+
+    min_room_area_m2: float = 2.0
+
+    def __post_init__(self) -> None:
+        a = self.min_room_area_m2
+        if not isinstance(a, (int, float)) or isinstance(a, bool) or not math.isfinite(a) or a < 0:
+            raise InputError(
+                "RoomTruthParams", f"must be a finite number >= 0, got {a!r}", "min_room_area_m2"
+            )
 
 
 def read_node_truth(path: str | Path) -> NDArray[np.float64]:
@@ -119,6 +154,80 @@ def node_rooms(world: World, xy: NDArray[np.float64]) -> NDArray[np.int64]:
     return out
 
 
+def merge_small_rooms(
+    rooms: NDArray[np.int64],
+    edges: NDArray[np.int64],
+    areas_m2: NDArray[np.float64],
+    min_area_m2: float,
+) -> NDArray[np.int64]:
+    """Merge rooms smaller than ``min_area_m2`` into their neighbours (:class:`RoomTruthParams`).
+
+    Repeatedly, the smallest room below the limit (by floor area; rooms merged so far count with
+    their summed area) joins the room it shares the most edges with (ties: the larger room, then
+    the lower index), until every room is at least ``min_area_m2`` or only one room is left. A
+    small room that shares no edge with another room stays a room of its own.
+
+    Parameters
+    ----------
+    rooms : (N,) int64
+        Room index per node (into ``areas_m2``).
+    edges : (E, 2) int64
+        The map graph's edges (node indices).
+    areas_m2 : (R,) float64
+        Floor area of every room index.
+    min_area_m2 : float
+        Rooms below this area are merged; 0 returns ``rooms`` unchanged.
+
+    Returns
+    -------
+    (N,) int64
+        Room index per node: a merged room's nodes take the index of the room they joined.
+    """
+    out = np.asarray(rooms, np.int64).copy()
+    edges = np.asarray(edges, np.int64).reshape(-1, 2)
+    area = {int(r): float(areas_m2[r]) for r in np.unique(out)}
+    stuck: set[int] = set()
+    while len(area) > 1:
+        small = [r for r in area if area[r] < min_area_m2 and r not in stuck]
+        if not small:
+            break
+        r = min(small, key=lambda k: (area[k], int((out == k).sum()), k))
+        a, b = out[edges[:, 0]], out[edges[:, 1]]
+        across = (a != b) & ((a == r) | (b == r))
+        other = np.where(a[across] == r, b[across], a[across])
+        if other.size == 0:
+            stuck.add(r)
+            continue
+        ids, counts = np.unique(other, return_counts=True)
+        pairs = [(int(i), int(c)) for i, c in zip(ids, counts, strict=True)]
+        target = max(pairs, key=lambda t: (t[1], area[t[0]], -t[0]))[0]
+        out[out == r] = target
+        area[target] += area.pop(r)
+    return out
+
+
+def truth_rooms(
+    world: World,
+    xy: NDArray[np.float64],
+    edges: NDArray[np.int64],
+    params: RoomTruthParams | None = None,
+) -> NDArray[np.int64]:
+    """The ground truth's room per node: :func:`node_rooms`, then :func:`merge_small_rooms`.
+
+    Parameters
+    ----------
+    world : World
+    xy : (N, 2) float64
+        True node positions.
+    edges : (E, 2) int64
+        The map graph's edges (after Algorithm 1, :class:`~floorbot.rooms.graph.RoomGraph`).
+    params : RoomTruthParams, optional
+    """
+    params = params or RoomTruthParams()
+    areas = np.array([r.shape.area for r in world.rooms], np.float64)
+    return merge_small_rooms(node_rooms(world, xy), edges, areas, params.min_room_area_m2)
+
+
 def border_labels(graph: RoomGraph, rooms: NDArray[np.int64]) -> NDArray[np.int64]:
     """(E,) int64: 1 where an edge joins nodes of different rooms."""
     return (rooms[graph.edges[:, 0]] != rooms[graph.edges[:, 1]]).astype(np.int64)
@@ -173,8 +282,10 @@ class LabelledMap:
         The world's name (leave-one-environment-out groups).
     features : EdgeFeatures
     rooms : (N,) int64
-        Ground-truth room per node.
+        Ground-truth room per node (:func:`truth_rooms`).
     border : (E,) int64
+    polygon_rooms : (N,) int64
+        The world room polygon of each node before small rooms are merged (:func:`node_rooms`).
     """
 
     name: str
@@ -182,10 +293,15 @@ class LabelledMap:
     features: EdgeFeatures
     rooms: NDArray[np.int64]
     border: NDArray[np.int64]
+    polygon_rooms: NDArray[np.int64]
 
     @property
     def n_rooms(self) -> int:
         return len(np.unique(self.rooms))
+
+    @property
+    def n_polygon_rooms(self) -> int:
+        return len(np.unique(self.polygon_rooms))
 
 
 def map_path(spec: str | Path) -> Path:
@@ -210,6 +326,7 @@ def labelled_map(
     world: str | World | None = None,
     params: FeatureParams | None = None,
     truth: str | Path | None = None,
+    truth_params: RoomTruthParams | None = None,
 ) -> LabelledMap:
     """Load a map, compute its features and its ground truth from ``node_truth.csv``."""
     path = map_path(spec)
@@ -222,14 +339,20 @@ def labelled_map(
             f"{len(true_poses)} nodes, the map has {loaded.topo.n_nodes}",
         )
     features = compute_edge_features(loaded.topo, loaded.obstacles, params)
-    rooms = node_rooms(w, true_poses[:, :2])
+    polygons = node_rooms(w, true_poses[:, :2])
+    rooms = truth_rooms(w, true_poses[:, :2], features.graph.edges, truth_params)
     return LabelledMap(
-        path.parent.name or path.stem, w.name, features, rooms, border_labels(features.graph, rooms)
+        path.parent.name or path.stem,
+        w.name,
+        features,
+        rooms,
+        border_labels(features.graph, rooms),
+        polygons,
     )
 
 
 # ---------------------------------------------------------------------- the feature table
-_ARRAYS = ("X", "y", "edge_map", "edges", "node_rooms", "n_nodes", "n_rooms")
+_ARRAYS = ("X", "y", "edge_map", "edges", "node_rooms", "n_nodes", "n_rooms", "n_polygon_rooms")
 
 
 @dataclass(frozen=True, eq=False)
@@ -250,7 +373,9 @@ class Dataset:
     node_rooms : (sum N,) int64
         Ground-truth room per node, maps concatenated.
     n_nodes, n_rooms : (M,) int64
-        Per map.
+        Per map (n_rooms after small rooms are merged, :class:`RoomTruthParams`).
+    n_polygon_rooms : (M,) int64
+        Per map, the world room polygons its nodes fall into (before the merge).
     map_names, environments : list of str
         Per map.
     """
@@ -262,6 +387,7 @@ class Dataset:
     node_rooms: NDArray[np.int64]
     n_nodes: NDArray[np.int64]
     n_rooms: NDArray[np.int64]
+    n_polygon_rooms: NDArray[np.int64]
     map_names: list[str]
     environments: list[str]
 
@@ -323,14 +449,17 @@ def dataset_from_maps(maps: list[LabelledMap]) -> Dataset:
         node_rooms=np.concatenate([m.rooms for m in maps]),
         n_nodes=np.array([m.features.graph.n_nodes for m in maps], np.int64),
         n_rooms=np.array([m.n_rooms for m in maps], np.int64),
+        n_polygon_rooms=np.array([m.n_polygon_rooms for m in maps], np.int64),
         map_names=[m.name for m in maps],
         environments=[m.environment for m in maps],
     )
 
 
-def dataset_key(paths: list[Path], params: FeatureParams) -> str:
+def dataset_key(
+    paths: list[Path], params: FeatureParams, truth_params: RoomTruthParams | None = None
+) -> str:
     """Cache key: the map files' names, sizes and modification times, and the parameters."""
-    h = hashlib.sha256(repr(params).encode())
+    h = hashlib.sha256((repr(params) + repr(truth_params or RoomTruthParams())).encode())
     for p in paths:
         st = p.stat()
         h.update(f"{p.resolve()}|{st.st_size}|{st.st_mtime_ns}".encode())
@@ -342,17 +471,20 @@ def build_dataset(
     out: str | Path,
     params: FeatureParams | None = None,
     world: str | None = None,
+    truth_params: RoomTruthParams | None = None,
 ) -> tuple[Dataset, bool]:
     """Compute (or reuse) the feature table of the maps ``specs`` and write it to ``out``.
 
-    Returns the dataset and whether the cached file was reused (same maps, same parameters).
+    Returns the dataset and whether the cached file was reused (same maps, same feature and
+    ground-truth parameters).
     """
     params = params or FeatureParams()
+    truth_params = truth_params or RoomTruthParams()
     paths = [map_path(s) for s in specs]
     for p in paths:
         if not p.exists():
             raise InputError(str(p), "no such map file")
-    key = dataset_key(paths, params)
+    key = dataset_key(paths, params, truth_params)
     out = Path(out)
     if out.exists():
         try:
@@ -361,7 +493,9 @@ def build_dataset(
                 return ds, True
         except InputError:
             pass
-    ds = dataset_from_maps([labelled_map(p, world, params) for p in paths])
+    ds = dataset_from_maps(
+        [labelled_map(p, world, params, truth_params=truth_params) for p in paths]
+    )
     ds.save(out, key)
     return ds, False
 

@@ -2,6 +2,9 @@
 
 From a dataset (``floorbot rooms dataset``):
 
+* Table 5.8: per environment the maps, mean node count and the ground truth's room count (world
+  room polygons the nodes fall into, and rooms after small ones are merged,
+  :class:`~floorbot.experiments.rooms_eval.RoomTruthParams`) beside the operator's counts;
 * Table 5.1: P(border | short / long edge) and the class fractions;
 * Table 5.3: per-feature ROC AUC and Youden's J over all edges of all maps;
 * Table 5.7: room-count estimation under leave-one-environment-out (m̃₁ node-count regression,
@@ -11,13 +14,14 @@ From a dataset (``floorbot rooms dataset``):
   the best of a grid search when ``grid`` is given).
 
 The dissertation's values are the constants below, copied from the shared reference
-``thesis-tables.yaml`` (tables 5.1, 5.3, 5.7 and 5.10).
+``thesis-tables.yaml`` (tables 5.1, 5.3, 5.7, 5.8 and 5.10).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import re
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -54,6 +58,17 @@ TABLE_5_10_UNIFORM = (12.91, 15.46)
 TABLE_5_7 = {"node-count regression": (0.68, 0.42, 0.90), "eigenvalue gap": (0.77, 0.45, 0.81)}
 #: Table 5.1: P(border | short), P(border | long), P(short), P(border).
 TABLE_5_1 = (0.008, 0.043, 0.498, 0.026)
+#: Table 5.8: (maps, mean map nodes, rooms) per environment.
+TABLE_5_8: dict[str, tuple[int, int, int]] = {
+    "Sim1": (3, 2806, 9),
+    "Sim2": (3, 1988, 9),
+    "Sim3": (3, 787, 5),
+    "Sim4": (3, 783, 5),
+    "Sim5": (3, 1688, 7),
+    "Real1": (5, 656, 3),
+    "Real2": (8, 760, 4),
+    "Real3": (3, 649, 2),
+}
 
 
 @dataclass(frozen=True)
@@ -61,6 +76,7 @@ class Report:
     """All tables as plain data (see :func:`report_markdown`)."""
 
     table_5_1: dict[str, float]
+    table_5_8: list[dict[str, Any]]
     table_5_3: list[dict[str, Any]]
     table_5_7: dict[str, dict[str, float]]
     table_5_10: list[dict[str, Any]]
@@ -80,6 +96,44 @@ def _table_5_1(ds: Dataset) -> dict[str, float]:
         "p_short": float(short.mean()),
         "p_border": float(y.mean()),
     }
+
+
+def table_5_8_name(map_name: str, environment: str) -> str:
+    """Table 5.8's environment a map stands for: ``simK`` / ``realK`` as the map name's first
+    dash-separated part or as the world's name (``sim3-s0`` and world ``sim3`` are Sim3, an R2V
+    plan's map ``real2-072d-s1`` is Real2), else the world's name."""
+    for name in (map_name.split("-")[0], environment):
+        m = re.fullmatch(r"(sim|real)(\d+)", name.lower())
+        if m:
+            return f"{m.group(1).capitalize()}{m.group(2)}"
+    return environment
+
+
+def _span(values: list[int]) -> str:
+    lo, hi = min(values), max(values)
+    return str(lo) if lo == hi else f"{lo}-{hi}"
+
+
+def _table_5_8(ds: Dataset) -> list[dict[str, Any]]:
+    rows = []
+    for env in dict.fromkeys(ds.environments):
+        ks = [k for k in range(ds.n_maps) if ds.environments[k] == env]
+        label = table_5_8_name(ds.map_names[ks[0]], env)
+        ref = TABLE_5_8.get(label)
+        rows.append(
+            {
+                "environment": label,
+                "world": env,
+                "maps": len(ks),
+                "nodes_mean": float(np.mean(ds.n_nodes[ks])),
+                "polygon_rooms": _span([int(ds.n_polygon_rooms[k]) for k in ks]),
+                "rooms": _span([int(ds.n_rooms[k]) for k in ks]),
+                "thesis_maps": ref[0] if ref else None,
+                "thesis_nodes": ref[1] if ref else None,
+                "thesis_rooms": ref[2] if ref else None,
+            }
+        )
+    return rows
 
 
 def _table_5_3(ds: Dataset) -> list[dict[str, Any]]:
@@ -286,6 +340,7 @@ def build_report(
     table_5_10, per_map = _table_5_10(ds, grid, n_jobs, scheduler)
     return Report(
         table_5_1=_table_5_1(ds),
+        table_5_8=_table_5_8(ds),
         table_5_3=_table_5_3(ds),
         table_5_7=_table_5_7(ds),
         table_5_10=table_5_10,
@@ -318,6 +373,22 @@ def report_markdown(r: Report) -> str:
         f"| P(border \\| l >= 0.2 m) | {_f(t1['p_border_long'], 3)} | {TABLE_5_1[1]} |",
         f"| P(l < 0.2 m) | {_f(t1['p_short'], 3)} | {TABLE_5_1[2]} |",
         f"| P(border) | {_f(t1['p_border'], 3)} | {TABLE_5_1[3]} |",
+        "",
+        "## Table 5.8: environments and the ground truth's rooms",
+        "",
+        "Rooms: the world room polygons the nodes fall into, then the ground truth's rooms after "
+        "rooms below the minimum floor area joined a neighbour (range over the maps), beside "
+        "the operator's count.",
+        "",
+        "| environment | world | maps (thesis) | nodes mean (thesis) | room polygons | rooms | "
+        "thesis rooms |",
+        "|---|---|---:|---:|---:|---:|---:|",
+        *(
+            f"| {row['environment']} | {row['world']} | {row['maps']} ({_f(row['thesis_maps'])}) "
+            f"| {row['nodes_mean']:.0f} ({_f(row['thesis_nodes'])}) | {row['polygon_rooms']} | "
+            f"{row['rooms']} | {_f(row['thesis_rooms'])} |"
+            for row in r.table_5_8
+        ),
         "",
         "## Table 5.3: single-feature ROC",
         "",
