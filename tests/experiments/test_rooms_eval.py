@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -75,7 +77,7 @@ def test_a_three_node_closet_joins_the_room_it_shares_most_edges_with() -> None:
         + [[5, 6], [12, 13], [13, 14], [10, 12], [11, 13], [0, 14]]
     )
     areas = np.array([8.0, 12.0, 0.4])
-    out = merge_small_rooms(rooms, edges, areas, 2.0)
+    out = merge_small_rooms(rooms, edges, areas, areas < 2.0)
     assert out.tolist() == [0] * 6 + [1] * 9
     # the ground truth's border edges follow: the closet's edges to the bedroom are no border
     assert (out[edges[:, 0]] != out[edges[:, 1]]).sum() == 2  # kitchen-bedroom, kitchen-closet
@@ -85,32 +87,46 @@ def test_small_rooms_merge_smallest_first_and_through_each_other() -> None:
     # hall (0, 10 m²) - restroom (1, 1.2 m²) - closet (2, 0.4 m²) at the end of a path: the
     # closet joins the restroom, the pair (1.6 m²) is still small and joins the hall
     rooms, edges = _chain([10, 4, 3])
-    out = merge_small_rooms(rooms, edges, np.array([10.0, 1.2, 0.4]), 2.0)
-    assert out.tolist() == [0] * 17
+    areas = np.array([10.0, 1.2, 0.4])
+    assert merge_small_rooms(rooms, edges, areas, areas < 2.0).tolist() == [0] * 17
     # a limit between the two: only the closet merges
-    out = merge_small_rooms(rooms, edges, np.array([10.0, 1.2, 0.4]), 1.0)
+    out = merge_small_rooms(rooms, edges, areas, areas < 1.0)
     assert out.tolist() == [0] * 10 + [1] * 7
 
 
 def test_large_rooms_stay_and_the_last_room_is_kept() -> None:
     rooms, edges = _chain([5, 7, 6])
     areas = np.array([6.0, 9.0, 3.0])
-    np.testing.assert_array_equal(merge_small_rooms(rooms, edges, areas, 2.0), rooms)
-    np.testing.assert_array_equal(merge_small_rooms(rooms, edges, areas, 0.0), rooms)
-    # every room small: they merge into one room, never into none
-    out = merge_small_rooms(rooms, edges, areas, 100.0)
+    np.testing.assert_array_equal(merge_small_rooms(rooms, edges, areas, areas < 2.0), rooms)
+    # every room minor: they merge into one room, never into none
+    out = merge_small_rooms(rooms, edges, areas, np.ones(3, bool))
     assert len(np.unique(out)) == 1
     # a small room without edges to any other room stays a room of its own
     rooms2 = np.array([0, 0, 0, 1, 1])
     edges2 = np.array([[0, 1], [1, 2], [3, 4]])
-    out2 = merge_small_rooms(rooms2, edges2, np.array([9.0, 0.5]), 2.0)
+    out2 = merge_small_rooms(rooms2, edges2, np.array([9.0, 0.5]), np.array([False, True]))
     np.testing.assert_array_equal(out2, rooms2)
 
 
 @pytest.mark.parametrize("bad", [-0.5, float("nan"), float("inf"), "2", True])
-def test_room_truth_params_reject_bad_values(bad) -> None:
+def test_room_truth_params_reject_bad_areas(bad) -> None:
     with pytest.raises(InputError, match="min_room_area_m2"):
         RoomTruthParams(bad)
+
+
+@pytest.mark.parametrize("bad", [["closet"], ("closet", ""), ("closet", 3), "closet"])
+def test_room_truth_params_reject_bad_labels(bad) -> None:
+    with pytest.raises(InputError, match="minor_labels"):
+        RoomTruthParams(minor_labels=bad)
+
+
+def test_minor_rooms_are_small_or_closets_balconies_and_shafts() -> None:
+    p = RoomTruthParams()
+    assert p.is_minor("restroom", 1.2) and p.is_minor("balcony", 2.5) and p.is_minor("closet", 2.1)
+    assert p.is_minor("pipe_shaft", 3.0) and not p.is_minor("storage", 2.2)
+    assert not p.is_minor("bathroom", 2.5) and not p.is_minor("wc", 2.4)
+    none = RoomTruthParams(0.0, ())
+    assert not none.is_minor("closet", 0.3)
 
 
 def test_truth_rooms_merges_a_closet_of_a_synthetic_world() -> None:
@@ -125,6 +141,13 @@ def test_truth_rooms_merges_a_closet_of_a_synthetic_world() -> None:
     np.testing.assert_array_equal(rooms[polygons != 2], polygons[polygons != 2])
     unchanged = truth_rooms(world, xy, graph.edges, RoomTruthParams(0.0))
     np.testing.assert_array_equal(unchanged, polygons)
+    # a large room labelled as a balcony joins its neighbour too
+    rooms_list = list(world.rooms)
+    rooms_list[0] = dataclasses.replace(rooms_list[0], label="balcony")
+    balcony = dataclasses.replace(world, rooms=tuple(rooms_list))
+    merged = truth_rooms(balcony, xy, graph.edges, RoomTruthParams(0.0))
+    assert set(merged.tolist()) == {1, 2}
+    np.testing.assert_array_equal(merged[polygons != 0], polygons[polygons != 0])
 
 
 def test_labelled_map_and_rocs(runs) -> None:

@@ -3,8 +3,8 @@
 Ground truth is our adaptation of Section 5.3.1.1: instead of an operator drawing borders on the
 map, every node gets the world room polygon that contains its *true* position (from
 ``node_truth.csv``, written beside the map by the cleaning run); a node in no polygon (a door
-gap between two polygons) gets the nearest polygon. Rooms a person would not name as rooms
-(closets, restrooms, balconies smaller than :attr:`RoomTruthParams.min_room_area_m2`) are then
+gap between two polygons) gets the nearest polygon. Polygons a person would not count as rooms
+(below :attr:`RoomTruthParams.min_room_area_m2`, or closets, balconies and pipe shafts) are then
 merged into the neighbouring room they share the most map-graph edges with
 (:func:`merge_small_rooms`). An edge is a room border when its two nodes' rooms differ; the room
 count m is the number of rooms the map's nodes fall into after the merge.
@@ -71,23 +71,32 @@ class RoomTruthParams:
     """How the world's room polygons become the ground truth's rooms (Section 5.3.1.1, adapted).
 
     The dissertation's operator drew the borders a person would draw and gave "the correct
-    number of rooms" (Table 5.8: e.g. Real2 has 4 rooms, Real3 2); the world's polygons also
-    outline closets, restrooms and small balconies the robot entered with a few nodes.
+    number of rooms" (Table 5.8: Real1 3, Real2 4, Real3 2 rooms); the world's polygons also
+    outline closets, restrooms, pipe shafts and balconies the robot entered with a few nodes. A
+    polygon that is not a room of its own (either rule below) becomes part of the neighbouring
+    room it shares the most map-graph edges with (:func:`merge_small_rooms`). Both rules use the
+    world, not the robot's coverage, so every map of an environment gets the same rooms (Table 5.8
+    gives one count per environment).
 
     Attributes
     ----------
     min_room_area_m2 : float
-        Our choice (the dissertation is silent), 2.0 m²: a room whose polygon's floor area is
-        below this is not a room of its own but part of the neighbouring room it shares the most
-        map-graph edges with (:func:`merge_small_rooms`). The floor area is the world's, so the
-        rule gives every map of an environment the same rooms (Table 5.8 gives one count per
-        environment) whatever the robot covered. 2 m² keeps every named room of Sim1–Sim5 (the
-        smallest are Sim2's WC and storage room, 2.2 m², and Sim5's WC, 2.4 m²: Table 5.8's
-        counts 9, 9, 5, 5, 7 are unchanged) and merges the R2V plans' closets (0.4–1.3 m²), the
-        1.2–1.7 m² restrooms and a 0.7 m² balcony. 0 disables the merge.
+        Our choice (the dissertation is silent), 2.0 m²: a polygon with less floor area is not a
+        room. This keeps every room of Sim1–Sim5 (the smallest are Sim2's WC and storage room,
+        2.2 m², and Sim5's WC, 2.4 m²), so their Table 5.8 counts 9, 9, 5, 5, 7 are unchanged,
+        and merges the R2V plans' 1.2–1.7 m² restrooms, small corridors and closets. 0 disables
+        the rule.
+    minor_labels : tuple of str
+        Our choice, ``("closet", "balcony", "pipe_shaft")``: polygons with these labels (the R2V
+        plans' labels, :mod:`floorbot.world.r2v`) are not rooms whatever their area — a walk-in
+        closet or a balcony is part of the room it opens from, not one of the flat's rooms.
+        The same rule chose the R2V stand-ins for Real1–Real3 by their 3, 4 and 2 rooms
+        (``docs/rooms.md``, "Maps"), so with it their ground truth has Table 5.8's counts.
+        Sim2's ``storage`` room is not minor: Table 5.8 counts it among Sim2's 9.
     """
 
     min_room_area_m2: float = 2.0
+    minor_labels: tuple[str, ...] = ("closet", "balcony", "pipe_shaft")
 
     def __post_init__(self) -> None:
         a = self.min_room_area_m2
@@ -95,6 +104,17 @@ class RoomTruthParams:
             raise InputError(
                 "RoomTruthParams", f"must be a finite number >= 0, got {a!r}", "min_room_area_m2"
             )
+        labels = self.minor_labels
+        if not isinstance(labels, tuple) or not all(isinstance(x, str) and x for x in labels):
+            raise InputError(
+                "RoomTruthParams",
+                f"must be a tuple of non-empty labels, got {labels!r}",
+                "minor_labels",
+            )
+
+    def is_minor(self, label: str, area_m2: float) -> bool:
+        """Whether a room polygon of this label and floor area is not a room of its own."""
+        return area_m2 < self.min_room_area_m2 or label in self.minor_labels
 
 
 def read_node_truth(path: str | Path) -> NDArray[np.float64]:
@@ -158,25 +178,25 @@ def merge_small_rooms(
     rooms: NDArray[np.int64],
     edges: NDArray[np.int64],
     areas_m2: NDArray[np.float64],
-    min_area_m2: float,
+    minor: NDArray[np.bool_],
 ) -> NDArray[np.int64]:
-    """Merge rooms smaller than ``min_area_m2`` into their neighbours (:class:`RoomTruthParams`).
+    """Merge the rooms that are not rooms of their own into their neighbours.
 
-    Repeatedly, the smallest room below the limit (by floor area; rooms merged so far count with
-    their summed area) joins the room it shares the most edges with (ties: the larger room, then
-    the lower index), until every room is at least ``min_area_m2`` or only one room is left. A
-    small room that shares no edge with another room stays a room of its own.
+    Repeatedly, the smallest minor room (by floor area) joins the room it shares the most edges
+    with (ties: the larger room, then the lower index); the merged room takes the area sum and
+    stays minor only if the room it joined was. This ends when no minor room is left or only
+    one room is. A minor room that shares no edge with another room stays a room of its own.
 
     Parameters
     ----------
     rooms : (N,) int64
-        Room index per node (into ``areas_m2``).
+        Room index per node (into ``areas_m2`` and ``minor``).
     edges : (E, 2) int64
         The map graph's edges (node indices).
     areas_m2 : (R,) float64
         Floor area of every room index.
-    min_area_m2 : float
-        Rooms below this area are merged; 0 returns ``rooms`` unchanged.
+    minor : (R,) bool
+        Which room indices are not rooms of their own (:meth:`RoomTruthParams.is_minor`).
 
     Returns
     -------
@@ -186,12 +206,13 @@ def merge_small_rooms(
     out = np.asarray(rooms, np.int64).copy()
     edges = np.asarray(edges, np.int64).reshape(-1, 2)
     area = {int(r): float(areas_m2[r]) for r in np.unique(out)}
+    is_minor = {r: bool(minor[r]) for r in area}
     stuck: set[int] = set()
     while len(area) > 1:
-        small = [r for r in area if area[r] < min_area_m2 and r not in stuck]
-        if not small:
+        candidates = [r for r in area if is_minor[r] and r not in stuck]
+        if not candidates:
             break
-        r = min(small, key=lambda k: (area[k], int((out == k).sum()), k))
+        r = min(candidates, key=lambda k: (area[k], int((out == k).sum()), k))
         a, b = out[edges[:, 0]], out[edges[:, 1]]
         across = (a != b) & ((a == r) | (b == r))
         other = np.where(a[across] == r, b[across], a[across])
@@ -203,6 +224,7 @@ def merge_small_rooms(
         target = max(pairs, key=lambda t: (t[1], area[t[0]], -t[0]))[0]
         out[out == r] = target
         area[target] += area.pop(r)
+        del is_minor[r]
     return out
 
 
@@ -212,7 +234,8 @@ def truth_rooms(
     edges: NDArray[np.int64],
     params: RoomTruthParams | None = None,
 ) -> NDArray[np.int64]:
-    """The ground truth's room per node: :func:`node_rooms`, then :func:`merge_small_rooms`.
+    """The ground truth's room per node: :func:`node_rooms`, then :func:`merge_small_rooms`
+    of the polygons :meth:`RoomTruthParams.is_minor` calls minor.
 
     Parameters
     ----------
@@ -225,7 +248,10 @@ def truth_rooms(
     """
     params = params or RoomTruthParams()
     areas = np.array([r.shape.area for r in world.rooms], np.float64)
-    return merge_small_rooms(node_rooms(world, xy), edges, areas, params.min_room_area_m2)
+    minor = np.array(
+        [params.is_minor(r.label, a) for r, a in zip(world.rooms, areas, strict=True)], bool
+    )
+    return merge_small_rooms(node_rooms(world, xy), edges, areas, minor)
 
 
 def border_labels(graph: RoomGraph, rooms: NDArray[np.int64]) -> NDArray[np.int64]:
