@@ -13,6 +13,7 @@ from sklearn.preprocessing import FunctionTransformer
 
 from floorbot.errors import InputError
 from floorbot.rooms import FEATURE_SETS, BorderClassifier
+from floorbot.rooms.classifier import rbf_decision_function
 
 NAMES = FEATURE_SETS["no-camera"]
 
@@ -81,3 +82,28 @@ def test_bad_input(synthetic_maps) -> None:
         BorderClassifier(features=NAMES, rho=0.0).fit(X, y)
     with pytest.raises(ValueError):
         BorderClassifier(features=NAMES).fit(X, y).predict(np.full_like(X, np.nan))
+
+
+def test_rbf_decision_function_is_the_formula_across_blocks() -> None:
+    rng = np.random.default_rng(4)
+    X, sv = rng.normal(size=(11, 3)), rng.normal(size=(7, 3))
+    coef, b, gamma = rng.normal(size=7), 0.3, 0.7
+    d2 = ((X[:, None, :] - sv[None, :, :]) ** 2).sum(axis=2)
+    expected = np.exp(-gamma * d2) @ coef + b
+    for block in (1, 4, 11, 100):
+        np.testing.assert_allclose(
+            rbf_decision_function(X, sv, coef, b, gamma, block=block), expected, rtol=1e-12
+        )
+
+
+def test_predictions_are_libsvms(synthetic_maps) -> None:
+    """The blocked decision function gives libsvm's values to rounding and libsvm's classes, on
+    the training edges and on edges far from them."""
+    X, y, _ = _data(synthetic_maps)
+    clf = BorderClassifier(features=NAMES).fit(X, y)
+    rng = np.random.default_rng(5)
+    probe = np.concatenate([X, X[rng.integers(0, len(X), 500)] * rng.uniform(0.5, 2.0, (500, 1))])
+    libsvm = clf.pipeline_.decision_function(probe)
+    np.testing.assert_allclose(clf.decision_function(probe), libsvm, rtol=1e-9, atol=1e-9)
+    np.testing.assert_array_equal(clf.predict(probe), clf.pipeline_.predict(probe))
+    assert 0 < clf.predict(probe).sum() < len(probe)

@@ -7,6 +7,13 @@ selected parameters of Tables 5.5/5.6: C = gamma = 2^-3, w = 40, rho = 60.
 
 libsvm is scikit-learn's ``SVC`` backend, as in the dissertation. Class labels: 1 = room border,
 0 = within a room.
+
+Prediction evaluates the trained SVC's decision function f(x) = sum_i a_i K(x_i, x) + b itself
+(:func:`rbf_decision_function`), with the same support vectors, coefficients and intercept as
+libsvm, in blocks of edges as matrix products: libsvm's prediction loops over the support vectors
+of every edge one kernel value at a time (8.7 s for Sim1's 5 288 edges against the default
+model's ~23 000 support vectors). The values agree with libsvm's to rounding (~1e-12), so the
+predicted classes are libsvm's.
 """
 
 from __future__ import annotations
@@ -21,6 +28,59 @@ from sklearn.utils.validation import check_is_fitted, validate_data
 
 from floorbot.errors import InputError
 from floorbot.rooms.params import FEATURE_NAMES, check_feature_names
+
+#: Edges per block of :func:`rbf_decision_function` (a block's kernel matrix is this many rows
+#: of support vectors: 256 x 23 000 float64 ~ 47 MB for the default model).
+DECISION_BLOCK = 256
+
+
+def rbf_decision_function(
+    X: NDArray[np.float64],
+    support_vectors: NDArray[np.float64],
+    dual_coef: NDArray[np.float64],
+    intercept: float,
+    gamma: float,
+    block: int = DECISION_BLOCK,
+) -> NDArray[np.float64]:
+    """A binary RBF SVM's decision function, f(x) = sum_i a_i exp(-gamma |x - x_i|^2) + b.
+
+    The squared distances come from one matrix product per block (|x|^2 + |x_i|^2 - 2 x . x_i,
+    clipped at 0), the exponentials from numpy's vectorised ``exp``.
+
+    Parameters
+    ----------
+    X : (E, k) float64
+        Inputs in the space the SVM was trained in (here: z-scored features).
+    support_vectors : (S, k) float64
+    dual_coef : (S,) float64
+        a_i = y_i alpha_i (scikit-learn's ``SVC.dual_coef_[0]``).
+    intercept : float
+        b (``SVC.intercept_[0]``).
+    gamma : float
+    block : int
+        Rows of X per block.
+
+    Returns
+    -------
+    (E,) float64
+        Positive for the second class (``SVC.classes_[1]``).
+    """
+    X = np.asarray(X, dtype=np.float64)
+    sv = np.asarray(support_vectors, dtype=np.float64)
+    coef = np.asarray(dual_coef, dtype=np.float64).ravel()
+    sv_sq = np.einsum("ij,ij->i", sv, sv)
+    out = np.empty(X.shape[0])
+    for start in range(0, X.shape[0], block):
+        x = X[start : start + block]
+        d2 = x @ sv.T
+        d2 *= -2.0
+        d2 += sv_sq[None, :]
+        d2 += np.einsum("ij,ij->i", x, x)[:, None]
+        np.maximum(d2, 0.0, out=d2)
+        d2 *= -gamma
+        np.exp(d2, out=d2)
+        out[start : start + block] = d2 @ coef
+    return out + float(intercept)
 
 
 class BorderClassifier(ClassifierMixin, BaseEstimator):
@@ -110,16 +170,19 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         return self
 
     def predict(self, X: ArrayLike) -> NDArray[np.int64]:
-        """(E,) int64: 1 for edges predicted to cross a room border."""
-        check_is_fitted(self)
-        X = validate_data(self, X, reset=False)
-        return np.asarray(self.pipeline_.predict(X), dtype=np.int64)
+        """(E,) int64: 1 for edges predicted to cross a room border (decision value > 0)."""
+        return (self.decision_function(X) > 0.0).astype(np.int64)
 
     def decision_function(self, X: ArrayLike) -> NDArray[np.float64]:
-        """(E,) float64: the SVC's signed distance (positive: border)."""
+        """(E,) float64: the SVC's decision value (positive: border), see
+        :func:`rbf_decision_function`."""
         check_is_fitted(self)
         X = validate_data(self, X, reset=False)
-        return np.asarray(self.pipeline_.decision_function(X), dtype=np.float64)
+        scaler, svc = self.pipeline_[0], self.pipeline_[-1]
+        z = np.asarray(scaler.transform(np.asarray(X, dtype=np.float64)), dtype=np.float64)
+        return rbf_decision_function(
+            z, svc.support_vectors_, svc.dual_coef_[0], float(svc.intercept_[0]), float(self.gamma)
+        )
 
     def edge_weights(self, X: ArrayLike, base_weights: ArrayLike) -> NDArray[np.float64]:
         """Edge weights for clustering: ``base_weights`` with predicted borders divided by rho.
