@@ -10,9 +10,10 @@ libsvm is scikit-learn's ``SVC`` backend, as in the dissertation. Class labels: 
 
 Prediction evaluates the trained SVC's decision function f(x) = sum_i a_i K(x_i, x) + b itself
 (:func:`rbf_decision_function`), with the same support vectors, coefficients and intercept as
-libsvm, in blocks of edges as matrix products: libsvm's prediction loops over the support vectors
-of every edge one kernel value at a time (8.7 s for Sim1's 5 288 edges against the default
-model's ~23 000 support vectors). The values agree with libsvm's to rounding (~1e-12), so the
+libsvm, in blocks of edges as matrix products; libsvm's prediction loops over the support
+vectors of every edge one kernel value at a time (Sim1's 5 288 edges against the default
+model's 16 928 support vectors: 6.9 s for libsvm's decision function and prediction, 0.7-1.3 s
+here, ``docs/rooms.md``). The values agree with libsvm's to rounding (2e-11 there), so the
 predicted classes are libsvm's.
 """
 
@@ -29,9 +30,10 @@ from sklearn.utils.validation import check_is_fitted, validate_data
 from floorbot.errors import InputError
 from floorbot.rooms.params import FEATURE_NAMES, check_feature_names
 
-#: Edges per block of :func:`rbf_decision_function` (a block's kernel matrix is this many rows
-#: of support vectors: 256 x 23 000 float64 ~ 47 MB for the default model).
-DECISION_BLOCK = 256
+#: Edges per block of :func:`rbf_decision_function`: a block's kernel matrix is this many rows
+#: of support vectors (64 x 17 000 float64 ~ 8.7 MB for the default model; 64 was the fastest
+#: of 32-512 on Sim1's edges).
+DECISION_BLOCK = 64
 
 
 def rbf_decision_function(
@@ -44,8 +46,9 @@ def rbf_decision_function(
 ) -> NDArray[np.float64]:
     """A binary RBF SVM's decision function, f(x) = sum_i a_i exp(-gamma |x - x_i|^2) + b.
 
-    The squared distances come from one matrix product per block (|x|^2 + |x_i|^2 - 2 x . x_i,
-    clipped at 0), the exponentials from numpy's vectorised ``exp``.
+    Per block of rows, the exponent -gamma |x - x_i|^2 = 2 gamma x . x_i - gamma |x_i|^2 -
+    gamma |x|^2 comes from one matrix product, clipped at 0 (rounding), and numpy's vectorised
+    ``exp``; the sum over the support vectors is a matrix-vector product.
 
     Parameters
     ----------
@@ -68,18 +71,18 @@ def rbf_decision_function(
     X = np.asarray(X, dtype=np.float64)
     sv = np.asarray(support_vectors, dtype=np.float64)
     coef = np.asarray(dual_coef, dtype=np.float64).ravel()
-    sv_sq = np.einsum("ij,ij->i", sv, sv)
+    sv_scaled = (2.0 * gamma) * sv
+    sv_term = gamma * np.einsum("ij,ij->i", sv, sv)
+    x_term = gamma * np.einsum("ij,ij->i", X, X)
     out = np.empty(X.shape[0])
     for start in range(0, X.shape[0], block):
-        x = X[start : start + block]
-        d2 = x @ sv.T
-        d2 *= -2.0
-        d2 += sv_sq[None, :]
-        d2 += np.einsum("ij,ij->i", x, x)[:, None]
-        np.maximum(d2, 0.0, out=d2)
-        d2 *= -gamma
-        np.exp(d2, out=d2)
-        out[start : start + block] = d2 @ coef
+        stop = start + block
+        a = X[start:stop] @ sv_scaled.T
+        a -= sv_term[None, :]
+        a -= x_term[start:stop, None]
+        np.minimum(a, 0.0, out=a)
+        np.exp(a, out=a)
+        out[start:stop] = a @ coef
     return out + float(intercept)
 
 
