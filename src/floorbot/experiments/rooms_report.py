@@ -377,8 +377,8 @@ def report_markdown(r: Report) -> str:
         "## Table 5.8: environments and the ground truth's rooms",
         "",
         "Rooms: the world room polygons the nodes fall into, then the ground truth's rooms after "
-        "rooms below the minimum floor area joined a neighbour (range over the maps), beside "
-        "the operator's count.",
+        "the minor polygons (below the minimum floor area, closets, balconies, pipe shafts) "
+        "joined a neighbour (range over the maps), beside the operator's count.",
         "",
         "| environment | world | maps (thesis) | nodes mean (thesis) | room polygons | rooms | "
         "thesis rooms |",
