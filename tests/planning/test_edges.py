@@ -170,3 +170,25 @@ def test_the_edge_pass_goes_on_when_the_robot_ends_beside_a_wall():
     robot = np.array([W - 0.18, 0.6])  # 18 cm from the right wall: off the feasible centres
     lane = EdgePlanner(topo, obs).plan(traj, robot)
     assert lane is not None and lane.gain_m2 > 0.05
+
+
+def test_a_lane_turned_down_is_followed_by_the_next_best_one():
+    """``accept`` refusing a lane (the path planner cannot get there) gives the lane a new
+    request would give once that strip is tried."""
+    topo, obs, traj = _box_map()
+    refused = []
+
+    def accept(lane):
+        if not refused:
+            refused.append(lane)
+            return False
+        return True
+
+    planner = EdgePlanner(topo, obs)
+    lane = planner.plan(traj, traj[-1, :2], accept=accept)
+    assert lane is not None and len(refused) == 1 and lane != refused[0]
+    assert len(planner.tried) == 2
+    # a fresh planner that has tried the refused strip plans the same lane
+    again = EdgePlanner(topo, obs)
+    again.tried = [planner.tried[0]]
+    assert again.plan(traj, traj[-1, :2]) == lane
