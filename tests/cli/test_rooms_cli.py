@@ -9,6 +9,7 @@ import pytest
 
 from floorbot.cli.main import main
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map, write_run
+from floorbot.rooms import load_model
 
 
 @pytest.fixture(scope="module")
@@ -78,6 +79,24 @@ def test_dataset_train_segment(runs, tmp_path, capsys) -> None:
     capsys.readouterr()
     assert main(["rooms", "train", "--dataset", str(ds), "--out", str(full)]) == 2
     assert "no edge has all features" in _one_line_error(capsys)
+
+
+def test_train_without_an_environment(runs, tmp_path, capsys) -> None:
+    """Section 5.3.4: a classifier trained on the training maps minus one environment's."""
+    ds = tmp_path / "ds.npz"
+    assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0
+    model = tmp_path / "model.joblib"
+    train = ["rooms", "train", "--dataset", str(ds), "--features", "no-camera"]
+    capsys.readouterr()
+    assert main([*train, "--exclude-env", "env1", "--out", str(model)]) == 0
+    assert "of 2 maps" in capsys.readouterr().out
+    assert load_model(model).trained_on == ("run0", "run2")
+    two = ["--exclude-env", "env1", "--exclude-env", "env2"]
+    assert main([*train, *two, "--out", str(model)]) == 0
+    assert load_model(model).trained_on == ("run0",)
+    capsys.readouterr()
+    assert main([*train, "--exclude-env", "sim9", "--out", str(model)]) == 2
+    assert "no environment 'sim9'" in _one_line_error(capsys)
 
 
 def test_uniform_baseline_and_errors(runs, tmp_path, capsys) -> None:

@@ -190,3 +190,24 @@ def test_world_of_prefers_the_runs_world_file(runs, tmp_path) -> None:
         save_world(syn.world, out / "world.yaml")
         assert world_of(loaded, None) == syn.world
         assert len(world_of(loaded, str(runs[1] / "world.yaml")).rooms) == 3  # --world wins
+
+
+def test_dataset_without_an_environment_keeps_the_other_maps_exactly(runs, tmp_path) -> None:
+    ds, _ = build_dataset(runs, tmp_path / "ds.npz")
+    ds = dataclasses.replace(ds, environments=["flat-a", "flat-b"])
+    rest = ds.without_environments(["flat-a"])
+    assert rest.map_names == [ds.map_names[1]] and rest.environments == ["flat-b"]
+    np.testing.assert_array_equal(rest.X, ds.X[ds.map_edges(1)])
+    np.testing.assert_array_equal(rest.y, ds.y[ds.map_edges(1)])
+    np.testing.assert_array_equal(rest.edges, ds.edges[ds.map_edges(1)])
+    np.testing.assert_array_equal(rest.node_rooms, ds.map_rooms(1))
+    assert set(rest.edge_map.tolist()) == {0} and rest.n_nodes.tolist() == [ds.n_nodes[1]]
+    assert rest.n_rooms.tolist() == [3]
+    # reordering renumbers the maps and keeps each map's nodes with it
+    swapped = ds.subset([1, 0])
+    np.testing.assert_array_equal(swapped.map_rooms(1), ds.map_rooms(0))
+    np.testing.assert_array_equal(swapped.X[swapped.map_edges(0)], ds.X[ds.map_edges(1)])
+    with pytest.raises(InputError, match="no environment 'flat-c'"):
+        ds.without_environments(["flat-c"])
+    with pytest.raises(InputError, match="leaves no map"):
+        ds.without_environments(["flat-a", "flat-b"])

@@ -4,8 +4,9 @@
   edges of a map (ground truth from ``node_truth.csv`` beside it), beside Table 5.3;
 * ``floorbot rooms dataset --maps DIR... --out FILE`` — the feature table of many maps (cached:
   rerunning with the same maps and parameters reuses the file);
-* ``floorbot rooms train --dataset FILE --out MODEL [--features SET]`` — train the border
-  classifier (and the node-count room estimate) on a dataset, write a model file;
+* ``floorbot rooms train --dataset FILE --out MODEL [--features SET] [--exclude-env NAME...]``
+  — train the border classifier (and the node-count room estimate) on a dataset, optionally
+  without the maps of some environments, write a model file;
 * ``floorbot rooms search --dataset FILE --grid GRID [--features SET] [--jobs N]
   [--scheduler ADDRESS]`` — the leave-one-environment-out parameter search (Tables 5.4-5.6,
   5.9/5.10) ranked by mean held-out impurity, with the uniform baseline beside it;
@@ -112,6 +113,8 @@ def _dataset(args: argparse.Namespace) -> int:
 
 def _train(args: argparse.Namespace) -> int:
     ds, _ = load_dataset(args.dataset)
+    if args.exclude_env:
+        ds = ds.without_environments(list(args.exclude_env))
     names = FEATURE_SETS[args.features]
     cols = [FEATURE_NAMES.index(n) for n in names]
     X = ds.X[:, cols]
@@ -126,6 +129,7 @@ def _train(args: argparse.Namespace) -> int:
     print(
         f"{args.out}: trained on {int(ok.sum())} edges of {len(ds.map_names)} maps "
         f"({int(ds.y[ok].sum())} border), features {args.features}"
+        + (f", without {', '.join(args.exclude_env)}" if args.exclude_env else "")
     )
     return 0
 
@@ -356,6 +360,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     tr.add_argument("--gamma", type=float, default=2.0**-3, help="RBF gamma (default 2^-3)")
     tr.add_argument("--border-weight", type=float, default=40.0, help="class weight w (40)")
     tr.add_argument("--rho", type=float, default=60.0, help="edge-weight factor rho (60)")
+    tr.add_argument(
+        "--exclude-env",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="leave out the maps of this environment (repeatable; Section 5.3.4)",
+    )
     tr.set_defaults(func=_train)
 
     se = rsub.add_parser("search", help="leave-one-environment-out parameter search")

@@ -430,6 +430,44 @@ class Dataset:
         start = int(self.n_nodes[:k].sum())
         return self.node_rooms[start : start + int(self.n_nodes[k])]
 
+    def subset(self, keep: list[int]) -> Dataset:
+        """The dataset of the maps ``keep`` (indices, in that order), maps renumbered."""
+        if not keep:
+            raise InputError("maps", "the subset keeps no map")
+        rows = [self.map_edges(k) for k in keep]
+        return Dataset(
+            X=np.concatenate([self.X[r] for r in rows]),
+            y=np.concatenate([self.y[r] for r in rows]),
+            edge_map=np.concatenate([np.full(len(r), i, np.int64) for i, r in enumerate(rows)]),
+            edges=np.concatenate([self.edges[r] for r in rows]).reshape(-1, 2),
+            node_rooms=np.concatenate([self.map_rooms(k) for k in keep]),
+            n_nodes=self.n_nodes[keep].copy(),
+            n_rooms=self.n_rooms[keep].copy(),
+            n_polygon_rooms=self.n_polygon_rooms[keep].copy(),
+            map_names=[self.map_names[k] for k in keep],
+            environments=[self.environments[k] for k in keep],
+        )
+
+    def without_environments(self, names: list[str]) -> Dataset:
+        """The dataset without the maps of the environments ``names`` (Section 5.3.4: a map is
+        segmented by a classifier trained without its environment).
+
+        Raises
+        ------
+        InputError
+            If a name is not an environment of the dataset, or nothing would be left.
+        """
+        known = sorted(set(self.environments))
+        for name in names:
+            if name not in known:
+                raise InputError(
+                    "--exclude-env", f"no environment {name!r} in the dataset (has {known})"
+                )
+        keep = [k for k, env in enumerate(self.environments) if env not in set(names)]
+        if not keep:
+            raise InputError("--exclude-env", f"excluding {sorted(set(names))} leaves no map")
+        return self.subset(keep)
+
     def save(self, path: str | Path, key: str = "") -> None:
         buf = io.BytesIO()
         meta = {
