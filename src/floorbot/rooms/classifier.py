@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.metrics.pairwise import rbf_kernel
 from sklearn.pipeline import Pipeline, make_pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.svm import SVC
@@ -46,9 +47,10 @@ def rbf_decision_function(
 ) -> NDArray[np.float64]:
     """A binary RBF SVM's decision function, f(x) = sum_i a_i exp(-gamma |x - x_i|^2) + b.
 
-    Per block of rows, the exponent -gamma |x - x_i|^2 = 2 gamma x . x_i - gamma |x_i|^2 -
-    gamma |x|^2 comes from one matrix product, clipped at 0 (rounding), and numpy's vectorised
-    ``exp``; the sum over the support vectors is a matrix-vector product.
+    Per block of rows, scikit-learn's :func:`~sklearn.metrics.pairwise.rbf_kernel` (one
+    matrix product for the squared distances, then ``exp``) against the support vectors, and a
+    matrix-vector product for the sum; libsvm's own prediction evaluates one kernel value at a
+    time.
 
     Parameters
     ----------
@@ -71,18 +73,10 @@ def rbf_decision_function(
     X = np.asarray(X, dtype=np.float64)
     sv = np.asarray(support_vectors, dtype=np.float64)
     coef = np.asarray(dual_coef, dtype=np.float64).ravel()
-    sv_scaled = (2.0 * gamma) * sv
-    sv_term = gamma * np.einsum("ij,ij->i", sv, sv)
-    x_term = gamma * np.einsum("ij,ij->i", X, X)
     out = np.empty(X.shape[0])
     for start in range(0, X.shape[0], block):
         stop = start + block
-        a = X[start:stop] @ sv_scaled.T
-        a -= sv_term[None, :]
-        a -= x_term[start:stop, None]
-        np.minimum(a, 0.0, out=a)
-        np.exp(a, out=a)
-        out[start:stop] = a @ coef
+        out[start:stop] = rbf_kernel(X[start:stop], sv, gamma=gamma) @ coef
     return out + float(intercept)
 
 
