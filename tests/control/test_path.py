@@ -8,6 +8,8 @@ import math
 import numpy as np
 import pytest
 
+from floorbot.control.behavior import FailureReason
+from floorbot.control.params import ControlParams, PathParams
 from floorbot.control.path import DEFAULT_RECOVERIES, PathFollower, Recovery
 from floorbot.geometry import Pose2D, wrap_angle
 from floorbot.mapping import LaneKind
@@ -75,3 +77,32 @@ def test_unreachable_goal_is_marked_unusable():
 def test_empty_path_is_an_error():
     with pytest.raises(ValueError):
         PathFollower([])
+
+
+def _approach_along_a_wall(params=None):
+    """A lane start 30 cm along a wall from a lane end 1 cm before it; the mapped wall points
+    lie 1.3 cm inside the true wall (the map's noise), 17.0 cm from the approach line."""
+    x = 3.95 - 0.173 - 0.01  # the wall's face is at x = 3.95
+    world = box_room(4.0, 3.0, home=Pose2D(x, 1.0, math.pi / 2))
+    robot, sim = make_robot(world, NoLanes(), params=params)
+    (node,) = _line_of_nodes(robot, [x], 1.0)
+    ys = np.arange(0.6, 1.8, 0.01)
+    robot.obstacles.add_points(np.c_[np.full(len(ys), x + 0.170), ys], np.ones(len(ys)), 0)
+    follower = PathFollower([node], np.array([x, 1.3]), math.pi / 2)
+    robot.behavior = follower
+    robot.run(600)
+    return robot, sim, x
+
+
+def test_off_map_approach_runs_along_a_wall_with_map_noise():
+    robot, sim, x = _approach_along_a_wall()
+    assert robot.finished and robot.failure is None, robot.failure
+    assert np.hypot(*(robot.pose.xy - [x, 1.3])) <= 0.02 + 1e-9
+    assert sim.truth.pose.x < 3.95 - 0.173  # it did not drive into the wall
+
+
+def test_off_map_approach_with_the_full_disc_is_blocked_by_the_same_points():
+    params = ControlParams(path=PathParams(approach_disc_shrink_m=1e-6))
+    robot, _, _ = _approach_along_a_wall(params)
+    assert robot.failure is not None
+    assert robot.failure.reason is FailureReason.LANE_START_UNREACHABLE

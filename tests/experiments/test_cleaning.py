@@ -351,3 +351,29 @@ def test_openings_to_the_outside_are_shut_and_doors_between_rooms_stay():
     assert shut_entrance_doors(shut) is shut
     # the cleaning run uses the shut world (what node_truth.csv and world.yaml record)
     assert run_clean(world, CleanConfig(seed=0, max_minutes=0.05)).world.openings == (inner,)
+
+
+def test_an_opening_half_onto_the_outside_is_shut_over_that_half():
+    from floorbot.experiments.cleaning import shut_entrance_doors
+    from floorbot.world.model import Opening
+
+    # a corridor (y 0..1) and a room above its left half (x 0..2, y 1..2); the passage along
+    # y = 1 from x = 1 to 3 opens onto the room over x < 2 and onto the outside over x > 2
+    walls = (
+        Wall((0.0, 0.0), (4.0, 0.0)), Wall((4.0, 0.0), (4.0, 1.0)), Wall((4.0, 1.0), (0.0, 1.0)),
+        Wall((0.0, 1.0), (0.0, 0.0)), Wall((0.0, 1.0), (0.0, 2.0)), Wall((0.0, 2.0), (2.0, 2.0)),
+        Wall((2.0, 2.0), (2.0, 1.0)),
+    )  # fmt: skip
+    rooms = (
+        Room("corridor", "corridor", ((0, 0), (4, 0), (4, 1), (0, 1))),
+        Room("room", "room", ((0, 1), (2, 1), (2, 2), (0, 2))),
+    )
+    passage = Opening((1.0, 1.0), (3.0, 1.0), kind="passage")
+    world = World("half", walls, openings=(passage,), home=Pose2D(0.5, 0.5, 0.0), rooms=rooms)
+    shut = shut_entrance_doors(world)
+    (kept,) = shut.openings
+    assert kept.kind == "passage"
+    assert np.allclose([kept.start, kept.end], [(1.0, 1.0), (2.0, 1.0)])
+    assert len(shut.walls) == len(walls) + 1
+    assert np.allclose([shut.walls[-1].start, shut.walls[-1].end], [(2.0, 1.0), (3.0, 1.0)])
+    assert shut_entrance_doors(shut) is shut

@@ -155,9 +155,11 @@ class Context(Protocol):
         heading_rad: float,
         length_m: float,
         nodes: Sequence[int],
+        radius_m: float | None = None,
     ) -> float:
         """Obstacle-free length of a straight move (Section 2.3.2.1), checked against the dense
-        obstacle points of ``nodes`` (plus the current cycle's)."""
+        obstacle points of ``nodes`` (plus the current cycle's), for a disc of ``radius_m``
+        (default r_r)."""
         ...
 
     def dense_points(self, nodes: Sequence[int]) -> NDArray[np.float64]:

@@ -300,8 +300,10 @@ class Robot:
         heading_rad: float,
         length_m: float,
         nodes: Sequence[int],
+        radius_m: float | None = None,
     ) -> float:
-        """Obstacle-free length of a straight move (Section 2.3.2.1, Figure 2.8).
+        """Obstacle-free length of a straight move (Section 2.3.2.1, Figure 2.8) of a disc of
+        ``radius_m`` (default r_r).
 
         The points of the reference nodes are first restricted to the swept corridor widened by
         twice the DBSCAN radius (the cluster membership of a point in the corridor depends only
@@ -310,7 +312,7 @@ class Robot:
         """
         t0 = time.perf_counter()
         try:
-            return self._free_length(start_xy, heading_rad, length_m, nodes)
+            return self._free_length(start_xy, heading_rad, length_m, nodes, radius_m)
         finally:
             self.obstacle_check_s += time.perf_counter() - t0
 
@@ -320,6 +322,7 @@ class Robot:
         heading_rad: float,
         length_m: float,
         nodes: Sequence[int],
+        radius_m: float | None,
     ) -> float:
         pts, w = self._reference(nodes)
         return corridor_free_length(
@@ -328,7 +331,7 @@ class Robot:
             np.asarray(start_xy, dtype=np.float64),
             heading_rad,
             length_m,
-            self.geometry.radius_m,
+            self.geometry.radius_m if radius_m is None else float(radius_m),
             self.obstacles.params,
         )
 

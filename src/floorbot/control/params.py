@@ -84,6 +84,11 @@ class PathParams:
     correction_radius_m: float = 0.6  # our choice: "the robot's vicinity"
     blocked_distance_m: float = 0.10  # Section 2.5.4: obstacle within 10 cm -> avoidance
     precise_radius_m: float = 0.05  # Section 2.5.4.1: slow, stationary turns within 5 cm
+    # our choice: the off-map approach checks its straight move with a disc 2 cm smaller than
+    # the body (VFH+'s r_v, Section 2.5.4.2). A lane starts at an obstacle by design and the
+    # last lane ended 1 cm before it, so the approach runs along the obstacle with ~1 cm
+    # clearance, which the obstacle map's noise fills (docs/control.md).
+    approach_disc_shrink_m: float = 0.02
     goal_tolerance_m: float = 0.02  # our choice: the lane start is reached within 2 cm
     subgoal_tolerance_m: float = 0.08  # our choice: an intermediate node is passed within 8 cm
     node_tolerance_m: float = 0.05  # our choice: the last node of a path is reached within 5 cm

@@ -184,14 +184,21 @@ class PathFollower:
         speed = min(speed, max(d.slow_speed_mps, 1.5 * dist))
         ctx.drive(speed, turn_command(ctx, err, d.turn_wheel_speed_mps))
 
-    def _blocked(self, ctx: Context, target: NDArray[np.float64], nodes: Sequence[int]) -> bool:
-        """An obstacle within 10 cm on the straight approach to ``target``."""
+    def _blocked(
+        self,
+        ctx: Context,
+        target: NDArray[np.float64],
+        nodes: Sequence[int],
+        radius_m: float | None = None,
+    ) -> bool:
+        """An obstacle within 10 cm on the straight approach to ``target`` (a disc of
+        ``radius_m``, default r_r)."""
         rel = target - ctx.pose.xy
         dist = float(np.hypot(*rel))
         if dist < 1e-3:
             return False
         heading = math.atan2(rel[1], rel[0])
-        free = ctx.free_length(ctx.pose.xy, heading, dist, nodes)
+        free = ctx.free_length(ctx.pose.xy, heading, dist, nodes, radius_m)
         return free < dist - 1e-3 and free < ctx.params.path.blocked_distance_m
 
     # ------------------------------------------------------------------ recovery
@@ -317,7 +324,8 @@ class PathFollower:
         if dist <= p.goal_tolerance_m:
             return self._turn_final(ctx)
         self._correct(ctx, self.path[-1:])
-        if self._blocked(ctx, self.goal_xy, self.path[-1:]):
+        radius = ctx.geometry.radius_m - p.approach_disc_shrink_m
+        if self._blocked(ctx, self.goal_xy, self.path[-1:], radius):
             ctx.stop()
             return failed(
                 FailureReason.LANE_START_UNREACHABLE,

@@ -275,20 +275,23 @@ class CleanResult:
         return out
 
 
-def shut_entrance_doors(world: World) -> World:
+def shut_entrance_doors(world: World, step_m: float = 0.05) -> World:
     """``world`` with every opening to the outside of the plan shut by a wall across it.
 
     Our choice: a robot cleans a flat with its entrance door closed. Imported R2V plans keep the
     entrance door (from the entrance, corridor or kitchen) as an opening, and the robot left the
-    flat through it and cleaned the empty plane outside until the time limit. An opening whose
-    midpoint has the outside of the floor polygon 15 cm to one side (beyond a wall's half
-    thickness) is removed and a wall of its depth put along it; openings between rooms (balcony
-    doors included: balconies are part of the plan) stay. Worlds without such openings are
-    returned unchanged.
+    flat through it and cleaned the empty plane outside until the time limit. The opening is
+    sampled every ``step_m`` along its width; a sample with the outside of the floor polygon
+    15 cm to one side (beyond a wall's half thickness) is outside. The outside stretches get a
+    wall of the opening's depth; an opening that is outside over part of its width only (an
+    R2V tracing that opens half onto a room and half onto the outside) keeps its inside
+    stretch as an opening. Openings between rooms (balcony doors included: balconies are part
+    of the plan) stay. Worlds without such openings are returned unchanged.
     """
     floor = world.floor_polygon
     keep: list[Opening] = []
     shut: list[Wall] = []
+    changed = False
     for o in world.openings:
         a = np.asarray(o.start, dtype=np.float64)
         b = np.asarray(o.end, dtype=np.float64)
@@ -297,12 +300,30 @@ def shut_entrance_doors(world: World) -> World:
             continue
         u = (b - a) / o.width_m
         n = np.array([-u[1], u[0]])
-        mid = 0.5 * (a + b)
-        if all(floor.covers(ShapelyPoint(*(mid + sgn * 0.15 * n))) for sgn in (1.0, -1.0)):
+        k = max(1, math.ceil(o.width_m / step_m))
+        ts = (np.arange(k) + 0.5) / k  # the centres of k equal stretches
+        inside = [
+            all(floor.covers(ShapelyPoint(*(a + t * (b - a) + sgn * 0.15 * n))) for sgn in (1, -1))
+            for t in ts
+        ]
+        if all(inside):
             keep.append(o)
-        else:
-            shut.append(Wall(o.start, o.end, thickness_m=o.thickness_m))
-    if not shut:
+            continue
+        changed = True
+        edges = np.linspace(0.0, 1.0, k + 1)
+        i = 0
+        while i < k:  # runs of equal samples
+            j = i
+            while j + 1 < k and inside[j + 1] == inside[i]:
+                j += 1
+            q0, q1 = a + edges[i] * (b - a), a + edges[j + 1] * (b - a)
+            p0, p1 = (float(q0[0]), float(q0[1])), (float(q1[0]), float(q1[1]))
+            if inside[i]:
+                keep.append(replace(o, start=p0, end=p1))
+            else:
+                shut.append(Wall(p0, p1, thickness_m=o.thickness_m))
+            i = j + 1
+    if not changed:
         return world
     return replace(world, walls=world.walls + tuple(shut), openings=tuple(keep))
 
