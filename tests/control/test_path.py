@@ -79,7 +79,7 @@ def test_empty_path_is_an_error():
         PathFollower([])
 
 
-def _approach_along_a_wall(params=None):
+def _approach_along_a_wall(params=None, recoveries=DEFAULT_RECOVERIES):
     """A lane start 30 cm along a wall from a lane end 1 cm before it; the mapped wall points
     lie 1.3 cm inside the true wall (the map's noise), 17.0 cm from the approach line."""
     x = 3.95 - 0.173 - 0.01  # the wall's face is at x = 3.95
@@ -88,7 +88,7 @@ def _approach_along_a_wall(params=None):
     (node,) = _line_of_nodes(robot, [x], 1.0)
     ys = np.arange(0.6, 1.8, 0.01)
     robot.obstacles.add_points(np.c_[np.full(len(ys), x + 0.170), ys], np.ones(len(ys)), 0)
-    follower = PathFollower([node], np.array([x, 1.3]), math.pi / 2)
+    follower = PathFollower([node], np.array([x, 1.3]), math.pi / 2, recoveries=recoveries)
     robot.behavior = follower
     robot.run(600)
     return robot, sim, x
@@ -103,6 +103,40 @@ def test_off_map_approach_runs_along_a_wall_with_map_noise():
 
 def test_off_map_approach_with_the_full_disc_is_blocked_by_the_same_points():
     params = ControlParams(path=PathParams(approach_disc_shrink_m=1e-6))
-    robot, _, _ = _approach_along_a_wall(params)
+    robot, _, _ = _approach_along_a_wall(params, recoveries=())  # the check alone, no scan
     assert robot.failure is not None
     assert robot.failure.reason is FailureReason.LANE_START_UNREACHABLE
+
+
+def _approach_past(furniture=(), recoveries=DEFAULT_RECOVERIES):
+    """An off-map goal 50 cm ahead; a dense cluster of mapped laser points (weight 0.7, the
+    simulator's) 35 cm ahead."""
+    world = box_room(4.0, 3.0, home=Pose2D(1.0, 1.0, 0.0), furniture=furniture)
+    robot, _ = make_robot(world, NoLanes())
+    (node,) = _line_of_nodes(robot, [1.0], 1.0)
+    robot.obstacles.add_points(np.tile([1.35, 1.0], (6, 1)), np.full(6, 0.7), 0)
+    follower = PathFollower([node], np.array([1.5, 1.0]), 0.0, recoveries=recoveries)
+    robot.behavior = follower
+    robot.run(1500)
+    return robot, follower
+
+
+def test_false_points_before_an_off_map_goal_are_cleared_by_a_scan():
+    robot, follower = _approach_past()
+    assert robot.failure is None, robot.failure
+    assert follower.recoveries_used == [Recovery.REBUILD_OBSTACLE_MAP]
+    assert np.hypot(*(robot.pose.xy - [1.5, 1.0])) <= 0.02 + 1e-9
+    robot, _ = _approach_past(recoveries=())  # no scan: the points stand
+    assert robot.failure is not None
+    assert robot.failure.reason is FailureReason.LANE_START_UNREACHABLE
+
+
+def test_a_real_obstacle_before_an_off_map_goal_stays_after_the_scan():
+    post = F.cabinet((1.37, 1.0), size=(0.06, 0.06), label="post")
+    robot, follower = _approach_past(furniture=(post,))
+    assert robot.failure is not None
+    assert robot.failure.reason is FailureReason.LANE_START_UNREACHABLE
+    assert follower.recoveries_used == [Recovery.REBUILD_OBSTACLE_MAP]
+    # the scan deleted nothing: the mapped points at the post are alive
+    d = np.hypot(*(robot.obstacles.points_world - [1.35, 1.0]).T)
+    assert np.any(robot.obstacles.alive & (d < 0.01))

@@ -155,6 +155,7 @@ class PathFollower:
         self._sub: Behavior | None = None
         self._sub_kind: Recovery | None = None
         self._offmap = False
+        self._offmap_scanned = False
         self._final_turn: TurnTo | None = None
         self._subgoal_cycles = 0
         self.blocked_edges: list[tuple[int, int]] = []
@@ -327,6 +328,22 @@ class PathFollower:
         radius = ctx.geometry.radius_m - p.approach_disc_shrink_m
         if self._blocked(ctx, self.goal_xy, self.path[-1:], radius):
             ctx.stop()
+            if not self._offmap_scanned and Recovery.REBUILD_OBSTACLE_MAP in self.recoveries:
+                # our choice: before giving the goal up, the slow turn of the rebuild (Section
+                # 2.5.4.2) without deleting: the lasers' beams clear the false points they pass
+                # through (beam clearing), the points they hit stay
+                self._offmap_scanned = True
+                self.recoveries_used.append(Recovery.REBUILD_OBSTACLE_MAP)
+                self._sub_kind = Recovery.REBUILD_OBSTACLE_MAP
+                a = ctx.params.avoidance
+                self._sub = _Sequence(
+                    [
+                        TurnBy(a.rebuild_turn_rad, slow=True),
+                        TurnBy(-2.0 * a.rebuild_turn_rad, slow=True),
+                        TurnBy(a.rebuild_turn_rad, slow=True),
+                    ]
+                )
+                return RUNNING
             return failed(
                 FailureReason.LANE_START_UNREACHABLE,
                 f"cycle {ctx.cycle}: obstacle before the off-map goal near node {self.path[-1]}",
