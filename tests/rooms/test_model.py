@@ -59,7 +59,9 @@ def test_shipped_default_model_segments_a_map(rendered_map) -> None:
     clf = model.classifier
     assert (clf.C, clf.gamma, clf.border_weight, clf.rho) == (2.0**-3, 2.0**-3, 40.0, 60.0)
     assert clf.features == FEATURE_NAMES and model.room_count is not None
-    assert len(model.trained_on) == 29  # the training maps of docs/rooms.md
+    # the 31 training maps of docs/rooms.md (Table 5.8), Sim1 and Sim2 seed 2 among them
+    assert len(model.trained_on) == 31
+    assert {"sim1-s2", "sim2-s2"} <= set(model.trained_on)
     # the three-room synthetic map, images only at the door edges' nodes and 24 others
     seg = segment_features(rendered_map.features, 3, clf)
     assert len(np.unique(seg.labels)) == 3
