@@ -210,16 +210,9 @@ class PathFollower:
         self._recovery += 1
         self.recoveries_used.append(kind)
         self._sub_kind = kind
-        a = ctx.params.avoidance
         if kind is Recovery.REBUILD_OBSTACLE_MAP:
-            ctx.delete_obstacles_near(ctx.pose.xy, a.rebuild_radius_m)
-            self._sub = _Sequence(
-                [
-                    TurnBy(a.rebuild_turn_rad, slow=True),
-                    TurnBy(-2.0 * a.rebuild_turn_rad, slow=True),
-                    TurnBy(a.rebuild_turn_rad, slow=True),
-                ]
-            )
+            ctx.delete_obstacles_near(ctx.pose.xy, ctx.params.avoidance.rebuild_radius_m)
+            self._sub = _rebuild_turn(ctx)
         elif kind is Recovery.VFH:
             start = ctx.topo.positions[self.path[self.k - 1]] if self.k > 0 else ctx.pose.xy.copy()
             self._sub = VFHApproach(start, self._subgoal_xy(ctx), self._tolerance(ctx))
@@ -335,14 +328,7 @@ class PathFollower:
                 self._offmap_scanned = True
                 self.recoveries_used.append(Recovery.REBUILD_OBSTACLE_MAP)
                 self._sub_kind = Recovery.REBUILD_OBSTACLE_MAP
-                a = ctx.params.avoidance
-                self._sub = _Sequence(
-                    [
-                        TurnBy(a.rebuild_turn_rad, slow=True),
-                        TurnBy(-2.0 * a.rebuild_turn_rad, slow=True),
-                        TurnBy(a.rebuild_turn_rad, slow=True),
-                    ]
-                )
+                self._sub = _rebuild_turn(ctx)
                 return RUNNING
             return failed(
                 FailureReason.LANE_START_UNREACHABLE,
@@ -363,6 +349,19 @@ class PathFollower:
             return SUCCEEDED
         self._final_turn = TurnTo(self.goal_heading_rad)
         return RUNNING
+
+
+def _rebuild_turn(ctx: Context) -> Behavior:
+    """The rebuild's slow stationary turn, +90°, -180°, +90° (Section 2.5.4.2), during which
+    the sensors fill the local obstacle map again."""
+    a = ctx.params.avoidance
+    return _Sequence(
+        [
+            TurnBy(a.rebuild_turn_rad, slow=True),
+            TurnBy(-2.0 * a.rebuild_turn_rad, slow=True),
+            TurnBy(a.rebuild_turn_rad, slow=True),
+        ]
+    )
 
 
 class _Sequence:

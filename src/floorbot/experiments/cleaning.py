@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import io as _io
+import itertools
 import math
 import os
 import time
@@ -291,7 +292,6 @@ def shut_entrance_doors(world: World, step_m: float = 0.05) -> World:
     floor = world.floor_polygon
     keep: list[Opening] = []
     shut: list[Wall] = []
-    changed = False
     for o in world.openings:
         a = np.asarray(o.start, dtype=np.float64)
         b = np.asarray(o.end, dtype=np.float64)
@@ -309,21 +309,18 @@ def shut_entrance_doors(world: World, step_m: float = 0.05) -> World:
         if all(inside):
             keep.append(o)
             continue
-        changed = True
         edges = np.linspace(0.0, 1.0, k + 1)
         i = 0
-        while i < k:  # runs of equal samples
-            j = i
-            while j + 1 < k and inside[j + 1] == inside[i]:
-                j += 1
-            q0, q1 = a + edges[i] * (b - a), a + edges[j + 1] * (b - a)
+        for is_inside, run in itertools.groupby(inside):  # runs of equal samples
+            j = i + len(list(run))
+            q0, q1 = a + edges[i] * (b - a), a + edges[j] * (b - a)
             p0, p1 = (float(q0[0]), float(q0[1])), (float(q1[0]), float(q1[1]))
-            if inside[i]:
+            if is_inside:
                 keep.append(replace(o, start=p0, end=p1))
             else:
                 shut.append(Wall(p0, p1, thickness_m=o.thickness_m))
-            i = j + 1
-    if not changed:
+            i = j
+    if not shut:  # every opening not wholly inside has an outside run, hence a wall
         return world
     return replace(world, walls=world.walls + tuple(shut), openings=tuple(keep))
 
