@@ -7,7 +7,7 @@ import json
 import distributed
 import pytest
 
-from floorbot.bench.clean import main, sweep, table
+from floorbot.bench.clean import main, path_split, sweep, table
 from floorbot.world.io import save_world
 
 from ..experiments.test_cleaning import small_flat
@@ -60,3 +60,15 @@ def test_results_page_has_the_table_the_runs_and_their_plots(tmp_path, flat_yaml
     figs = sorted(p.name for p in (tmp_path / "results" / "clean").iterdir())
     assert figs == ["small_flat-seed0-coverage.png", "small_flat-seed0-lanes.png"]
     assert "small_flat-seed0-lanes.png" in text
+
+
+def test_path_split_is_in_units_of_the_ideal_path():
+    s = {
+        "ideal_path_length_m": 10.0,
+        "path_by_activity_m": {
+            "lane": 8.0, "travel_extend": 3.0, "travel_new_part_failed": 1.0, "plan": 0.5,
+            "travel_edge": 2.0, "edge_lane": 0.5, "travel_edge_failed": 0.5, "home": 1.5,
+        },
+    }  # fmt: skip
+    assert path_split(s) == "0.80 / 0.45 / 0.30 / 0.15"
+    assert path_split({"ideal_path_length_m": 10.0}) == "-"

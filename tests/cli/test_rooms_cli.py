@@ -99,6 +99,25 @@ def test_train_without_an_environment(runs, tmp_path, capsys) -> None:
     assert "no environment 'sim9'" in _one_line_error(capsys)
 
 
+def test_rooms_from_truth_overrides_the_models_estimate(runs, tmp_path, capsys) -> None:
+    ds, model = tmp_path / "ds.npz", tmp_path / "model.joblib"
+    assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0
+    train = ["rooms", "train", "--dataset", str(ds), "--features", "no-camera"]
+    assert main([*train, "--out", str(model)]) == 0
+    world = str(runs[1] / "world.yaml")
+    seg = ["rooms", "segment", str(runs[1]), "--model", str(model), "--world", world]
+    assert main([*seg, "--out", str(tmp_path / "est")]) == 0
+    estimated = json.loads((tmp_path / "est" / "summary.json").read_text())
+    assert estimated["rooms_from"] == "model estimate"
+    assert main([*seg, "--rooms-from-truth", "--out", str(tmp_path / "gt")]) == 0
+    given = json.loads((tmp_path / "gt" / "summary.json").read_text())
+    assert given["rooms_from"] == "ground truth" and given["rooms_requested"] == 3
+    capsys.readouterr()
+    bare = ["rooms", "segment", str(runs[1]), "--uniform", "--rooms-from-truth"]
+    assert main([*bare, "--out", str(tmp_path / "x")]) == 2
+    assert "--world or --truth" in _one_line_error(capsys)
+
+
 def test_uniform_baseline_and_errors(runs, tmp_path, capsys) -> None:
     out = tmp_path / "uni"
     seg = ["rooms", "segment", "--uniform"]
@@ -186,6 +205,23 @@ def test_eval(runs, tmp_path, capsys) -> None:
     assert tables["table_5_7"]["eigenvalue gap"]["maps"] == 3
 
 
+def test_eval_rows_in_two_processes_equal_those_in_one(runs, tmp_path) -> None:
+    ds = tmp_path / "all.npz"
+    assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0
+    rows = []
+    for jobs in ("1", "2"):
+        out = tmp_path / f"ev{jobs}"
+        assert main(["rooms", "eval", "--dataset", str(ds), "--out", str(out), "--jobs", jobs]) == 0
+        table = json.loads((out / "tables.json").read_text())["table_5_10"]
+        rows.append([{k: v for k, v in r.items() if k != "seconds"} for r in table])
+    assert rows[0] == rows[1] and len(rows[0]) == 6
+    assert all(
+        "seconds" in r
+        for r in json.loads((tmp_path / "ev2" / "tables.json").read_text())["table_5_10"]
+        if "unavailable" not in r
+    )
+
+
 def test_eval_results_page(runs, tmp_path, capsys) -> None:
     ds = tmp_path / "all.npz"
     assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0
@@ -210,3 +246,43 @@ def test_eval_results_page(runs, tmp_path, capsys) -> None:
     capsys.readouterr()
     assert main([*args, "--figures", str(tmp_path / "nope")]) == 2
     assert "no such plot" in _one_line_error(capsys)
+
+
+def test_experiment_runs_every_step_on_the_maps_of_rooms_maps(tmp_path, monkeypatch, capsys):
+    import floorbot.cli.rooms as rooms_cli
+    from floorbot.experiments.rooms_maps import RoomMapSpec
+
+    rng = np.random.default_rng(7)
+    images = rng.integers(0, 255, size=(3, 512, 640), dtype=np.uint8)
+    layouts = {"a": (2.0, 2.0), "b": (1.8, 2.2, 1.8), "c": (2.4, 1.8)}
+    specs = {
+        "train": [RoomMapSpec(f"{e}-s{s}", e, s) for e in ("a", "b") for s in (0, 1)],
+        "unseen": [RoomMapSpec("unseen-c-s0", "c", 0), RoomMapSpec("unseen-a-s9", "a", 9)],
+    }
+    maps = tmp_path / "maps"
+    for m in specs["train"] + specs["unseen"]:
+        world = rooms_in_a_row(depth_m=1.8, name=f"env{m.world}", widths_m=layouts[m.world])
+        syn = synthetic_map(world, np.random.default_rng(m.seed), images_for_all=images)
+        write_run(syn, maps / m.name)
+    all_maps = tuple(specs["train"] + specs["unseen"])
+    monkeypatch.setattr(rooms_cli, "MAP_SETS", {"all": all_maps})
+    monkeypatch.setattr(rooms_cli, "TABLE_5_8_MAPS", tuple(specs["train"]))
+    monkeypatch.setattr(rooms_cli, "UNSEEN_MAPS", tuple(specs["unseen"]))
+    out, page = tmp_path / "exp", tmp_path / "docs" / "rooms.md"
+    args = ["rooms", "experiment", "--maps", str(maps), "--out", str(out), "--jobs", "2"]
+    assert main([*args, "--results-page", str(page)]) == 0
+    assert (out / "ds-train.npz").is_file() and (out / "default-model.joblib").is_file()
+    assert load_model(out / "default-model.joblib").trained_on == tuple(
+        m.name for m in specs["train"]
+    )
+    for v, rooms_from in (("uniform", "ground truth"), ("default", "ground truth")):
+        summary = json.loads((out / "seg" / f"unseen-c-s0-{v}" / "summary.json").read_text())
+        assert summary["rooms_from"] == rooms_from and summary["rooms_requested"] == 2
+    m1 = json.loads((out / "seg" / "unseen-c-s0-default-m1" / "summary.json").read_text())
+    assert m1["rooms_from"] == "model estimate"
+    tables = json.loads((out / "eval" / "tables.json").read_text())
+    assert len(tables["segmented"]) == 6 and len(tables["per_map"]) == 4
+    text = page.read_text()
+    assert "Table 5.10" in text and "unseen-c-s0" in text
+    # best, median and worst by impurity (here two maps: best and worst) and the median's uniform
+    assert len(list((page.parent / "rooms").glob("*.png"))) == 3

@@ -53,33 +53,63 @@ def test_time_limit_is_a_typed_failure():
     assert robot.finished
 
 
-class _OneEdgeLane:
-    """After the first lane: one edge lane along the bottom wall, then no lane left."""
+class _OnePlan:
+    """After the first lane: the one plan ``make(ctx)`` returns, then no lane left."""
 
-    def __init__(self) -> None:
+    def __init__(self, make) -> None:
+        self.make = make
         self.given = False
 
     def next_lane(self, ctx, current_part):
-        from floorbot.control.mission import LanePlan
-        from floorbot.geometry import Pose2D
-        from floorbot.mapping import LaneKind
-
         if self.given:
             return None
         self.given = True
-        topo = ctx.topo
-        first = topo.lane_nodes(0)
-        path = ctx.plan_path(topo.last_node, first[0])
-        start = Pose2D(1.0, 0.05 + 0.173 + 0.06, 0.0)
-        return LanePlan(LaneKind.PARALLEL, start, 1.0, first[0], None, path, edge=True)
+        return self.make(ctx)
+
+
+def _edge_lane_along_the_bottom_wall(ctx):
+    from floorbot.control.mission import LanePlan
+    from floorbot.geometry import Pose2D
+    from floorbot.mapping import LaneKind
+
+    first = ctx.topo.lane_nodes(0)
+    path = ctx.plan_path(ctx.topo.last_node, first[0])
+    start = Pose2D(1.0, 0.05 + 0.173 + 0.06, 0.0)
+    return LanePlan(LaneKind.PARALLEL, start, 1.0, first[0], None, path, edge=True)
+
+
+def _new_part_behind_the_bottom_wall(ctx):
+    from floorbot.control.mission import LanePlan
+    from floorbot.geometry import Pose2D
+    from floorbot.mapping import LaneKind
+
+    first = ctx.topo.lane_nodes(0)
+    start = Pose2D(1.0, -0.4, 0.0)
+    return LanePlan(LaneKind.PARALLEL, start, 1.0, first[0], None, [first[-1], first[0]])
 
 
 def test_an_edge_plan_is_driven_as_an_edge_lane_of_a_new_part():
     world = box_room()  # home (1.0, 0.5) facing +x: the first lane runs at y = 0.5
-    robot, _sim = make_robot(world, _OneEdgeLane())
+    robot, _sim = make_robot(world, _OnePlan(_edge_lane_along_the_bottom_wall))
     robot.run(8000)
     assert robot.failure is None and robot.mission.returned_home
     assert robot.mission.edge_lanes == [1]
     topo = robot.topo
     assert topo.lane(1).part != topo.lane(0).part
     assert robot.mission.lanes_driven == 2
+    # the activity log: what the robot did, in order, each from the cycle it began
+    acts = [a for _c, a in robot.mission.activity_log]
+    assert acts[0] == "lane" and acts[-1] == "home"
+    assert acts.index("travel_edge") < acts.index("edge_lane") < acts.index("home")
+    cycles = [c for c, _a in robot.mission.activity_log]
+    assert cycles == sorted(cycles)
+
+
+def test_a_failed_travel_is_logged_as_failed():
+    robot, _sim = make_robot(box_room(), _OnePlan(_new_part_behind_the_bottom_wall))
+    robot.run(8000)
+    assert robot.failure is None and robot.mission.returned_home
+    assert robot.mission.plans_failed == 1
+    acts = [a for _c, a in robot.mission.activity_log]
+    assert "travel_new_part_failed" in acts and "travel_new_part" not in acts
+    assert "lane" in acts and acts[-1] == "home"

@@ -15,9 +15,9 @@ from floorbot.cli.main import main as cli_main
 from floorbot.errors import InputError, InvalidPoseError
 from floorbot.experiments.cleaning import (
     MAP_FILE,
-    MINWARPING_CORRECTION_EVERY_CYCLES,
     CleanConfig,
     clean,
+    path_by_activity,
     run_clean,
 )
 from floorbot.geometry import Pose2D, wrap_angle
@@ -258,6 +258,25 @@ def test_minwarping_run_logs_every_estimate(tmp_path):
     assert s["pose_error_m"]["median"] < 0.10
 
 
+def test_path_by_activity_splits_the_true_path_at_the_logged_cycles():
+    # 1 m per cycle along x: cycles 0-2 before the mission, 2-5 lane, 5-6 travel, 6-9 lane
+    traj = np.column_stack((np.arange(10.0), np.zeros(10), np.zeros(10)))
+    log = [(2, "lane"), (5, "travel_extend"), (6, "lane")]
+    assert path_by_activity(traj, log) == {"lane": 6.0, "start": 2.0, "travel_extend": 1.0}
+    assert path_by_activity(traj[:1], log) == {}
+
+
+def test_the_path_is_split_by_activity_and_adds_up(flat_run):
+    """Lanes, travel to them and the way home; the split sums to the run's path within 1 %
+    (straight steps per cycle against the body's integrated path)."""
+    _out, s = flat_run
+    split = s["path_by_activity_m"]
+    assert split["lane"] > 0.3 * s["path_length_m"]
+    assert split["home"] > 0.0 and split["travel_extend"] > 0.0
+    assert sum(split.values()) == pytest.approx(s["path_length_m"], rel=0.01)
+    assert list(split.values()) == sorted(split.values(), reverse=True)
+
+
 def test_edge_lanes_add_coverage_after_the_part_lane_plan(flat_run):
     """The edge pass runs only once no part-lane is left: the run without it is the same run
     up to there, then goes home."""
@@ -272,25 +291,27 @@ def test_edge_lanes_add_coverage_after_the_part_lane_plan(flat_run):
 def test_beam_clearing_removes_phantom_clusters_of_spurious_laser_points():
     """With spurious returns at ten times the normal rate, the DBSCAN-clustered points in free
     floor (more than 12 cm from every wall and the cabinet) are what blocks lanes; clearing
-    along the beams and under the body removes most of them (measured: 49 against 162 after
-    3 simulated minutes, coverage 68 % against 12 %)."""
+    along the beams and under the body removes most of them. Pooled over three seeds (one
+    seed's ratio varies from 0.2 to 0.5): measured 316 against 957 points after 3 simulated
+    minutes, mean coverage 49 % against 16 %."""
     from dataclasses import replace
 
     from floorbot.mapping.checks import dense_obstacle_mask
     from floorbot.sim.params import LaserParams, SimParams
 
     sim_params = replace(SimParams(), laser=replace(LaserParams(), spurious_prob=0.2))
-    clustered, coverage = {}, {}
-    for clearing in (True, False):
-        config = CleanConfig(seed=2, max_minutes=3.0, beam_clearing=clearing)
-        result = run_clean(small_flat(), config, sim_params=sim_params)
-        obs = result.robot.obstacles
-        xy, w = obs.points_world[obs.alive], obs.weights[obs.alive]
-        x, y = xy[:, 0], xy[:, 1]
-        free = (x > 0.12) & (x < 3.38) & (y > 0.12) & (y < 2.38) & ~((x > 2.75) & (y > 1.75))
-        clustered[clearing] = int((free & dense_obstacle_mask(xy, w, 0.10, 2.0)).sum())
-        coverage[clearing] = result.summary()["coverage"]
-        assert result.summary()["beam_clearing"] is clearing
+    clustered, coverage = {True: 0, False: 0}, {True: 0.0, False: 0.0}
+    for seed in (2, 3, 4):
+        for clearing in (True, False):
+            config = CleanConfig(seed=seed, max_minutes=3.0, beam_clearing=clearing)
+            result = run_clean(small_flat(), config, sim_params=sim_params)
+            obs = result.robot.obstacles
+            xy, w = obs.points_world[obs.alive], obs.weights[obs.alive]
+            x, y = xy[:, 0], xy[:, 1]
+            free = (x > 0.12) & (x < 3.38) & (y > 0.12) & (y < 2.38) & ~((x > 2.75) & (y > 1.75))
+            clustered[clearing] += int((free & dense_obstacle_mask(xy, w, 0.10, 2.0)).sum())
+            coverage[clearing] += result.summary()["coverage"] / 3.0
+            assert result.summary()["beam_clearing"] is clearing
     assert clustered[True] < 0.5 * clustered[False]
     assert coverage[True] > coverage[False] + 0.2
 
@@ -299,7 +320,7 @@ def test_beam_clearing_removes_phantom_clusters_of_spurious_laser_points():
 def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
     """A node's stored image is the robot camera's frame of the node's creation cycle (rendered
     at the true pose of that cycle), unfolded with the calibrated camera; only the frames the
-    robot read were rendered, the corrections every MINWARPING_CORRECTION_EVERY_CYCLES."""
+    robot read were rendered, a correction at most every ``correction_every_cycles``."""
     world = load_builtin("office")
     result = run_clean(world, CleanConfig(vision="minwarping", max_minutes=0.3))
     topo = result.robot.topo
@@ -325,7 +346,7 @@ def test_minwarping_nodes_store_the_robots_own_image_of_their_cycle():
     vt = result.summary()["vision_timing"]
     cycles = result.robot.cycle
     assert vt["frames_rendered"] < 0.6 * cycles
-    assert result.robot.params.correction_every_cycles == MINWARPING_CORRECTION_EVERY_CYCLES
+    assert result.robot.localizer.corrections <= cycles // 5 + 1
 
 
 def test_openings_to_the_outside_are_shut_and_doors_between_rooms_stay():

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import floorbot
@@ -33,3 +36,21 @@ def test_code_version_names_the_commit_of_a_checkout():
     assert v.startswith(f"floorbot {__version__}")
     checkout = Path(floorbot.__file__).resolve().parents[2] / ".git"
     assert (", commit " in v) == checkout.exists()
+
+
+def test_the_machine_line_names_numpys_simd_levels_and_follows_their_switch():
+    script = (
+        "from floorbot.experiments.results_page import machine_description, numpy_simd;"
+        "print(numpy_simd()); print(machine_description())"
+    )
+    env = {**os.environ, "NPY_DISABLE_CPU_FEATURES": ""}
+    full = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True)
+    levels, line = full.stdout.splitlines()
+    assert f"(numpy SIMD {levels})" in line and levels != "unknown"
+    highest = levels.split()[-1]
+    if levels != "baseline" and len(levels.split()) > 1:
+        env["NPY_DISABLE_CPU_FEATURES"] = highest
+        lowered = subprocess.run(
+            [sys.executable, "-c", script], env=env, capture_output=True, text=True
+        )
+        assert highest not in lowered.stdout.splitlines()[0].split()

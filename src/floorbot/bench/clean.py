@@ -17,45 +17,19 @@ from __future__ import annotations
 import argparse
 import os
 import time
-import traceback
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from joblib import Parallel, delayed
 
-from floorbot.atomic import atomic_write_bytes, atomic_write_json, atomic_write_text
-from floorbot.experiments.cleaning import TABLE_5_8_NODES, CleanConfig, clean
+from floorbot.atomic import atomic_write_bytes, atomic_write_json
+from floorbot.experiments.cleaning import TABLE_5_8_NODES
 from floorbot.experiments.results_page import write_results_page
-from floorbot.world.resolve import resolve_world
+from floorbot.experiments.sweep import run_jobs
 
 #: The dissertation's simulated apartments (Table 5.8).
 DEFAULT_WORLDS = ("sim1", "sim2", "sim3", "sim4", "sim5")
-
-
-def run_one(world: str, seed: int, out_dir: str, max_minutes: float) -> dict[str, Any]:
-    """One run; an exception becomes a ``crash`` failure with its traceback on disk."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    try:
-        summary = clean(
-            resolve_world(world, seed=seed), out, CleanConfig(seed=seed, max_minutes=max_minutes)
-        )
-        summary["spec"] = world
-        summary["crashed"] = False
-        return summary
-    except Exception as exc:  # a crashed run is a result of the sweep, not its end
-        text = traceback.format_exc()
-        atomic_write_text(out / "traceback.txt", text)
-        return {
-            "spec": world,
-            "world": world,
-            "seed": seed,
-            "crashed": True,
-            "failure": {"reason": "crash", "detail": f"{type(exc).__name__}: {exc}"},
-            "traceback": text,
-        }
 
 
 def sweep(
@@ -69,16 +43,7 @@ def sweep(
     """Run every world × seed; returns the summaries in job order and writes ``sweep.json``."""
     out = Path(out_dir)
     jobs = [(w, s, str(out / Path(w).stem / f"seed{s}")) for w in worlds for s in range(seeds)]
-    if scheduler is not None:
-        from distributed import Client
-
-        with Client(scheduler) as client:
-            futures = [client.submit(run_one, w, s, d, max_minutes, pure=False) for w, s, d in jobs]
-            results: list[dict[str, Any]] = client.gather(futures)
-    else:
-        results = Parallel(n_jobs=workers, backend="loky")(
-            delayed(run_one)(w, s, d, max_minutes) for w, s, d in jobs
-        )
+    results = run_jobs(jobs, workers, scheduler, max_minutes)
     atomic_write_json(out / "sweep.json", results)
     return results
 
@@ -117,18 +82,34 @@ def table(results: Sequence[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def path_split(summary: dict[str, Any]) -> str:
+    """The path in units of the ideal path: part lanes / travel to them / the edge pass (its
+    lanes and its travel) / the way home, from ``path_by_activity_m``; ``-`` without it."""
+    act = summary.get("path_by_activity_m")
+    ideal = summary.get("ideal_path_length_m") or 0.0
+    if not act or ideal <= 0.0:
+        return "-"
+    edge = sum(v for k, v in act.items() if "edge" in k)
+    lanes = act.get("lane", 0.0)
+    home = act.get("home", 0.0)
+    travel = sum(act.values()) - edge - lanes - home
+    return " / ".join(f"{v / ideal:.2f}" for v in (lanes, travel, edge, home))
+
+
 def run_rows(results: Sequence[dict[str, Any]]) -> str:
-    """One row per run: coverage, path, times, lanes, collisions, home and pose errors."""
+    """One row per run: coverage, path (and where it goes), times, lanes, collisions, home and
+    pose errors."""
     lines = [
-        "| world | seed | coverage | path/ideal | sim min | wall s | nodes | lanes (edge) "
+        "| world | seed | coverage | path/ideal | lanes / travel / edge pass / home | sim min "
+        "| wall s | nodes | lanes (edge) "
         "| collisions | home error cm | pose error median/p95 cm | failure "
         "| ceiling at 2 / 4 cm clearance |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
         if r.get("crashed"):
             lines.append(
-                f"| {r['world']} | {r['seed']} | - | - | - | - | - | - | - | - | - "
+                f"| {r['world']} | {r['seed']} | - | - | - | - | - | - | - | - | - | - "
                 f"| crash: {r['failure']['detail']} | - |"
             )
             continue
@@ -142,7 +123,8 @@ def run_rows(results: Sequence[dict[str, Any]]) -> str:
         )
         lines.append(
             f"| {r['world']} | {r['seed']} | {100 * r['coverage']:.1f} % | {r['path_ratio']:.2f} "
-            f"| {r['sim_time_s'] / 60:.1f} | {r['wall_time_s']:.0f} | {r['nodes']} "
+            f"| {path_split(r)} | {r['sim_time_s'] / 60:.1f} | {r['wall_time_s']:.0f} "
+            f"| {r['nodes']} "
             f"| {r['lanes']} ({r.get('edge_lanes', 0)}) | {r['collisions']} "
             f"| {100 * r['home_error_m']:.1f} | {100 * pe['median']:.1f} / {100 * pe['p95']:.1f} "
             f"| {fail} | {ceiling} |"
@@ -186,7 +168,10 @@ def write_page(
     report = (
         "Oracle-mode cleaning runs (`floorbot clean`), each world × seed; coverage is the "
         "covered share of the reachable floor (simulator ground truth), the ideal path is the "
-        "reachable area / 0.30 m. Table 5.8 gives the dissertation's mean node counts.\n\n"
+        "reachable area / 0.30 m. Table 5.8 gives the dissertation's mean node counts. Per "
+        "run, the path is split (in units of the ideal path) into the part lanes, the travel "
+        "to their starts (failed approaches included), the edge pass (its lanes and the travel "
+        "to them) and the way home (`summary.json`'s `path_by_activity_m`).\n\n"
         f"{table(results)}\n\n## Runs\n\n{run_rows(results)}\n\n"
         f"{len(results)} runs in {wall_s:.0f} s wall.\n"
     )
@@ -201,7 +186,7 @@ def main(repeats: int | None = None, argv: Sequence[str] | None = None) -> None:
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--scheduler", default=None, help="dask.distributed scheduler address")
     p.add_argument("--max-minutes", type=float, default=240.0)
-    p.add_argument("--out", default="bench-clean")
+    p.add_argument("--out", default="out/bench-clean")
     p.add_argument("--results-page", default=None, help="write this results page (Markdown)")
     args = p.parse_args(list(argv or []))
     seeds = repeats if repeats is not None else args.seeds

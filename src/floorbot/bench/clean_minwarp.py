@@ -94,7 +94,7 @@ def main(repeats: int | None = None, argv: Sequence[str] | None = None) -> None:
     p.add_argument("--max-minutes", type=float, default=240.0, help="simulated minutes")
     p.add_argument("--tilt-correction", action="store_true")
     p.add_argument("--project", action="store_true", help="project a cut run (oracle length)")
-    p.add_argument("--out", default="bench-clean-minwarp")
+    p.add_argument("--out", default="out/bench-clean-minwarp")
     args = p.parse_args(list(argv or []))
     n = 1 if repeats is None else repeats
     walls = []

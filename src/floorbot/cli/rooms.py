@@ -1,5 +1,14 @@
 """``floorbot rooms``: room segmentation of the robot's maps (Chapter 5).
 
+* ``floorbot rooms maps --out DIR [--set all|table58|unseen] [--only NAME...] [--workers N]
+  [--scheduler ADDRESS] [--redo]`` — the cleaning runs with node images that the experiments
+  use: Table 5.8's 31 maps in 8 environments and ten unseen R2V apartments, each into
+  ``DIR/<name>`` (finished ones kept, so a killed sweep resumes);
+* ``floorbot rooms experiment --maps DIR --out DIR [--jobs N] [--results-page PAGE]`` — the
+  whole evaluation on the maps of ``rooms maps``: the dataset of Table 5.8's 31 maps, the
+  default model trained on it, the ten unseen apartments segmented three ways (uniform, the
+  model with the ground truth's room count, the model with its m̃₁ estimate) and ``rooms eval``
+  over all of it (``docs/results/rooms.md``);
 * ``floorbot rooms features MAP [--world WORLD]`` — per-feature ROC AUC and Youden's J over all
   edges of a map (ground truth from ``node_truth.csv`` beside it), beside Table 5.3;
 * ``floorbot rooms dataset --maps DIR... --out FILE`` — the feature table of many maps (cached:
@@ -15,7 +24,8 @@
   beside the dissertation's, the held-out impurity per map, and a table of ``rooms segment``
   outputs (``tables.md``, ``tables.json``; with ``--results-page`` also the results page, e.g.
   ``docs/results/rooms.md``, showing the ``--figures`` directories' plots);
-* ``floorbot rooms segment MAP [--rooms M] [--model FILE | --uniform] [--world WORLD] --out DIR``
+* ``floorbot rooms segment MAP [--rooms M | --rooms-from-truth] [--model FILE | --uniform]
+  [--world WORLD] --out DIR``
   — segment one map with a model file, the shipped default model, or the uniform baseline;
   writes ``node_rooms.csv``, ``rooms.png`` and ``summary.json`` (rooms found and, with ground
   truth, impurity, precision and recall).
@@ -26,6 +36,7 @@ MAP is a map file or a cleaning run's directory holding ``map.sqlite``.
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from pathlib import Path
 
@@ -48,6 +59,7 @@ from floorbot.experiments.rooms_eval import (
     truth_rooms,
     world_of,
 )
+from floorbot.experiments.rooms_maps import MAP_SETS, TABLE_5_8_MAPS, UNSEEN_MAPS, make_room_maps
 from floorbot.experiments.rooms_report import build_report, report_markdown, write_report
 from floorbot.experiments.rooms_search import GRIDS, evaluate, search
 from floorbot.mapping import load_map
@@ -94,6 +106,90 @@ def _features(args: argparse.Namespace) -> int:
             f"   {r.table_5_3_auc:.2f} / {r.table_5_3_j:.2f}{note}"
         )
     return 0
+
+
+def _maps(args: argparse.Namespace) -> int:
+    maps = MAP_SETS[args.set]
+    if args.only:
+        known = {m.name for m in maps}
+        unknown = [n for n in args.only if n not in known]
+        if unknown:
+            raise InputError("--only", f"no map {unknown[0]!r} in the set {args.set!r}")
+        maps = tuple(m for m in maps if m.name in set(args.only))
+    records = make_room_maps(args.out, maps, args.workers, args.scheduler, redo=args.redo)
+    print("| map | world | seed | nodes | coverage | failure | |")
+    print("|---|---|---|---:|---:|---|---|")
+    for m, r in zip(maps, records, strict=True):
+        failure = r["failure"]["reason"] if r["failure"] else "none"
+        cov = "-" if r["coverage"] is None else f"{100 * r['coverage']:.1f} %"
+        state = "made" if r["made"] else "kept"
+        print(
+            f"| {m.name} | {Path(m.world).stem} | {m.seed} | {r['nodes']} | {cov} | {failure} "
+            f"| {state} |"
+        )
+    crashed = [r["name"] for r in records if r["failure"] and r["failure"]["reason"] == "crash"]
+    if crashed:
+        print(f"crashed (traceback.txt in each directory): {', '.join(crashed)}")
+    return 1 if crashed else 0
+
+
+def _rooms_command(argv: list[str]) -> int:
+    """Run one ``floorbot rooms ...`` command line in this process (the experiment's steps)."""
+    parser = argparse.ArgumentParser(prog="floorbot")
+    register(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(argv)
+    return int(args.func(args))
+
+
+def _experiment(args: argparse.Namespace) -> int:
+    maps, out = Path(args.maps), Path(args.out)
+    missing = [m.name for m in MAP_SETS["all"] if not (maps / m.name / "map.sqlite").is_file()]
+    if missing:
+        raise InputError(
+            str(maps),
+            f"{len(missing)} maps missing (e.g. {missing[0]}); run 'floorbot rooms maps --out "
+            f"{maps}' first",
+        )
+    ds, model, seg = out / "ds-train.npz", out / "default-model.joblib", out / "seg"
+    train_maps = [str(maps / m.name) for m in TABLE_5_8_MAPS]
+    steps = [
+        ["rooms", "dataset", "--maps", *train_maps, "--out", str(ds)],
+        ["rooms", "train", "--dataset", str(ds), "--out", str(model)],
+    ]
+    variants = {
+        "uniform": ["--uniform"],
+        "default": ["--model", str(model), "--rooms-from-truth"],
+        "default-m1": ["--model", str(model)],
+    }
+    segmented = {v: [seg / f"{m.name}-{v}" for m in UNSEEN_MAPS] for v in variants}
+    for m in UNSEEN_MAPS:
+        run = maps / m.name
+        for v, extra in variants.items():
+            world = ["--world", str(run / "world.yaml")]
+            steps.append(
+                ["rooms", "segment", str(run), *extra, *world, "--out", str(seg / f"{m.name}-{v}")]
+            )
+    for argv in steps:  # the steps are the rooms commands themselves
+        rc = _rooms_command(argv)
+        if rc != 0:
+            return rc
+    # figures: the model's segmentations (given m) of the best, the median and the worst unseen
+    # apartment by impurity, and the uniform baseline's of the median one
+    impurity = {
+        d: json.loads((d / "summary.json").read_text(encoding="utf-8"))["scores"]["impurity"]
+        for d in segmented["default"]
+    }
+    ranked = sorted(segmented["default"], key=lambda d: (impurity[d], d.name))
+    median = ranked[len(ranked) // 2]
+    uniform_median = seg / median.name.replace("-default", "-uniform")
+    figures = list(dict.fromkeys([ranked[0], median, ranked[-1], uniform_median]))
+    argv = ["rooms", "eval", "--dataset", str(ds), "--out", str(out / "eval")]
+    argv += ["--jobs", str(args.jobs), "--segmented"]
+    argv += [str(d) for v in variants for d in segmented[v]]
+    argv += ["--figures", *map(str, figures)]
+    if args.results_page:
+        argv += ["--results-page", args.results_page]
+    return _rooms_command(argv)
 
 
 def _dataset(args: argparse.Namespace) -> int:
@@ -251,7 +347,12 @@ def _segment(args: argparse.Namespace) -> int:
         )
     n_rooms = args.rooms
     rooms_from = "--rooms"
-    if n_rooms is None:
+    if args.rooms_from_truth:
+        if truth is None:
+            raise InputError("--rooms-from-truth", "needs the ground truth: --world or --truth")
+        n_rooms = len(np.unique(truth))
+        rooms_from = "ground truth"
+    elif n_rooms is None:
         if model is not None and model.room_count is not None:
             n_rooms = int(model.room_count.predict([loaded.topo.n_nodes])[0])
             rooms_from = "model estimate"
@@ -328,7 +429,7 @@ def _add_min_room_area(parser: argparse.ArgumentParser) -> None:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    """Add ``rooms features``, ``dataset``, ``train``, ``search``, ``eval`` and ``segment``."""
+    """Add the ``rooms`` commands (maps, features, dataset, train, search, eval, segment)."""
     p = sub.add_parser("rooms", help="room segmentation of the robot's maps (Chapter 5)")
     rsub = p.add_subparsers(dest="rooms_command", metavar="ROOMS_COMMAND")
 
@@ -337,6 +438,22 @@ def register(sub: argparse._SubParsersAction) -> None:
         return 1
 
     p.set_defaults(func=_help)
+
+    mp = rsub.add_parser("maps", help="the cleaning runs (with node images) of the experiments")
+    mp.add_argument("--out", required=True, help="directory of the runs (one per map)")
+    mp.add_argument("--set", choices=sorted(MAP_SETS), default="all", help="which maps (all)")
+    mp.add_argument("--only", nargs="+", metavar="NAME", help="only these maps of the set")
+    mp.add_argument("--workers", type=int, default=1, help="joblib processes (default 1)")
+    mp.add_argument("--scheduler", help="dask.distributed scheduler address (default: local)")
+    mp.add_argument("--redo", action="store_true", help="run finished maps again")
+    mp.set_defaults(func=_maps)
+
+    ex = rsub.add_parser("experiment", help="the whole evaluation on the maps of 'rooms maps'")
+    ex.add_argument("--maps", required=True, help="directory of 'floorbot rooms maps'")
+    ex.add_argument("--out", required=True, help="output directory")
+    ex.add_argument("--jobs", type=int, default=1, help="joblib workers of the eval (default 1)")
+    add_results_page(ex)
+    ex.set_defaults(func=_experiment)
 
     fe = rsub.add_parser("features", help="per-feature ROC AUC and Youden's J (Table 5.3)")
     fe.add_argument("map", metavar="MAP", help="map file or cleaning-run directory")
@@ -391,7 +508,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         choices=sorted(GRIDS),
         help="search this grid per feature set (default: Table 5.10's parameters of each row)",
     )
-    ev.add_argument("--jobs", type=int, default=1, help="joblib workers for --grid (default 1)")
+    ev.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        help="joblib workers: the rows, or the --grid search (default 1)",
+    )
     ev.add_argument("--scheduler", help="dask.distributed scheduler address for --grid")
     ev.add_argument(
         "--segmented",
@@ -412,10 +534,16 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     sg = rsub.add_parser("segment", help="segment one map into rooms")
     sg.add_argument("map", metavar="MAP", help="map file or cleaning-run directory")
-    sg.add_argument(
+    count = sg.add_mutually_exclusive_group()
+    count.add_argument(
         "--rooms",
         type=int,
         help="room count m (default: the model's estimate, else the ground truth's with --world)",
+    )
+    count.add_argument(
+        "--rooms-from-truth",
+        action="store_true",
+        help="m = the ground truth's room count (the operator's, Table 5.8; needs --world/--truth)",
     )
     which = sg.add_mutually_exclusive_group()
     which.add_argument("--model", help="model file (default: the shipped default model)")

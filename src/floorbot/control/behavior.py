@@ -194,6 +194,12 @@ class Context(Protocol):
         """Add confirmed contact points (robot frame) to the obstacle map."""
         ...
 
+    @property
+    def correction_due(self) -> bool:
+        """Whether the next cycle runs the correction step, so that a request made now is used
+        (an automaton chooses its correction nodes only then: choosing is the costly part)."""
+        ...
+
     def request_correction(self, nodes: Sequence[int]) -> None:
         """Correct the pose against these nodes in the next correction step."""
         ...

@@ -114,6 +114,8 @@ class LaneDriver:
         return self._prev_end_along
 
     def _correction(self, ctx: Context) -> None:
+        if not ctx.correction_due:
+            return
         p = ctx.params.lane
         t = self.task
         topo = ctx.topo

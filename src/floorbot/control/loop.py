@@ -393,6 +393,11 @@ class Robot:
             self._reference_cache.clear()
             self._dense_cache.clear()
 
+    @property
+    def correction_due(self) -> bool:
+        """Whether the next cycle's step 5 corrects (every ``correction_every_cycles``)."""
+        return (self._cycle + 1) % self.params.correction_every_cycles == 0
+
     def request_correction(self, nodes: Sequence[int]) -> None:
         """Correct against these nodes in the next cycle's correction step."""
         self._corrections = [int(i) for i in nodes]

@@ -130,6 +130,26 @@ class CleaningMission:
         self.edge_lanes: list[int] = []  # lane ids of the edge lanes (our design)
         self._failures_at: dict[int, int] = {}  # failed travels per border node
         self._failed_starts: list[tuple[float, float]] = []
+        #: (first cycle, activity) at every change of :attr:`activity`; a travel that failed is
+        #: renamed ``"<activity>_failed"`` (where the path goes, for the run's evaluation)
+        self.activity_log: list[tuple[int, str]] = []
+
+    @property
+    def activity(self) -> str:
+        """What the robot is doing, finer than the phase: ``lane`` / ``edge_lane`` (cleaning),
+        ``travel_extend`` / ``travel_new_part`` / ``travel_edge`` (to the start of the next
+        lane of the same part, of a new part, of an edge lane), ``turn``, ``plan``, ``home``,
+        ``done``."""
+        ph, plan = self.phase, self._plan
+        if ph is _Phase.FIRST_LANE:
+            return "lane"
+        if ph is _Phase.LANE:
+            return "edge_lane" if plan is not None and plan.edge else "lane"
+        if ph is _Phase.TRAVEL and plan is not None:
+            if plan.edge:
+                return "travel_edge"
+            return "travel_extend" if plan.extends_part is not None else "travel_new_part"
+        return ph.value
 
     @property
     def phase_name(self) -> str:
@@ -143,6 +163,9 @@ class CleaningMission:
 
     def tick(self, frame: SensorFrame, ctx: Context) -> Status:
         """One cycle of the mission."""
+        act = self.activity
+        if not self.activity_log or self.activity_log[-1][1] != act:
+            self.activity_log.append((ctx.cycle, act))
         if self.phase is _Phase.DONE:
             ctx.stop()
             return SUCCEEDED
@@ -217,6 +240,8 @@ class CleaningMission:
             plan = self._plan
             if status.failed and status.failure is not None:
                 self._travel_failed(plan, status.failure.reason, ctx)
+                cycle, act = self.activity_log[-1]
+                self.activity_log[-1] = (cycle, f"{act}_failed")
                 self.phase = _Phase.PLAN
                 return RUNNING
             return self._start_lane(plan, ctx)

@@ -172,9 +172,11 @@ class ControlParams:
     """All parameters of the control: the main loop period and one set per automaton."""
 
     cycle_s: float = 0.1  # Section 2.5.1: 10 Hz
-    # our choice: a visual correction every 2nd cycle (5 per second), near the "about 6
-    # estimates per second" min-warping achieves on the robot while the map grows
-    correction_every_cycles: int = 2
+    # our choice: a visual correction every 5th cycle; with three nodes per correction, two
+    # corrections a second give the "about six estimates per second while extending the map"
+    # of the dissertation's robot (Section 3.2.4.2), in both modes (the oracle stands in for
+    # min-warping, so it gives as many estimates)
+    correction_every_cycles: int = 5
     # our design: each laser return deletes the earlier laser points its beam passed through
     # (ObstacleMap.clear_beams); False gives the dissertation's obstacle map (DBSCAN only)
     beam_clearing: bool = True

@@ -166,6 +166,8 @@ class PathFollower:
         return np.asarray(ctx.topo.positions[self.path[self.k]], dtype=np.float64)
 
     def _correct(self, ctx: Context, prefer: Sequence[int]) -> None:
+        if not ctx.correction_due:
+            return
         p = ctx.params.path
         near = ctx.topo.nodes_within(ctx.pose.xy, p.correction_radius_m)
         ctx.request_correction(correction_nodes(ctx, near, p.correction_nodes, prefer))

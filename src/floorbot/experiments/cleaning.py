@@ -75,12 +75,6 @@ MAP_FILE = "map.sqlite"
 #: The world the run was made in, beside the map (evaluation only: the robot never reads it).
 WORLD_FILE = "world.yaml"
 
-#: Main-loop cycles between two visual corrections in min-warping mode: with three nodes per
-#: correction, 2 corrections per second give the "about six estimates per second while extending
-#: the map" of the dissertation's robot (Section 3.2.4.2); the oracle mode keeps
-#: ``ControlParams.correction_every_cycles``.
-MINWARPING_CORRECTION_EVERY_CYCLES = 5
-
 #: With ``--tilt-correction``, estimated tilts below this are not corrected (our choice, see
 #: :class:`floorbot.vision.frontend.TiltCorrectedFrontEnd`: min-warping's error grows rapidly only
 #: above about 1°, Section 4.3.1, Figure 4.25).
@@ -216,6 +210,7 @@ class CleanResult:
             "missed_by_obstacle_distance": missed_by_obstacle_distance(
                 truth.covered, self.reachable
             ),
+            "path_by_activity_m": path_by_activity(truth.trajectory(), robot.mission.activity_log),
         }
 
     @property
@@ -274,6 +269,39 @@ class CleanResult:
             out["edge_planning"] = round(planner.edge_planning_s, 2)
         out["obstacle_checks"] = round(robot.obstacle_check_s, 2)
         return out
+
+
+def path_by_activity(
+    trajectory: NDArray[np.float64], activity_log: list[tuple[int, str]]
+) -> dict[str, float]:
+    """Where the path goes: the true distance driven (m) in each of the mission's activities.
+
+    Parameters
+    ----------
+    trajectory : (N, 3) float64
+        True pose at every cycle (:meth:`SimGroundTruth.trajectory`).
+    activity_log : list of (cycle, activity)
+        :attr:`CleaningMission.activity_log`: each activity lasts from its cycle to the next
+        entry's (the last one to the end); the cycles before the first entry are ``start``.
+
+    Returns
+    -------
+    dict
+        Metres per activity (rounded to cm), largest first. Summed over the cycles' straight
+        steps, so the total is a little below ``path_length_m`` (the body's integrated path).
+    """
+    n = len(trajectory)
+    if n < 2:
+        return {}
+    step = np.hypot(*np.diff(trajectory[:, :2], axis=0).T)
+    cum = np.concatenate(([0.0], np.cumsum(step)))
+    bounds = [(0, "start")] + [(int(c), a) for c, a in activity_log]
+    out: dict[str, float] = {}
+    for (c0, name), (c1, _) in zip(bounds, [*bounds[1:], (n - 1, "")], strict=True):
+        a, b = min(max(c0, 0), n - 1), min(max(c1, 0), n - 1)
+        if b > a:
+            out[name] = out.get(name, 0.0) + float(cum[b] - cum[a])
+    return {k: round(v, 2) for k, v in sorted(out.items(), key=lambda kv: -kv[1])}
 
 
 def shut_entrance_doors(world: World, step_m: float = 0.05) -> World:
@@ -471,10 +499,9 @@ def build_robot(world: World, sim: Simulator, config: CleanConfig, params: Contr
         source = OracleSource(sim.truth, np.random.default_rng([config.seed, 2]))
     else:
         # the renderer's camera on the body: a frame every cycle, rendered only when the robot
-        # reads it (a correction every MINWARPING_CORRECTION_EVERY_CYCLES, a new node)
+        # reads it (a correction every ControlParams.correction_every_cycles, a new node)
         camera = TimedCamera(RenderedCamera(world, RobotCameraParams(seed=config.seed)))
         io = SimRobotIO(sim, camera, camera_every_n_cycles=1, defer_camera=True)
-        params = replace(params, correction_every_cycles=MINWARPING_CORRECTION_EVERY_CYCLES)
         model = calibrated_robot_camera("half")
         front: MinWarpingFrontEnd | TiltCorrectedFrontEnd
         if config.tilt_correction:

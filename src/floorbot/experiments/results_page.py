@@ -24,7 +24,13 @@ from pathlib import Path
 from floorbot import __version__
 from floorbot.atomic import atomic_write_bytes, atomic_write_text
 
-__all__ = ["code_version", "machine_description", "results_header", "write_results_page"]
+__all__ = [
+    "code_version",
+    "machine_description",
+    "numpy_simd",
+    "results_header",
+    "write_results_page",
+]
 
 
 def code_version() -> str:
@@ -55,12 +61,31 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+def numpy_simd() -> str:
+    """The SIMD levels numpy dispatches to on this machine (e.g. ``X86_V3 X86_V4``).
+
+    Runs are bit-identical on one machine, but numpy's vectorized ``exp``/``sin``/``cos`` round
+    their last bits differently at different levels (AVX2 against AVX-512), and a long cleaning
+    run can diverge from that: the level belongs beside a page's figures
+    (``NPY_DISABLE_CPU_FEATURES`` lowers it to reproduce another machine's run). numpy exposes
+    the table only privately (:func:`numpy.show_runtime` reads it); without it the result is
+    ``"unknown"``.
+    """
+    try:
+        from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+    except ImportError:
+        return "unknown"
+    found = [f for f in __cpu_dispatch__ if __cpu_features__.get(f)]
+    return " ".join(found) if found else "baseline"
+
+
 def machine_description() -> str:
-    """CPU model, core count, load average and Python/OS of this machine."""
+    """CPU model, core count, numpy's SIMD levels, load average and Python/OS of this machine."""
     load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
     return (
-        f"{_cpu_model()}, {os.cpu_count()} cores, load average {load[0]:.1f} at the end of the "
-        f"run; Python {platform.python_version()} on {platform.system()} {platform.release()}"
+        f"{_cpu_model()}, {os.cpu_count()} cores (numpy SIMD {numpy_simd()}), load average "
+        f"{load[0]:.1f} at the end of the run; Python {platform.python_version()} on "
+        f"{platform.system()} {platform.release()}"
     )
 
 

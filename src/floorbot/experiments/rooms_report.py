@@ -30,12 +30,13 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse
+from joblib import Parallel, delayed
 from sklearn.metrics import roc_auc_score, roc_curve
 
 from floorbot.atomic import atomic_write_json, atomic_write_text
 from floorbot.errors import InputError
 from floorbot.experiments.rooms_eval import FEATURE_SIGN, TABLE_5_3, Dataset
-from floorbot.experiments.rooms_search import evaluate, search
+from floorbot.experiments.rooms_search import SearchResult, evaluate, search
 from floorbot.rooms import (
     FEATURE_NAMES,
     FEATURE_SETS,
@@ -237,43 +238,67 @@ def _per_map(
     return rows
 
 
+def _timed_evaluate(
+    ds: Dataset, params: tuple[float, float, float, float] | None, features: tuple[str, ...]
+) -> tuple[SearchResult, float]:
+    t0 = time.perf_counter()
+    res = evaluate(ds, params, features)
+    return res, time.perf_counter() - t0
+
+
 def _table_5_10(
     ds: Dataset, grid: str | None, n_jobs: int, scheduler: str | None
 ) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
-    rows = []
-    t0 = time.perf_counter()
-    uniform = evaluate(ds, None)
-    default: tuple[float, ...] | None = None
-    rows.append(
+    def has_all(name: str) -> bool:
+        cols = [FEATURE_NAMES.index(f) for f in FEATURE_SETS[name]]
+        return bool(np.all(np.isfinite(ds.X[:, cols]), axis=1).any())
+
+    available = {name: has_all(name) for name in TABLE_5_10}
+    # the uniform row and, without a grid, every row at its fixed parameters: independent
+    # leave-one-environment-out evaluations, run in n_jobs processes (the same results)
+    tasks: list[tuple[tuple[float, float, float, float] | None, tuple[str, ...]]] = [
+        (None, FEATURE_NAMES)
+    ]
+    if grid is None:
+        tasks += [
+            ((2.0 ** ref[0], 2.0 ** ref[1], ref[2], ref[3]), FEATURE_SETS[name])
+            for name, ref in TABLE_5_10.items()
+            if available[name]
+        ]
+    done = Parallel(n_jobs=min(n_jobs, len(tasks)), backend="loky")(
+        delayed(_timed_evaluate)(ds, params, features) for params, features in tasks
+    )
+    (uniform, uniform_s), fixed = done[0], iter(done[1:])
+    rows: list[dict[str, Any]] = [
         {
             "experiment": "uniform",
-            "seconds": time.perf_counter() - t0,
+            "seconds": uniform_s,
             "mean_x100": 100 * uniform.mean,
             "median_x100": 100 * uniform.median,
             "thesis_mean_x100": TABLE_5_10_UNIFORM[0],
             "thesis_median_x100": TABLE_5_10_UNIFORM[1],
         }
-    )
+    ]
+    default: tuple[float, ...] | None = None
     for name, ref in TABLE_5_10.items():
-        features = FEATURE_SETS[name]
-        cols = [FEATURE_NAMES.index(f) for f in features]
         row: dict[str, Any] = {
             "experiment": name,
             "thesis_params": list(ref[:4]),
             "thesis_mean_x100": ref[4],
             "thesis_median_x100": ref[5],
         }
-        if not np.all(np.isfinite(ds.X[:, cols]), axis=1).any():
+        if not available[name]:
             row["unavailable"] = "no edge has all features of this set"
             rows.append(row)
             continue
-        t0 = time.perf_counter()
         if grid is None:
-            res = evaluate(ds, (2.0 ** ref[0], 2.0 ** ref[1], ref[2], ref[3]), features)
+            res, seconds = next(fixed)
         else:
+            t0 = time.perf_counter()
             res = search(ds, grid, name, n_jobs=n_jobs, scheduler=scheduler)[0]
+            seconds = time.perf_counter() - t0
         row.update(
-            seconds=time.perf_counter() - t0,
+            seconds=seconds,
             params=[math.log2(res.C), math.log2(res.gamma), res.border_weight, res.rho],
             mean_x100=100 * res.mean,
             median_x100=100 * res.median,

@@ -743,9 +743,15 @@ class TopoMap:
             d2 = ((self._xy[cand][:, None, :] - pts[None, :, :]) ** 2).sum(axis=2)
             hit = cand[(d2 <= radius_m * radius_m).any(axis=1)]
         else:
-            hit = np.unique(np.concatenate([self.nodes_within(p, radius_m) for p in pts])).astype(
-                np.int64
-            )
+            # a few points (contacts, a short laser image): test the flagged nodes directly,
+            # with nodes_within's distance test
+            cand = np.array(sorted(flagged), dtype=np.int64)
+            xy = self._xy[cand]
+            r2 = radius_m * radius_m
+            keep = np.zeros(len(cand), dtype=bool)
+            for px, py in pts.tolist():
+                keep |= (xy[:, 0] - px) ** 2 + (xy[:, 1] - py) ** 2 <= r2
+            hit = cand[keep]
         for k in hit.tolist():
             for piercing, flags in enumerate(self._no_start):
                 if k in flags:

@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import math
 import threading
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -204,10 +204,10 @@ class RelativePose:
     orientation_rad: float
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            v = getattr(self, f.name)
+        for name in ("bearing_rad", "orientation_rad"):
+            v = getattr(self, name)
             if not np.isfinite(v):
-                raise InputError("RelativePose", f"must be finite, got {v!r}", field=f.name)
+                raise InputError("RelativePose", f"must be finite, got {v!r}", field=name)
 
     @classmethod
     def from_poses(cls, snapshot_in_world: Pose2D, current_in_world: Pose2D) -> RelativePose:

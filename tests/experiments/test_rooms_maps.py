@@ -1,0 +1,69 @@
+"""The maps of Chapter 5's experiments (floorbot.experiments.rooms_maps): the sets, a resumed
+sweep, bad input."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from floorbot.cli.main import main
+from floorbot.errors import InputError
+from floorbot.experiments.rooms_maps import (
+    MAP_SETS,
+    TABLE_5_8_MAPS,
+    UNSEEN_MAPS,
+    RoomMapSpec,
+    make_room_maps,
+)
+from floorbot.paths import shared_path
+from floorbot.world.io import save_world
+
+from .test_cleaning import small_flat
+
+
+def test_the_sets_have_table_5_8s_composition_and_existing_plans():
+    envs: dict[str, int] = {}
+    for m in TABLE_5_8_MAPS:
+        envs[m.world] = envs.get(m.world, 0) + 1
+    assert len(TABLE_5_8_MAPS) == 31 and len(envs) == 8
+    assert sorted(envs.values()) == [3, 3, 3, 3, 3, 3, 5, 8]
+    assert len(UNSEEN_MAPS) == 10 and not {m.world for m in UNSEEN_MAPS} & set(envs)
+    names = [m.name for m in MAP_SETS["all"]]
+    assert len(set(names)) == len(names) == 41
+    r2v = shared_path("data", "floorplans", "r2v")
+    for m in MAP_SETS["all"]:
+        if m.world.endswith(".txt"):
+            assert (r2v / m.world).is_file(), m.world
+            assert m.world_spec() == str(r2v / m.world)
+        else:
+            assert m.world_spec() == m.world
+
+
+def test_maps_are_made_with_node_images_and_kept_when_finished(tmp_path):
+    world = tmp_path / "small_flat.yaml"
+    save_world(small_flat(), world)
+    maps = [RoomMapSpec("flat-s0", str(world), 0), RoomMapSpec("flat-s1", str(world), 1)]
+    records = make_room_maps(tmp_path / "maps", maps, max_minutes=0.3)
+    assert [r["made"] for r in records] == [True, True]
+    for r in records:
+        summary = json.loads((tmp_path / "maps" / r["name"] / "summary.json").read_text())
+        assert summary["node_images"]["nodes"] == summary["nodes"] == r["nodes"] > 0
+        assert r["failure"]["reason"] == "time_limit"  # cut short: not a crash
+    # a resumed sweep keeps both; --redo runs one again
+    assert [r["made"] for r in make_room_maps(tmp_path / "maps", maps)] == [False, False]
+    again = make_room_maps(tmp_path / "maps", maps[:1], redo=True, max_minutes=0.3)
+    assert again[0]["made"] and again[0]["nodes"] == records[0]["nodes"]
+
+
+def test_bad_input_is_an_input_error(tmp_path, capsys):
+    twice = [RoomMapSpec("a", "sim1", 0), RoomMapSpec("a", "sim2", 0)]
+    with pytest.raises(InputError, match="unique"):
+        make_room_maps(tmp_path, twice)
+    with pytest.raises(InputError, match="--workers"):
+        make_room_maps(tmp_path, twice[:1], workers=0)
+    assert main(["rooms", "maps", "--out", str(tmp_path), "--only", "sim9-s0"]) == 2
+    assert "no map 'sim9-s0'" in capsys.readouterr().err
+    assert main(["rooms", "experiment", "--maps", str(tmp_path), "--out", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "41 maps missing" in err and "rooms maps" in err
