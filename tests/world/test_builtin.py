@@ -202,13 +202,17 @@ def test_windows_on_facades_with_day_lights(name):
 
 @pytest.mark.parametrize("name", SIMS)
 def test_openings_doors_and_wide_passage(name):
+    """Doors are 0.8 m frames, each Sim has one wide opening (1.2-1.8 m); only Sim1's is a
+    passageway without frame and lintel (Figure 5.28), the others are wide doorways."""
     w = world(name)
     doors = [o for o in w.openings if o.kind == "door"]
     passages = [o for o in w.openings if o.kind == "passage"]
-    assert doors and all(o.width_m == pytest.approx(0.8) for o in doors)
+    wide = [o for o in w.openings if o.width_m > 1.0]
+    assert doors and all(o.width_m == pytest.approx(0.8) for o in doors if o not in wide)
+    assert len(wide) == 1 and 1.2 - 1e-9 <= wide[0].width_m <= 1.8 + 1e-9
     assert all(o.lintel_height_m == pytest.approx(2.0) for o in doors)
     assert len([p for p in w.wall_pieces if p.role == "lintel"]) == len(doors)
-    assert passages and all(p.width_m > 1.0 for p in passages)
+    assert passages == (wide if name == "sim1" else [])
     # every opening connects two different rooms
     for o in w.openings:
         cx, cy = o.center

@@ -7,7 +7,15 @@ count, passageway contrast, lighting) and the features the text mentions: door f
 unusual wide passageway without frame or lintel (Section 5.4.1, Figure 5.28), a small table in a
 corner with a narrow space behind it and a table with four chairs (Figure 2.28), carpets and door
 thresholds of the heights in Table 4.1, and glass, chrome and velvet surfaces that laser ranging
-misses (Section 2.3.2.3). ``lab`` and ``office`` are single rooms like those of the image databases
+misses (Section 2.3.2.3).
+
+Only ``Sim1`` has a passageway without lintel. The dissertation calls that one unusual ("unlike
+most passageways, [it] is wider, has no door frame, and lacks an overhead lintel"), blames the
+failures it reports on passageways "dissimilar from those found in the training data", and
+segments every map of ``Sim2``, ``Sim3`` and ``Sim5`` correctly (Sections 5.3.2, 5.4.1). The wide
+openings of ``Sim2``-``Sim5`` (1.2-1.8 m) are therefore wide doorways with a frame and a lintel
+at 2.0 m: the floor and what the robot's lasers and bumper meet are those of a passage of the
+same width; only the camera sees the difference. ``lab`` and ``office`` are single rooms like those of the image databases
 of Section 3.2.1, each with a free area for the 16 x 12 image grid at 0.15 m spacing.
 
 The worlds are shipped as YAML package data (``floorbot/world/builtin/*.yaml``, read by
@@ -225,7 +233,7 @@ def sim2() -> World:
     """Sim2 (Table 5.8): 101 m², 9 rooms, low passageway contrast, mixed lighting.
 
     An L-shaped hall serves living room, kitchen, two bedrooms, study, bathroom and WC; the
-    kitchen opens to the living room through a wide passageway; a storage room is reached from the
+    kitchen opens to the living room through a wide doorway; a storage room is reached from the
     study. Door frames are wallpapered like the walls (low contrast); windowless rooms have lamps
     by day.
     """
@@ -248,7 +256,7 @@ def sim2() -> World:
     p.room("storage", "storage", (7.6, 7.2, 9.2, 8.6))
     p.room("study", "study", (9.2, 4.4, 12.0, 8.6))
 
-    p.passage(5.4, 2.1, "y", 1.8)  # living - kitchen
+    p.door(5.4, 2.1, "y", 1.8)  # living - kitchen: a wide doorway with frame and lintel
     p.door(4.4, 4.4, "x")  # hall - living
     p.door(6.7, 4.4, "x")  # hall - kitchen
     p.door(8.6, 4.4, "x")  # hall - bedroom
@@ -328,7 +336,7 @@ def sim2() -> World:
     return p.build(
         Pose2D(6.5, 5.1, 0.0),
         "Sim2 after Table 5.8: 9 rooms, low-contrast door frames wallpapered like the walls, "
-        "mixed window and lamp light; wide passageway between living room and kitchen.",
+        "mixed window and lamp light; wide doorway between living room and kitchen.",
     )
 
 
@@ -336,7 +344,7 @@ def sim2() -> World:
 def sim3() -> World:
     """Sim3 (Table 5.8): 51 m², 5 rooms, low passageway contrast, exterior lighting.
 
-    A compact flat: living room with an open passageway to the kitchen, bedroom, bathroom and a
+    A compact flat: living room with a wide doorway to the kitchen, bedroom, bathroom and a
     small hall. Big windows, weak lamps, frames painted like the walls.
     """
     wall = Surface(appearance="paint", color=0.8)
@@ -348,7 +356,7 @@ def sim3() -> World:
     p.room("hall", "hall", (3.0, 4.0, 5.4, 6.6))
     p.room("bathroom", "bathroom", (5.4, 4.0, 8.0, 6.6))
 
-    p.passage(1.4, 4.0, "x", 1.4)  # kitchen - living
+    p.door(1.4, 4.0, "x", 1.4)  # kitchen - living: a wide doorway with frame and lintel
     p.door(3.6, 4.0, "x")  # hall - living
     p.door(4.8, 4.0, "x")  # hall - bedroom
     p.door(3.0, 5.4, "y")  # hall - kitchen
@@ -399,7 +407,7 @@ def sim3() -> World:
     return p.build(
         Pose2D(4.2, 5.0, -HALF_PI),
         "Sim3 after Table 5.8: 5 rooms, low-contrast frames painted like the walls, big windows "
-        "and weak lamps; open passageway between kitchen and living room.",
+        "and weak lamps; wide doorway between kitchen and living room.",
     )
 
 
@@ -408,7 +416,7 @@ def sim4() -> World:
     """Sim4 (Table 5.8): 46 m², 5 rooms, medium passageway contrast, exterior lighting.
 
     An L-shaped flat: living/dining room, bedroom, a hall, a small kitchen opening to the hall
-    through a wide passageway, and a bathroom. Frames are a lighter paint than the walls.
+    through a wide doorway, and a bathroom. Frames are a lighter paint than the walls.
     """
     wall = Surface(appearance="paint", color=0.7)
     st = _style(
@@ -428,7 +436,7 @@ def sim4() -> World:
     p.door(4.25, 3.9, "x")  # hall - living
     p.door(1.4, 3.9, "x")  # living - bedroom
     p.door(3.3, 5.0, "y")  # hall - bedroom
-    p.passage(5.2, 4.9, "y", 1.6)  # hall - kitchen
+    p.door(5.2, 4.9, "y", 1.6)  # hall - kitchen: a wide doorway with frame and lintel
     p.door(5.2, 6.65, "y", threshold=True)  # hall - bathroom
 
     p.window(1.6, 0.0, "x", 2.2)
@@ -480,7 +488,7 @@ def sim4() -> World:
     return p.build(
         Pose2D(4.25, 4.8, 0.0),
         "Sim4 after Table 5.8: 5 rooms in an L-shaped flat, medium-contrast frames (lighter "
-        "paint than the walls), big windows and weak lamps; wide passageway to the kitchen.",
+        "paint than the walls), big windows and weak lamps; wide doorway to the kitchen.",
     )
 
 
@@ -489,7 +497,7 @@ def sim5() -> World:
     """Sim5 (Table 5.8): 79 m², 7 rooms, high passageway contrast, interior lighting.
 
     An L-shaped living room (lounge in the south, dining area in the north-west arm behind a glass
-    partition and a sideboard) opens to the hall through a wide passageway; kitchen, bedroom,
+    partition and a sideboard) opens to the hall through a wide doorway; kitchen, bedroom,
     bathroom, WC and study lead off the hall through dark lacquered door frames.
     """
     st = _style(
@@ -509,7 +517,7 @@ def sim5() -> World:
     p.room("wc", "wc", (5.6, 5.8, 6.8, 7.8))
     p.room("study", "study", (6.8, 5.8, 10.4, 7.8))
 
-    p.passage(2.8, 5.1, "y", 1.2)  # living - hall
+    p.door(2.8, 5.1, "y", 1.2)  # living - hall: a wide doorway with frame and lintel
     p.door(5.0, 1.4, "y")  # living - kitchen
     p.door(6.0, 4.4, "x")  # hall - kitchen
     p.door(8.8, 4.4, "x")  # hall - bedroom
@@ -573,7 +581,7 @@ def sim5() -> World:
     return p.build(
         Pose2D(9.4, 5.0, math.pi),
         "Sim5 after Table 5.8: 7 rooms, high-contrast dark lacquered frames on plaster walls, "
-        "strong lamps and small windows; wide passageway between hall and living room; glass "
+        "strong lamps and small windows; wide doorway between hall and living room; glass "
         "partition and sideboard subdivide the living room.",
     )
 

@@ -1,7 +1,7 @@
 format_version: 1
 name: sim2
 description: 'Sim2 after Table 5.8: 9 rooms, low-contrast door frames wallpapered like the walls, mixed
-  window and lamp light; wide passageway between living room and kitchen.'
+  window and lamp light; wide doorway between living room and kitchen.'
 ceiling_height_m: 2.6
 passage_contrast: low
 lighting: mixed
@@ -117,7 +117,7 @@ walls:
 openings:
 - start: [5.4, 1.2]
   end: [5.4, 3.0]
-  kind: passage
+  kind: door
   lintel_height_m: 2.0
   thickness_m: 0.12
   frame: {material: ordinary, appearance: wallpaper, color: 0.65}

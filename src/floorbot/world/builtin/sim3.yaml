@@ -1,7 +1,7 @@
 format_version: 1
 name: sim3
 description: 'Sim3 after Table 5.8: 5 rooms, low-contrast frames painted like the walls, big windows and
-  weak lamps; open passageway between kitchen and living room.'
+  weak lamps; wide doorway between kitchen and living room.'
 ceiling_height_m: 2.5
 passage_contrast: low
 lighting: exterior
@@ -67,7 +67,7 @@ walls:
 openings:
 - start: [0.7, 4.0]
   end: [2.1, 4.0]
-  kind: passage
+  kind: door
   lintel_height_m: 2.0
   thickness_m: 0.12
   frame: {material: ordinary, appearance: paint, color: 0.8}

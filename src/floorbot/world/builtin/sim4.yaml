@@ -1,7 +1,7 @@
 format_version: 1
 name: sim4
 description: 'Sim4 after Table 5.8: 5 rooms in an L-shaped flat, medium-contrast frames (lighter paint
-  than the walls), big windows and weak lamps; wide passageway to the kitchen.'
+  than the walls), big windows and weak lamps; wide doorway to the kitchen.'
 ceiling_height_m: 2.55
 passage_contrast: medium
 lighting: exterior
@@ -90,10 +90,10 @@ openings:
   frame: {material: ordinary, appearance: paint, color: 0.95}
 - start: [5.2, 4.1]
   end: [5.2, 5.7]
-  kind: passage
+  kind: door
   lintel_height_m: 2.0
   thickness_m: 0.12
-  frame: {material: ordinary, appearance: paint, color: 0.7}
+  frame: {material: ordinary, appearance: paint, color: 0.95}
 - start: [5.2, 6.25]
   end: [5.2, 7.05]
   kind: door

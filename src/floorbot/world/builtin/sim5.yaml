@@ -1,7 +1,7 @@
 format_version: 1
 name: sim5
 description: 'Sim5 after Table 5.8: 7 rooms, high-contrast dark lacquered frames on plaster walls, strong
-  lamps and small windows; wide passageway between hall and living room; glass partition and sideboard
+  lamps and small windows; wide doorway between hall and living room; glass partition and sideboard
   subdivide the living room.'
 ceiling_height_m: 2.45
 passage_contrast: high
@@ -93,10 +93,10 @@ walls:
 openings:
 - start: [2.8, 4.5]
   end: [2.8, 5.7]
-  kind: passage
+  kind: door
   lintel_height_m: 2.0
   thickness_m: 0.12
-  frame: {material: ordinary, appearance: plaster, color: 0.8}
+  frame: {material: ordinary, appearance: lacquer, color: 0.2}
 - start: [5.0, 1.0]
   end: [5.0, 1.8]
   kind: door
