@@ -9,8 +9,12 @@ import pytest
 
 from floorbot.errors import InputError
 from floorbot.experiments.rooms_eval import (
+    OPENING_DOOR,
+    OPENING_NONE,
+    OPENING_PASSAGE,
     RoomTruthParams,
     build_dataset,
+    edge_openings,
     feature_rocs,
     labelled_map,
     load_dataset,
@@ -211,3 +215,48 @@ def test_dataset_without_an_environment_keeps_the_other_maps_exactly(runs, tmp_p
         ds.without_environments(["flat-c"])
     with pytest.raises(InputError, match="leaves no map"):
         ds.without_environments(["flat-a", "flat-b"])
+
+
+def test_edge_openings_tell_doors_from_passages() -> None:
+    """Each edge by the opening it crosses: a door (lintel) wins over a passage, 7 cm tolerance."""
+    import dataclasses as dc
+
+    world = rooms_in_a_row(widths_m=(2.0, 2.0, 2.0), depth_m=2.0)  # doors at x = 2 and x = 4
+    doors = list(world.openings)
+    world = dc.replace(world, openings=(doors[0], dc.replace(doors[1], kind="passage")))
+    xy = np.array(
+        [
+            [1.8, 1.0],
+            [2.2, 1.0],
+            [3.8, 1.0],
+            [4.2, 1.0],
+            [1.0, 1.0],
+            [1.0, 1.5],
+            [1.935, 1.0],
+            [1.8, 1.4],
+            [2.2, 1.4],
+        ]
+    )
+    edges = np.array([[0, 1], [2, 3], [4, 5], [4, 6], [7, 8]])
+    kinds = edge_openings(world, xy, edges)
+    # door crossed; passage crossed; interior; ends 6.5 cm before the door line; crosses the wall
+    # 0.4 m above the door's centre, inside the 0.8 m door segment (|0.4| == half width)
+    assert kinds.tolist() == [
+        OPENING_DOOR,
+        OPENING_PASSAGE,
+        OPENING_NONE,
+        OPENING_DOOR,
+        OPENING_DOOR,
+    ]
+    assert edge_openings(world, xy, edges, tolerance_m=0.05)[3] == OPENING_NONE
+    assert edge_openings(world, xy, np.zeros((0, 2), np.int64)).shape == (0,)
+
+
+def test_dataset_keeps_the_edge_openings(runs, tmp_path) -> None:
+    ds, _ = build_dataset(runs, tmp_path / "ds.npz")
+    assert ds.edge_opening is not None and len(ds.edge_opening) == len(ds.y)
+    # every border edge of the synthetic rooms crosses one of their doors
+    assert set(ds.edge_opening[ds.y == 1].tolist()) == {OPENING_DOOR}
+    back, _ = load_dataset(tmp_path / "ds.npz")
+    np.testing.assert_array_equal(back.edge_opening, ds.edge_opening)
+    np.testing.assert_array_equal(ds.subset([1]).edge_opening, ds.edge_opening[ds.map_edges(1)])

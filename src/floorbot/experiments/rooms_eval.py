@@ -24,10 +24,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import shapely
 from matplotlib.figure import Figure
 from numpy.typing import NDArray
 from shapely import STRtree
-from shapely.geometry import Point
+from shapely.geometry import LineString, Point
 from sklearn.metrics import roc_auc_score, roc_curve
 
 from floorbot.atomic import atomic_savefig, atomic_write_bytes
@@ -63,7 +64,13 @@ FEATURE_SIGN: dict[str, int] = {
     "d_s": 1,
 }
 DATASET_FORMAT = "floorbot-rooms-dataset"
-DATASET_VERSION = 3
+DATASET_VERSION = 4
+#: :func:`edge_openings` categories: the edge crosses no opening, a door (frame and lintel), a
+#: passageway without lintel.
+OPENING_NONE, OPENING_DOOR, OPENING_PASSAGE = 0, 1, 2
+#: An edge "crosses" an opening when its segment (true node positions) comes this close to the
+#: opening's segment (our choice: a wall's half thickness plus a few cm of lane scatter).
+OPENING_TOLERANCE_M = 0.07
 
 
 @dataclass(frozen=True)
@@ -254,6 +261,32 @@ def truth_rooms(
     return merge_small_rooms(node_rooms(world, xy), edges, areas, minor)
 
 
+def edge_openings(
+    world: World,
+    xy: NDArray[np.float64],
+    edges: NDArray[np.int64],
+    tolerance_m: float = OPENING_TOLERANCE_M,
+) -> NDArray[np.int8]:
+    """(E,) int8: the kind of opening each edge crosses, at the nodes' true positions.
+
+    :data:`OPENING_DOOR` when the edge's segment comes within ``tolerance_m`` of a door's
+    segment (a frame with a lintel), else :data:`OPENING_PASSAGE` when it comes that close to a
+    passageway without lintel, else :data:`OPENING_NONE`. Evaluation only: it tells which room
+    borders the doorway feature Ẽ can see (a lintel) and which it cannot.
+    """
+    edges = np.asarray(edges, np.int64).reshape(-1, 2)
+    out = np.full(len(edges), OPENING_NONE, np.int8)
+    if len(edges) == 0 or not world.openings:
+        return out
+    xy = np.asarray(xy, np.float64)
+    lines = shapely.linestrings(np.stack([xy[edges[:, 0]], xy[edges[:, 1]]], axis=1))
+    # passages first, so that a door near the same edge wins
+    for o in sorted(world.openings, key=lambda o: o.has_lintel):
+        near = shapely.distance(lines, LineString([o.start, o.end])) <= tolerance_m
+        out[near] = OPENING_DOOR if o.has_lintel else OPENING_PASSAGE
+    return out
+
+
 def border_labels(graph: RoomGraph, rooms: NDArray[np.int64]) -> NDArray[np.int64]:
     """(E,) int64: 1 where an edge joins nodes of different rooms."""
     return (rooms[graph.edges[:, 0]] != rooms[graph.edges[:, 1]]).astype(np.int64)
@@ -312,6 +345,8 @@ class LabelledMap:
     border : (E,) int64
     polygon_rooms : (N,) int64
         The world room polygon of each node before small rooms are merged (:func:`node_rooms`).
+    openings : (E,) int8 or None
+        The opening each edge crosses (:func:`edge_openings`); None when not computed.
     """
 
     name: str
@@ -320,6 +355,7 @@ class LabelledMap:
     rooms: NDArray[np.int64]
     border: NDArray[np.int64]
     polygon_rooms: NDArray[np.int64]
+    openings: NDArray[np.int8] | None = None
 
     @property
     def n_rooms(self) -> int:
@@ -374,6 +410,7 @@ def labelled_map(
         rooms,
         border_labels(features.graph, rooms),
         polygons,
+        edge_openings(w, true_poses[:, :2], features.graph.edges),
     )
 
 
@@ -404,6 +441,9 @@ class Dataset:
         Per map, the world room polygons its nodes fall into (before the merge).
     map_names, environments : list of str
         Per map.
+    edge_opening : (E,) int8 or None
+        The opening each edge crosses (:func:`edge_openings`; evaluation only), None when the
+        maps' worlds were not at hand.
     """
 
     X: NDArray[np.float64]
@@ -416,6 +456,7 @@ class Dataset:
     n_polygon_rooms: NDArray[np.int64]
     map_names: list[str]
     environments: list[str]
+    edge_opening: NDArray[np.int8] | None = None
 
     @property
     def n_maps(self) -> int:
@@ -446,6 +487,9 @@ class Dataset:
             n_polygon_rooms=self.n_polygon_rooms[keep].copy(),
             map_names=[self.map_names[k] for k in keep],
             environments=[self.environments[k] for k in keep],
+            edge_opening=None
+            if self.edge_opening is None
+            else np.concatenate([self.edge_opening[r] for r in rows]),
         )
 
     def without_environments(self, names: list[str]) -> Dataset:
@@ -478,6 +522,8 @@ class Dataset:
             "environments": self.environments,
         }
         arrays = {name: getattr(self, name) for name in _ARRAYS}
+        if self.edge_opening is not None:
+            arrays["edge_opening"] = self.edge_opening
         np.savez_compressed(buf, meta=np.array(json.dumps(meta)), **arrays)
         atomic_write_bytes(Path(path), buf.getvalue())
 
@@ -491,6 +537,8 @@ def load_dataset(path: str | Path) -> tuple[Dataset, str]:
             if meta.get("format") != DATASET_FORMAT or meta.get("version") != DATASET_VERSION:
                 raise InputError(str(path), f"not a version-{DATASET_VERSION} rooms dataset")
             arrays = {name: np.asarray(z[name]) for name in _ARRAYS}
+            if "edge_opening" in z.files:
+                arrays["edge_opening"] = np.asarray(z["edge_opening"])
             ds = Dataset(
                 **arrays, map_names=list(meta["map_names"]), environments=list(meta["environments"])
             )
@@ -516,6 +564,9 @@ def dataset_from_maps(maps: list[LabelledMap]) -> Dataset:
         n_polygon_rooms=np.array([m.n_polygon_rooms for m in maps], np.int64),
         map_names=[m.name for m in maps],
         environments=[m.environment for m in maps],
+        edge_opening=None
+        if any(m.openings is None for m in maps)
+        else np.concatenate([np.asarray(m.openings, np.int8) for m in maps]),
     )
 
 

@@ -7,6 +7,8 @@ From a dataset (``floorbot rooms dataset``):
   :class:`~floorbot.experiments.rooms_eval.RoomTruthParams`) beside the operator's counts;
 * Table 5.1: P(border | short / long edge) and the class fractions;
 * Table 5.3: per-feature ROC AUC and Youden's J over all edges of all maps;
+* the border edges by the opening they cross (a door with a lintel, a passageway without), each
+  group's AUC of l, L and Ẽ against all non-border edges (our analysis: what Ẽ can see);
 * Table 5.7: room-count estimation under leave-one-environment-out (m̃₁ node-count regression,
   m̃₂ eigenvalue gaps of the map graph with weights 1 / l);
 * Table 5.10: mean and median held-out impurity ×100 for the default feature set, the uniform
@@ -35,7 +37,13 @@ from sklearn.metrics import roc_auc_score, roc_curve
 
 from floorbot.atomic import atomic_write_json, atomic_write_text
 from floorbot.errors import InputError
-from floorbot.experiments.rooms_eval import FEATURE_SIGN, TABLE_5_3, Dataset
+from floorbot.experiments.rooms_eval import (
+    FEATURE_SIGN,
+    OPENING_DOOR,
+    OPENING_PASSAGE,
+    TABLE_5_3,
+    Dataset,
+)
 from floorbot.experiments.rooms_search import SearchResult, evaluate, search
 from floorbot.rooms import (
     FEATURE_NAMES,
@@ -86,6 +94,7 @@ class Report:
     n_edges: int
     per_map: list[dict[str, Any]] = field(default_factory=list)
     segmented: list[dict[str, Any]] = field(default_factory=list)
+    border_openings: list[dict[str, Any]] = field(default_factory=list)
 
 
 def _table_5_1(ds: Dataset) -> dict[str, float]:
@@ -159,6 +168,62 @@ def _table_5_3(ds: Dataset) -> list[dict[str, Any]]:
                 "thesis_j": TABLE_5_3[name][1],
             }
         )
+    return rows
+
+
+#: Features whose AUC the border-opening table gives per group.
+_OPENING_FEATURES = ("length", "passage_width", "doorway")
+
+
+def _border_openings(ds: Dataset) -> list[dict[str, Any]]:
+    """Border edges grouped by the opening they cross, each group against all non-border edges
+    (empty when the dataset has no ``edge_opening``)."""
+    if ds.edge_opening is None:
+        return []
+    border = ds.y == 1
+    groups = (
+        ("a door with lintel", border & (ds.edge_opening == OPENING_DOOR)),
+        ("a passage without lintel", border & (ds.edge_opening == OPENING_PASSAGE)),
+        (
+            "no opening",
+            border & (ds.edge_opening != OPENING_DOOR) & (ds.edge_opening != OPENING_PASSAGE),
+        ),
+        ("all border edges", border),
+    )
+    envs = np.asarray([table_5_8_name(ds.map_names[k], ds.environments[k]) for k in ds.edge_map])
+    rows = []
+    for label, sel in groups:
+        row: dict[str, Any] = {"group": label, "edges": int(sel.sum())}
+        row["per_environment"] = {
+            str(e): int(c) for e, c in zip(*np.unique(envs[sel], return_counts=True), strict=True)
+        }
+        for name in _OPENING_FEATURES:
+            c = FEATURE_NAMES.index(name)
+            keep = (sel | ~border) & np.isfinite(ds.X[:, c])
+            y = sel[keep].astype(np.int64)
+            auc = math.nan
+            if 0 < y.sum() < len(y):
+                auc = float(roc_auc_score(y, FEATURE_SIGN[name] * ds.X[keep, c]))
+            row[f"auc_{name}"] = auc
+            vals = ds.X[sel, c]
+            vals = vals[np.isfinite(vals)]
+            row[f"median_{name}"] = float(np.median(vals)) if len(vals) else math.nan
+        rows.append(row)
+    nb = ~border
+    rows.append(
+        {
+            "group": "non-border edges",
+            "edges": int(nb.sum()),
+            "per_environment": {},
+            **{f"auc_{n}": math.nan for n in _OPENING_FEATURES},
+            **{
+                f"median_{n}": float(np.nanmedian(ds.X[nb, FEATURE_NAMES.index(n)]))
+                if nb.any()
+                else math.nan
+                for n in _OPENING_FEATURES
+            },
+        }
+    )
     return rows
 
 
@@ -374,6 +439,7 @@ def build_report(
         n_edges=len(ds.y),
         per_map=per_map,
         segmented=read_segmented(segmented),
+        border_openings=_border_openings(ds),
     )
 
 
@@ -425,6 +491,7 @@ def report_markdown(r: Report) -> str:
             f"| {row['feature']} | {row['edges']} | {_f(row['auc'])} | {_f(row['youden_j'])} | "
             f"{row['thesis_auc']} | {row['thesis_j']} |"
         )
+    lines += _openings_markdown(r.border_openings)
     lines += [
         "",
         "## Table 5.7: room-count estimation (leave one environment out)",
@@ -475,6 +542,32 @@ def report_markdown(r: Report) -> str:
     if r.segmented:
         lines += _segmented_markdown(r.segmented)
     return "\n".join(lines) + "\n"
+
+
+def _openings_markdown(rows: list[dict[str, Any]]) -> list[str]:
+    if not rows:
+        return []
+    out = [
+        "",
+        "### Border edges by the opening they cross",
+        "",
+        "Our analysis, not the dissertation's: each border edge by what its segment (true node "
+        "positions) passes within 7 cm of, each group's single-feature AUC against all "
+        "non-border edges. The doorway feature Ẽ sees a lintel; a passageway without lintel "
+        "gives it nothing to see.",
+        "",
+        "| border edges crossing | edges | per environment | l AUC | L AUC | Ẽ AUC | "
+        "L median m | Ẽ median |",
+        "|---|---:|---|---:|---:|---:|---:|---:|",
+    ]
+    for row in rows:
+        per_env = ", ".join(f"{e} {c}" for e, c in row["per_environment"].items()) or "-"
+        out.append(
+            f"| {row['group']} | {row['edges']} | {per_env} | {_f(row['auc_length'])} | "
+            f"{_f(row['auc_passage_width'])} | {_f(row['auc_doorway'])} | "
+            f"{_f(row['median_passage_width'])} | {_f(row['median_doorway'], 1)} |"
+        )
+    return out
 
 
 def _segmented_markdown(rows: list[dict[str, Any]]) -> list[str]:
