@@ -202,6 +202,8 @@ def test_eval(runs, tmp_path, capsys) -> None:
     tables = json.loads((tmp_path / "ev" / "tables.json").read_text())
     rows = {r["experiment"]: r for r in tables["table_5_10"]}
     assert rows["no-camera"]["mean_x100"] < 5.0 and "unavailable" in rows["default"]
+    assert rows["true borders"]["mean_x100"] < 5.0  # a perfect classifier on rooms with doors
+    assert "Border edges by the opening they cross" in text
     assert tables["table_5_7"]["eigenvalue gap"]["maps"] == 3
 
 
@@ -214,7 +216,7 @@ def test_eval_rows_in_two_processes_equal_those_in_one(runs, tmp_path) -> None:
         assert main(["rooms", "eval", "--dataset", str(ds), "--out", str(out), "--jobs", jobs]) == 0
         table = json.loads((out / "tables.json").read_text())["table_5_10"]
         rows.append([{k: v for k, v in r.items() if k != "seconds"} for r in table])
-    assert rows[0] == rows[1] and len(rows[0]) == 6
+    assert rows[0] == rows[1] and len(rows[0]) == 7
     assert all(
         "seconds" in r
         for r in json.loads((tmp_path / "ev2" / "tables.json").read_text())["table_5_10"]

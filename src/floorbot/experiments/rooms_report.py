@@ -44,7 +44,12 @@ from floorbot.experiments.rooms_eval import (
     TABLE_5_3,
     Dataset,
 )
-from floorbot.experiments.rooms_search import SearchResult, evaluate, search
+from floorbot.experiments.rooms_search import (
+    SearchResult,
+    evaluate,
+    evaluate_true_borders,
+    search,
+)
 from floorbot.rooms import (
     FEATURE_NAMES,
     FEATURE_SETS,
@@ -285,7 +290,10 @@ def held_out_order(ds: Dataset) -> list[int]:
 
 
 def _per_map(
-    ds: Dataset, uniform: tuple[float, ...], default: tuple[float, ...] | None
+    ds: Dataset,
+    uniform: tuple[float, ...],
+    default: tuple[float, ...] | None,
+    true_borders: tuple[float, ...],
 ) -> list[dict[str, Any]]:
     rows = []
     for i, k in enumerate(held_out_order(ds)):
@@ -298,6 +306,7 @@ def _per_map(
                 "border_edges": int(ds.y[ds.map_edges(k)].sum()),
                 "uniform_x100": 100 * uniform[i],
                 "default_x100": 100 * default[i] if default is not None else math.nan,
+                "true_borders_x100": 100 * true_borders[i],
             }
         )
     return rows
@@ -371,7 +380,20 @@ def _table_5_10(
         rows.append(row)
         if name == "default":
             default = res.impurities
-    return rows, _per_map(ds, uniform.impurities, default)
+    t0 = time.perf_counter()
+    truth = evaluate_true_borders(ds, TABLE_5_10["default"][3])
+    rows.append(
+        {
+            "experiment": "true borders",
+            "seconds": time.perf_counter() - t0,
+            "params": [math.nan, math.nan, math.nan, truth.rho],
+            "mean_x100": 100 * truth.mean,
+            "median_x100": 100 * truth.median,
+            "thesis_mean_x100": math.nan,
+            "thesis_median_x100": math.nan,
+        }
+    )
+    return rows, _per_map(ds, uniform.impurities, default, truth.impurities)
 
 
 def read_segmented(dirs: Sequence[str | Path]) -> list[dict[str, Any]]:
@@ -511,7 +533,10 @@ def report_markdown(r: Report) -> str:
         "## Table 5.10: held-out impurity x100",
         "",
         "Each row is one leave-one-environment-out evaluation (one SVC training per environment, "
-        "every map segmented); *wall s* is its wall time, i.e. the cost of one search combination.",
+        "every map segmented); *wall s* is its wall time, i.e. the cost of one search combination. "
+        "*true borders* (ours, not the dissertation's) divides exactly the ground truth's border "
+        "edges by rho = 60: a perfect classifier, the bound of what the features can give the "
+        "normalised cut.",
         "",
         "| experiment | log2 C, log2 gamma, w, rho | mean | median | thesis mean | thesis median "
         "| wall s |",
@@ -523,21 +548,24 @@ def report_markdown(r: Report) -> str:
         mean = row.get("unavailable") or _f(row.get("mean_x100"))
         lines.append(
             f"| {row['experiment']} | {p} | {mean} | {_f(row.get('median_x100'))} | "
-            f"{row['thesis_mean_x100']} | {row['thesis_median_x100']} | "
+            f"{_f(row['thesis_mean_x100'])} | {_f(row['thesis_median_x100'])} | "
             f"{_f(row.get('seconds'), 0)} |"
         )
     if r.per_map:
         lines += [
             "",
-            "### Held-out impurity x100 per map (uniform and default rows of Table 5.10)",
+            "### Held-out impurity x100 per map (uniform, default and true-borders rows of Table "
+            "5.10)",
             "",
-            "| map | environment | nodes | rooms | border edges | uniform | default |",
-            "|---|---|---:|---:|---:|---:|---:|",
+            "| map | environment | nodes | rooms | border edges | uniform | default | "
+            "true borders |",
+            "|---|---|---:|---:|---:|---:|---:|---:|",
         ]
         for row in r.per_map:
             lines.append(
                 f"| {row['map']} | {row['environment']} | {row['nodes']} | {row['rooms']} | "
-                f"{row['border_edges']} | {_f(row['uniform_x100'])} | {_f(row['default_x100'])} |"
+                f"{row['border_edges']} | {_f(row['uniform_x100'])} | {_f(row['default_x100'])} | "
+                f"{_f(row.get('true_borders_x100'))} |"
             )
     if r.segmented:
         lines += _segmented_markdown(r.segmented)

@@ -84,12 +84,19 @@ class SearchResult:
 
 
 def _segment_map(
-    ds: Dataset, k: int, clf: BorderClassifier | None, cols: list[int], seed: int
+    ds: Dataset,
+    k: int,
+    clf: BorderClassifier | None,
+    cols: list[int],
+    seed: int,
+    true_rho: float | None = None,
 ) -> float:
     rows = ds.map_edges(k)
     edges = ds.edges[rows]
     weights = 1.0 / np.maximum(ds.X[rows, 0], GraphParams().min_length_m)
-    if clf is not None:
+    if true_rho is not None:
+        weights = np.where(ds.y[rows] == 1, weights / true_rho, weights)
+    elif clf is not None:
         X = ds.X[rows][:, cols]
         ok = np.all(np.isfinite(X), axis=1)
         border = np.zeros(len(rows), bool)
@@ -133,6 +140,20 @@ def evaluate(
             impurities.append(_segment_map(ds, int(k), clf, cols, seed))
     c, g, w, r = params if params is not None else (np.nan, np.nan, np.nan, np.nan)
     return SearchResult(c, g, w, r, tuple(features), tuple(impurities))
+
+
+def evaluate_true_borders(ds: Dataset, rho: float = 60.0, seed: int = 0) -> SearchResult:
+    """Impurities when every ground-truth border edge, and no other, is divided by ``rho``: a
+    perfect border classifier, the bound of what the features can give the normalised cut (our
+    analysis, not the dissertation's). Maps in the order of :func:`evaluate`."""
+    envs = np.asarray(ds.environments)
+    impurities = [
+        _segment_map(ds, int(k), None, [], seed, true_rho=rho)
+        for env in dict.fromkeys(ds.environments)
+        for k in np.flatnonzero(envs == env)
+    ]
+    nan = float("nan")
+    return SearchResult(nan, nan, nan, rho, (), tuple(impurities))
 
 
 @contextmanager
