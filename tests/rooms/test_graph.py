@@ -44,6 +44,33 @@ def test_previous_lane_keeps_only_the_nearest_node() -> None:
     assert sorted(cross) == sorted((4 - k, 5 + k) for k in range(5))
 
 
+def test_the_nearest_neighbour_keeps_its_edge_when_the_nearest_node_is_no_neighbour() -> None:
+    """A new part whose nodes have edges only to x = 0 and 0.1 of the old part, while their
+    nearest old nodes (x = 0.3, 0.4) are no neighbours: the literal Algorithm 1 cuts the part
+    off; our reading keeps each node's shortest edge to the old part."""
+    topo = _two_lane_map()
+    p2 = topo.add_part(0, False)
+    lane = topo.add_lane(p2, LaneKind.PARALLEL)
+    a = topo.add_node(Pose2D(0.3, -0.3, 0.0), 30, lane)
+    b = topo.add_node(Pose2D(0.4, -0.3, 0.0), 31, lane)
+    topo.add_edge(a, b)
+    for m in (0, 1):
+        topo.add_edge(a, m)
+        topo.add_edge(b, m)
+    ours = {tuple(e) for e in build_room_graph(topo).edges.tolist()}
+    assert {e for e in ours if a in e or b in e} == {(1, a), (1, b), (a, b)}
+    literal = build_room_graph(topo, GraphParams(nearest_of_all=True))
+    assert {e for e in map(tuple, literal.edges.tolist()) if a in e or b in e} == {(a, b)}
+    assert build_room_graph(topo).n_components() == 1 and literal.n_components() == 2
+    # where the nearest node is a neighbour, the two readings agree
+    both = _two_lane_map()
+    np.testing.assert_array_equal(
+        build_room_graph(both).edges, build_room_graph(both, GraphParams(nearest_of_all=True)).edges
+    )
+    with pytest.raises(InputError, match="nearest_of_all"):
+        GraphParams(nearest_of_all="yes")  # type: ignore[arg-type]
+
+
 def test_other_parts_keep_only_the_nearest_node() -> None:
     topo = _two_lane_map()
     p2 = topo.add_part(0, False)

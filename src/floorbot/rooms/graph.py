@@ -6,6 +6,11 @@ node, only the edge to the nearest node of the previous lane of its part and the
 nearest node of every older part; edges along a lane and to other lanes are untouched. The
 kept edges weigh ``1 / l`` (the estimated edge length), which makes cuts parallel and orthogonal
 to the lanes cost about the same (Figure 5.4).
+
+"Nearest" is our reading: the nearest of the node's *neighbours* in that lane or part
+(:attr:`GraphParams.nearest_of_all` gives the literal one, the nearest of all its nodes, which
+deletes every edge to the lane or part when that node is not a neighbour; on our maps that cut
+whole parts off the graph).
 """
 
 from __future__ import annotations
@@ -115,14 +120,27 @@ def _nearest_in_previous_lane(topo: TopoMap, positions: NDArray[np.float64]) -> 
     return out
 
 
+def _nearest_per_group(group: NDArray[np.int64], length: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """(K,) bool: per group id, the first of its shortest entries."""
+    keep = np.zeros(len(group), bool)
+    if len(group):
+        order = np.lexsort((np.arange(len(group)), length, group))
+        first = np.ones(len(order), bool)
+        first[1:] = group[order[1:]] != group[order[:-1]]
+        keep[order[first]] = True
+    return keep
+
+
 def build_room_graph(topo: TopoMap, params: GraphParams | None = None) -> RoomGraph:
     """Algorithm 1: thin the topo map's edges and weight them by 1 / length.
 
     For an edge between nodes of one part whose lanes are successive (ranks r and r + 1 in the
-    part), the edge is kept only if it joins the later node to its nearest node of the earlier
-    lane. For an edge between two parts, it is kept only if it joins the node of the newer part to
-    its nearest node of the older part. Every other edge (along a lane, between lanes further
-    apart) is kept. Distances are the estimated ones.
+    part), the edge is kept only if it joins the later node to its nearest neighbour of the
+    earlier lane. For an edge between two parts, it is kept only if it joins the node of the newer
+    part to its nearest neighbour of the older part. Every other edge (along a lane, between lanes
+    further apart) is kept. Distances are the estimated ones. With
+    ``GraphParams(nearest_of_all=True)`` "nearest" is over all nodes of that lane or part
+    (Algorithm 1 read literally, which can leave a node without any edge to them).
 
     Parameters
     ----------
@@ -143,24 +161,32 @@ def build_room_graph(topo: TopoMap, params: GraphParams | None = None) -> RoomGr
     if len(edges):
         a, b = edges[:, 0], edges[:, 1]
         same_part = parts[a] == parts[b]
-        # Same part, successive lanes: the later node keeps only its nearest previous-lane node.
-        nearest_prev = _nearest_in_previous_lane(topo, positions)
         d_rank = lane_rank[b] - lane_rank[a]
         later = np.where(d_rank > 0, b, a)
         earlier = np.where(d_rank > 0, a, b)
-        successive = same_part & (np.abs(d_rank) == 1)
-        keep[successive] = nearest_prev[later[successive]] == earlier[successive]
-        # Different parts: the newer node keeps only its nearest node of each older part.
+        successive = np.flatnonzero(same_part & (np.abs(d_rank) == 1))
         cross = np.flatnonzero(~same_part)
-        if len(cross):
-            newer = np.where(parts[a[cross]] > parts[b[cross]], a[cross], b[cross])
-            older = np.where(parts[a[cross]] > parts[b[cross]], b[cross], a[cross])
+        newer = np.where(parts[a[cross]] > parts[b[cross]], a[cross], b[cross])
+        older = np.where(parts[a[cross]] > parts[b[cross]], b[cross], a[cross])
+        if params.nearest_of_all:
+            # Same part, successive lanes: the later node keeps only the edge to the nearest
+            # node of the whole previous lane; different parts: the newer node keeps only the
+            # edge to the nearest node of the whole older part.
+            nearest_prev = _nearest_in_previous_lane(topo, positions)
+            keep[successive] = nearest_prev[later[successive]] == earlier[successive]
             older_part = parts[older]
             for p in np.unique(older_part):
                 sel = np.flatnonzero(older_part == p)
                 ids = np.asarray(topo.part_nodes(int(p)), np.int64)
                 _, k = cKDTree(positions[ids]).query(positions[newer[sel]])
                 keep[cross[sel]] = ids[k] == older[sel]
+        else:
+            # The same, with the nearest of the node's neighbours in that lane / part.
+            length = np.hypot(*(positions[b] - positions[a]).T)
+            keep[successive] = _nearest_per_group(later[successive], length[successive])
+            keep[cross] = _nearest_per_group(
+                newer * (parts.max() + 1) + parts[older], length[cross]
+            )
     edges = edges[keep]
     d = positions[edges[:, 1]] - positions[edges[:, 0]] if len(edges) else np.zeros((0, 2))
     lengths = np.hypot(d[:, 0], d[:, 1])

@@ -64,12 +64,28 @@ class GraphParams:
         Edge weights are 1 / l (Section 5.2.1); lengths below this are raised to it so that two
         nodes at (almost) the same estimated position do not get an unbounded weight. Our choice:
         1 cm, a tenth of the node spacing.
+    nearest_of_all : bool
+        Algorithm 1 read literally: a node's edges to the previous lane (to an older part) are
+        all deleted but the one to the nearest node of *all* that lane's (part's) nodes, so that
+        none is left when that node is not a neighbour. False (our default): the nearest of the
+        node's *neighbours* in that lane (part) keeps its edge. Both agree whenever the nearest
+        node is a neighbour, as in the dissertation's maps ("each node will have at most one edge
+        connecting it to the previous lane, and at most one edge to each of the previously
+        created parts", Section 5.2.1); on ours the literal reading disconnects parts (8 of the
+        31 experiment maps, up to 563 nodes cut off), and a cut-off part takes a room's cluster.
     """
 
     min_length_m: float = 0.01
+    nearest_of_all: bool = False
 
     def __post_init__(self) -> None:
         _positive(self, "min_length_m")
+        if not isinstance(self.nearest_of_all, bool):
+            raise InputError(
+                "GraphParams",
+                f"must be true or false, got {self.nearest_of_all!r}",
+                "nearest_of_all",
+            )
 
 
 @dataclass(frozen=True)
