@@ -9,14 +9,17 @@ corner with a narrow space behind it and a table with four chairs (Figure 2.28),
 thresholds of the heights in Table 4.1, and glass, chrome and velvet surfaces that laser ranging
 misses (Section 2.3.2.3).
 
-Only ``Sim1`` has a passageway without lintel. The dissertation calls that one unusual ("unlike
-most passageways, [it] is wider, has no door frame, and lacks an overhead lintel"), blames the
-failures it reports on passageways "dissimilar from those found in the training data", and
-segments every map of ``Sim2``, ``Sim3`` and ``Sim5`` correctly (Sections 5.3.2, 5.4.1). The wide
+Of ``Sim1``-``Sim5`` only ``Sim1`` has a passageway without lintel (``sim6`` has one too). The
+dissertation calls that one unusual ("unlike most passageways, [it] is wider, has no door frame,
+and lacks an overhead lintel"), blames the failures it reports on passageways "dissimilar from
+those found in the training data", and segments every map of ``Sim2``, ``Sim3`` and ``Sim5``
+correctly (Sections 5.3.2, 5.4.1). The wide
 openings of ``Sim2``-``Sim5`` (1.2-1.8 m) are therefore wide doorways with a frame and a lintel
 at 2.0 m: the floor and what the robot's lasers and bumper meet are those of a passage of the
-same width; only the camera sees the difference. ``lab`` and ``office`` are single rooms like those of the image databases
-of Section 3.2.1, each with a free area for the 16 x 12 image grid at 0.15 m spacing.
+same width; only the camera sees the difference.
+
+``lab`` and ``office`` are single rooms like those of the image databases of Section 3.2.1, each
+with a free area for the 16 x 12 image grid at 0.15 m spacing.
 
 The worlds are shipped as YAML package data (``floorbot/world/builtin/*.yaml``, read by
 :mod:`floorbot.world.catalog`); this module is their source. Regenerate the files with::
