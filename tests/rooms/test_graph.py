@@ -44,19 +44,25 @@ def test_previous_lane_keeps_only_the_nearest_node() -> None:
     assert sorted(cross) == sorted((4 - k, 5 + k) for k in range(5))
 
 
+def _with_part_below(xs: tuple[float, float], linked: range | tuple[int, ...]):
+    """The two-lane map and a second part of two nodes at y = -0.3 (x = ``xs``), each linked to
+    the first part's lane-0 nodes ``linked``; returns the map and the two new node ids."""
+    topo = _two_lane_map()
+    lane = topo.add_lane(topo.add_part(0, False), LaneKind.PARALLEL)
+    a = topo.add_node(Pose2D(xs[0], -0.3, 0.0), 30, lane)
+    b = topo.add_node(Pose2D(xs[1], -0.3, 0.0), 31, lane)
+    topo.add_edge(a, b)
+    for m in linked:
+        topo.add_edge(a, m)
+        topo.add_edge(b, m)
+    return topo, a, b
+
+
 def test_the_nearest_neighbour_keeps_its_edge_when_the_nearest_node_is_no_neighbour() -> None:
     """A new part whose nodes have edges only to x = 0 and 0.1 of the old part, while their
     nearest old nodes (x = 0.3, 0.4) are no neighbours: the literal Algorithm 1 cuts the part
     off; our reading keeps each node's shortest edge to the old part."""
-    topo = _two_lane_map()
-    p2 = topo.add_part(0, False)
-    lane = topo.add_lane(p2, LaneKind.PARALLEL)
-    a = topo.add_node(Pose2D(0.3, -0.3, 0.0), 30, lane)
-    b = topo.add_node(Pose2D(0.4, -0.3, 0.0), 31, lane)
-    topo.add_edge(a, b)
-    for m in (0, 1):
-        topo.add_edge(a, m)
-        topo.add_edge(b, m)
+    topo, a, b = _with_part_below((0.3, 0.4), (0, 1))
     ours = {tuple(e) for e in build_room_graph(topo).edges.tolist()}
     assert {e for e in ours if a in e or b in e} == {(1, a), (1, b), (a, b)}
     literal = build_room_graph(topo, GraphParams(nearest_of_all=True))
@@ -72,15 +78,7 @@ def test_the_nearest_neighbour_keeps_its_edge_when_the_nearest_node_is_no_neighb
 
 
 def test_other_parts_keep_only_the_nearest_node() -> None:
-    topo = _two_lane_map()
-    p2 = topo.add_part(0, False)
-    lane = topo.add_lane(p2, LaneKind.PARALLEL)
-    a = topo.add_node(Pose2D(0.2, -0.3, 0.0), 30, lane)
-    b = topo.add_node(Pose2D(0.3, -0.3, 0.0), 31, lane)
-    topo.add_edge(a, b)
-    for m in range(5):
-        topo.add_edge(a, m)
-        topo.add_edge(b, m)
+    topo, a, b = _with_part_below((0.2, 0.3), range(5))
     g = build_room_graph(topo)
     edges = {tuple(e) for e in g.edges.tolist()}
     assert {e for e in edges if a in e or b in e} == {(2, a), (3, b), (a, b)}

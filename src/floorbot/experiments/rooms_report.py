@@ -40,6 +40,7 @@ from floorbot.errors import InputError
 from floorbot.experiments.rooms_eval import (
     FEATURE_SIGN,
     OPENING_DOOR,
+    OPENING_NONE,
     OPENING_PASSAGE,
     TABLE_5_3,
     Dataset,
@@ -151,22 +152,32 @@ def _table_5_8(ds: Dataset) -> list[dict[str, Any]]:
     return rows
 
 
+def _roc(name: str, values: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """ROC AUC and Youden's J of one feature (oriented by :data:`FEATURE_SIGN`) over the edges
+    where it is finite; NaN when those edges hold one class only."""
+    ok = np.isfinite(values)
+    y = np.asarray(y)[ok]
+    if not 0 < y.sum() < len(y):
+        return math.nan, math.nan
+    score = FEATURE_SIGN[name] * values[ok]
+    fpr, tpr, _ = roc_curve(y, score)
+    return float(roc_auc_score(y, score)), float(np.max(tpr - fpr))
+
+
+def _median(values: np.ndarray) -> float:
+    finite = values[np.isfinite(values)]
+    return float(np.median(finite)) if len(finite) else math.nan
+
+
 def _table_5_3(ds: Dataset) -> list[dict[str, Any]]:
     rows = []
     for c, name in enumerate(FEATURE_NAMES):
         v = ds.X[:, c]
-        ok = np.isfinite(v)
-        y = ds.y[ok]
-        auc = j = math.nan
-        if ok.any() and 0 < y.sum() < len(y):
-            score = FEATURE_SIGN[name] * v[ok]
-            auc = float(roc_auc_score(y, score))
-            fpr, tpr, _ = roc_curve(y, score)
-            j = float(np.max(tpr - fpr))
+        auc, j = _roc(name, v, ds.y)
         rows.append(
             {
                 "feature": name,
-                "edges": int(ok.sum()),
+                "edges": int(np.isfinite(v).sum()),
                 "auc": auc,
                 "youden_j": j,
                 "thesis_auc": TABLE_5_3[name][0],
@@ -189,30 +200,22 @@ def _border_openings(ds: Dataset) -> list[dict[str, Any]]:
     groups = (
         ("a door with lintel", border & (ds.edge_opening == OPENING_DOOR)),
         ("a passage without lintel", border & (ds.edge_opening == OPENING_PASSAGE)),
-        (
-            "no opening",
-            border & (ds.edge_opening != OPENING_DOOR) & (ds.edge_opening != OPENING_PASSAGE),
-        ),
+        ("no opening", border & (ds.edge_opening == OPENING_NONE)),
         ("all border edges", border),
     )
-    envs = np.asarray([table_5_8_name(ds.map_names[k], ds.environments[k]) for k in ds.edge_map])
+    map_envs = [table_5_8_name(n, e) for n, e in zip(ds.map_names, ds.environments, strict=True)]
+    envs = np.asarray(map_envs)[ds.edge_map]
     rows = []
     for label, sel in groups:
         row: dict[str, Any] = {"group": label, "edges": int(sel.sum())}
         row["per_environment"] = {
             str(e): int(c) for e, c in zip(*np.unique(envs[sel], return_counts=True), strict=True)
         }
+        against = sel | ~border  # the group against all non-border edges
         for name in _OPENING_FEATURES:
             c = FEATURE_NAMES.index(name)
-            keep = (sel | ~border) & np.isfinite(ds.X[:, c])
-            y = sel[keep].astype(np.int64)
-            auc = math.nan
-            if 0 < y.sum() < len(y):
-                auc = float(roc_auc_score(y, FEATURE_SIGN[name] * ds.X[keep, c]))
-            row[f"auc_{name}"] = auc
-            vals = ds.X[sel, c]
-            vals = vals[np.isfinite(vals)]
-            row[f"median_{name}"] = float(np.median(vals)) if len(vals) else math.nan
+            row[f"auc_{name}"] = _roc(name, ds.X[against, c], sel[against].astype(np.int64))[0]
+            row[f"median_{name}"] = _median(ds.X[sel, c])
         rows.append(row)
     nb = ~border
     rows.append(
@@ -221,12 +224,7 @@ def _border_openings(ds: Dataset) -> list[dict[str, Any]]:
             "edges": int(nb.sum()),
             "per_environment": {},
             **{f"auc_{n}": math.nan for n in _OPENING_FEATURES},
-            **{
-                f"median_{n}": float(np.nanmedian(ds.X[nb, FEATURE_NAMES.index(n)]))
-                if nb.any()
-                else math.nan
-                for n in _OPENING_FEATURES
-            },
+            **{f"median_{n}": _median(ds.X[nb, FEATURE_NAMES.index(n)]) for n in _OPENING_FEATURES},
         }
     )
     return rows

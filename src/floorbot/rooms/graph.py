@@ -158,6 +158,8 @@ def build_room_graph(topo: TopoMap, params: GraphParams | None = None) -> RoomGr
     parts = np.asarray(topo.node_parts, np.int64)
     lane_of, lane_rank, pos_on_lane = _lane_index(topo)
     keep = np.ones(len(edges), bool)
+    d = positions[edges[:, 1]] - positions[edges[:, 0]] if len(edges) else np.zeros((0, 2))
+    lengths = np.hypot(d[:, 0], d[:, 1])
     if len(edges):
         a, b = edges[:, 0], edges[:, 1]
         same_part = parts[a] == parts[b]
@@ -182,14 +184,11 @@ def build_room_graph(topo: TopoMap, params: GraphParams | None = None) -> RoomGr
                 keep[cross[sel]] = ids[k] == older[sel]
         else:
             # The same, with the nearest of the node's neighbours in that lane / part.
-            length = np.hypot(*(positions[b] - positions[a]).T)
-            keep[successive] = _nearest_per_group(later[successive], length[successive])
+            keep[successive] = _nearest_per_group(later[successive], lengths[successive])
             keep[cross] = _nearest_per_group(
-                newer * (parts.max() + 1) + parts[older], length[cross]
+                newer * (parts.max() + 1) + parts[older], lengths[cross]
             )
-    edges = edges[keep]
-    d = positions[edges[:, 1]] - positions[edges[:, 0]] if len(edges) else np.zeros((0, 2))
-    lengths = np.hypot(d[:, 0], d[:, 1])
+    edges, d, lengths = edges[keep], d[keep], lengths[keep]
     a, b = edges[:, 0], edges[:, 1]
     consecutive = (lane_of[a] == lane_of[b]) & (np.abs(pos_on_lane[a] - pos_on_lane[b]) == 1)
     lane_extent = np.zeros((len(edges), 2))
