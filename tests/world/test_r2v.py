@@ -24,7 +24,7 @@ from floorbot.world.r2v import (
 )
 
 # an 8 m x 6 m flat at 2 cm/px (median door 40 px -> 0.8 m): bedroom with a walled closet on the
-# left, living room (top right) and corridor (bottom right) joined by a 1.6 m passage
+# left, living room (top right) and corridor (bottom right) joined by a 2.0 m passage
 SYNTHETIC = """\
 0\t0\t400\t0\twall\t1\t1
 0\t300\t400\t300\twall\t1\t1
@@ -36,7 +36,7 @@ SYNTHETIC = """\
 50\t250\t50\t300\twall\t1\t1
 200\t100\t200\t140\tdoor\t1\t1
 400\t240\t400\t280\tdoor\t1\t1
-250\t200\t330\t200\tdoor\t1\t1
+250\t200\t350\t200\tdoor\t1\t1
 50\t100\t150\t200\tbedroom\t1\t1
 250\t50\t350\t150\tliving_room\t1\t1
 250\t230\t350\t280\tcorridor\t1\t1
@@ -114,10 +114,14 @@ def test_wide_door_threshold_and_scale_rule(tmp_path: Path) -> None:
     assert plan_scale_m_per_px(p) == R2VParams().fallback_scale_m_per_px
     p.write_text("0 0 0 10 door 1 1\n0 0 0 10 door 1 1\n")  # 10 px doors: 8 cm/px, clamped
     assert plan_scale_m_per_px(p) == R2VParams().max_scale_m_per_px
-    params = R2VParams(passage_min_width_m=0.5)
     p.write_text(SYNTHETIC)
-    w = import_r2v(p, params=params)
+    w = import_r2v(p, params=R2VParams(passage_min_width_m=0.5))
     assert all(o.kind == "passage" for o in w.openings)
+    # a two-panel sliding door (1.6 m) is a door with a lintel at the default threshold
+    p.write_text(SYNTHETIC.replace("250\t200\t350\t200\tdoor", "250\t200\t330\t200\tdoor"))
+    w = import_r2v(p)
+    assert sorted(o.kind for o in w.openings) == ["door", "door", "door"]
+    assert all(o.has_lintel for o in w.openings)
 
 
 def test_determinism_and_seed_effects(synthetic: Path) -> None:

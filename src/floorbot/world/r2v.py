@@ -33,7 +33,11 @@ Pipeline (all choices are ours; the dissertation is silent on imported plans):
    corners close. The rooms are then polygonised once more from these final walls and the
    openings, so that rooms and walls agree exactly.
 5. **Openings**: every door segment is an :class:`Opening`; wider than ``passage_min_width_m``
-   (1.2 m) it is a ``"passage"`` without lintel, else a ``"door"`` with a lintel at 2.0 m. A door
+   (1.9 m) it is a ``"passage"`` without lintel, else a ``"door"`` with a lintel at 2.0 m. The
+   collection's opening widths have two modes: swing doors (0.5-0.9 m) and, at 1.2-1.8 m, the
+   two-panel sliding doors of the Japanese module (one ken of 1.82 m between posts), which are
+   framed and have a lintel; beyond 1.9 m (6 % of the openings) the tail of open passages and
+   four-panel fronts starts (``docs/importers.md``). A door
    segment from a living room, bedroom or dining room to the outside of the plan is a window
    (or French window) instead: a :class:`Window` in an exterior wall, so the robot cannot drive
    out of the plan.
@@ -195,7 +199,7 @@ class R2VParams:
     railing_height_m: float = 1.1
     ceiling_height_m: float = 2.5
     lintel_height_m: float = 2.0
-    passage_min_width_m: float = 1.2
+    passage_min_width_m: float = 1.9
     sliver_width_m: float = 0.25
     min_room_area_m2: float = 0.15
     fixture_room_fraction: float = 0.5
