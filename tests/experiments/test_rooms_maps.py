@@ -17,7 +17,8 @@ from floorbot.experiments.rooms_maps import (
     make_room_maps,
 )
 from floorbot.paths import shared_path
-from floorbot.world.io import save_world
+from floorbot.world.io import load_world, save_world
+from floorbot.world.resolve import resolve_world
 
 from .test_cleaning import small_flat
 
@@ -38,14 +39,49 @@ def test_the_sets_have_table_5_8s_composition_and_existing_plans():
             assert m.world_spec() == str(r2v / m.world)
         else:
             assert m.world_spec() == m.world
+    # the stand-ins have Table 5.8's passageway contrast and lighting; the unseen flats the draws
+    table58 = {
+        "real1": ("low", "exterior"),
+        "real2": ("low", "exterior"),
+        "real3": ("high", "exterior"),
+    }
+    for m in TABLE_5_8_MAPS:
+        expected = table58.get(m.name.split("-")[0], (None, None))
+        assert (m.passage_contrast, m.lighting) == expected, m.name
+    assert all(m.passage_contrast is None and m.lighting is None for m in UNSEEN_MAPS)
+    real2 = next(m for m in TABLE_5_8_MAPS if m.name == "real2-072d-s2")
+    plain = resolve_world(real2.world_spec(), seed=2)
+    assert plain.passage_contrast == "low"  # this seed draws low; s0 draws medium
+    made = real2.make_world()
+    assert (made.passage_contrast, made.lighting) == ("low", "exterior")
+    assert made.walls == plain.walls and made.furniture == plain.furniture
+    assert made.openings == plain.openings and made.lights == plain.lights
+    s0 = next(m for m in TABLE_5_8_MAPS if m.name == "real2-072d-s0")
+    assert resolve_world(s0.world_spec(), seed=0).passage_contrast == "medium"
+    assert s0.make_world().passage_contrast == "low"
 
 
 def test_maps_are_made_with_node_images_and_kept_when_finished(tmp_path):
     world = tmp_path / "small_flat.yaml"
     save_world(small_flat(), world)
     maps = [RoomMapSpec("flat-s0", str(world), 0), RoomMapSpec("flat-s1", str(world), 1)]
-    records = make_room_maps(tmp_path / "maps", maps, max_minutes=0.3)
-    assert [r["made"] for r in records] == [True, True]
+    low = RoomMapSpec("flat-low", str(world), 0, passage_contrast="low", lighting="exterior")
+    records = make_room_maps(tmp_path / "maps", [*maps, low], max_minutes=0.3)
+    assert [r["made"] for r in records] == [True, True, True]
+    # the contrast reaches the run's world file; it changes the renders, not the run
+    made = load_world(tmp_path / "maps" / "flat-low" / "world.yaml")
+    assert (made.passage_contrast, made.lighting) == ("low", "exterior")
+    assert small_flat().passage_contrast != "low"
+    a, b = (
+        json.loads((tmp_path / "maps" / n / "summary.json").read_text())
+        for n in ("flat-s0", "flat-low")
+    )
+    assert (a["nodes"], a["path_length_m"], a["coverage"]) == (
+        b["nodes"],
+        b["path_length_m"],
+        b["coverage"],
+    )
+    records = records[:2]
     for r in records:
         summary = json.loads((tmp_path / "maps" / r["name"] / "summary.json").read_text())
         assert summary["node_images"]["nodes"] == summary["nodes"] == r["nodes"] > 0
@@ -62,6 +98,10 @@ def test_bad_input_is_an_input_error(tmp_path, capsys):
         make_room_maps(tmp_path, twice)
     with pytest.raises(InputError, match="--workers"):
         make_room_maps(tmp_path, twice[:1], workers=0)
+    with pytest.raises(InputError, match="passage_contrast"):
+        RoomMapSpec("a", "sim1", 0, passage_contrast="dim")
+    with pytest.raises(InputError, match="lighting"):
+        RoomMapSpec("a", "sim1", 0, lighting="dark")
     assert main(["rooms", "maps", "--out", str(tmp_path), "--only", "sim9-s0"]) == 2
     assert "no map 'sim9-s0'" in capsys.readouterr().err
     assert main(["rooms", "experiment", "--maps", str(tmp_path), "--out", str(tmp_path / "x")]) == 2

@@ -7,8 +7,13 @@ and areas (``docs/rooms.md``): Real1 ← ``02_8f_66d46d…_0001`` (kitchen, bedr
 Real2 ← ``07_2d_073dc2…_0001`` (kitchen, bedroom, washing room, bathroom), Real3 ←
 ``05_5c_c19edc…_0002`` (bedroom, kitchen). An R2V plan is furnished with the run's seed, so its
 maps are different furniture and different runs in the same walls; every map of a plan has the
-plan's stem as its world name, which makes it one environment for ``rooms dataset``. Ten further
-R2V apartments (seed 0) take no part in training or search (:data:`UNSEEN_MAPS`).
+plan's stem as its world name, which makes it one environment for ``rooms dataset``. The
+stand-ins take Table 5.8's passageway contrast and lighting of the environment they stand in for
+(Real1 and Real2 low / exterior, Real3 high / exterior) instead of the R2V importer's draws from
+the seed: one environment, one kind of door casing. The contrast only changes how the renderer
+draws the door casings (``render.scene``), so the cleaning runs are those of the plain plans.
+Ten further R2V apartments (seed 0) take no part in training or search (:data:`UNSEEN_MAPS`);
+they keep the importer's draws.
 
 Every map is an oracle ``floorbot clean`` run with ``--images nodes`` (each node's fisheye image
 rendered from its true pose, as the dissertation rendered its simulated maps' images, Section
@@ -18,6 +23,7 @@ rendered from its true pose, as the dissertation rendered its simulated maps' im
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -27,17 +33,30 @@ from typing import Any
 from floorbot.errors import InputError
 from floorbot.experiments.sweep import run_jobs
 from floorbot.paths import shared_path
+from floorbot.world.model import CONTRASTS, LIGHTING_STYLES, World
+from floorbot.world.resolve import resolve_world
 
 __all__ = ["MAP_SETS", "TABLE_5_8_MAPS", "UNSEEN_MAPS", "RoomMapSpec", "make_room_maps"]
 
 
 @dataclass(frozen=True)
 class RoomMapSpec:
-    """One map: its name (the run directory), the world argument and the run's seed."""
+    """One map: its name (the run directory), the world argument and the run's seed; optionally
+    the world's passageway contrast and lighting (Table 5.8), which replace the world's own."""
 
     name: str
     world: str  # a built-in name, or an R2V plan file name under the shared data directory
     seed: int
+    passage_contrast: str | None = None
+    lighting: str | None = None
+
+    def __post_init__(self) -> None:
+        for field, value, allowed in (
+            ("passage_contrast", self.passage_contrast, CONTRASTS),
+            ("lighting", self.lighting, LIGHTING_STYLES),
+        ):
+            if value is not None and value not in allowed:
+                raise InputError(f"RoomMapSpec {self.name}", f"must be one of {allowed}", field)
 
     def world_spec(self) -> str:
         """The ``floorbot clean`` WORLD argument (R2V plans resolved in the shared data)."""
@@ -45,18 +64,35 @@ class RoomMapSpec:
             return str(shared_path("data", "floorplans", "r2v", self.world))
         return self.world
 
+    def make_world(self) -> str | World:
+        """What the run cleans: the WORLD argument, or, with a contrast or lighting given, the
+        resolved world (furnished with the run's seed) with them replaced."""
+        if self.passage_contrast is None and self.lighting is None:
+            return self.world_spec()
+        world = resolve_world(self.world_spec(), seed=self.seed)
+        return dataclasses.replace(
+            world,
+            passage_contrast=self.passage_contrast or world.passage_contrast,
+            lighting=self.lighting or world.lighting,
+        )
 
-#: The R2V stand-ins for the dissertation's three real environments: (label, plan, maps).
+
+#: The R2V stand-ins for the dissertation's three real environments: (label, plan, maps,
+#: Table 5.8's passageway contrast and lighting).
 REAL_STAND_INS = (
-    ("real1-028f", "02_8f_66d46d5307450e200418b935b868_0001.txt", 5),
-    ("real2-072d", "07_2d_073dc2a7f10de6cec5021ea53984_0001.txt", 8),
-    ("real3-055c", "05_5c_c19edc2840fa388828cda96bba10_0002.txt", 3),
+    ("real1-028f", "02_8f_66d46d5307450e200418b935b868_0001.txt", 5, "low", "exterior"),
+    ("real2-072d", "07_2d_073dc2a7f10de6cec5021ea53984_0001.txt", 8, "low", "exterior"),
+    ("real3-055c", "05_5c_c19edc2840fa388828cda96bba10_0002.txt", 3, "high", "exterior"),
 )
 
 #: Table 5.8's 31 maps in 8 environments (training and leave-one-environment-out search).
 TABLE_5_8_MAPS: tuple[RoomMapSpec, ...] = tuple(
     [RoomMapSpec(f"sim{k}-s{s}", f"sim{k}", s) for k in range(1, 6) for s in range(3)]
-    + [RoomMapSpec(f"{label}-s{s}", plan, s) for label, plan, n in REAL_STAND_INS for s in range(n)]
+    + [
+        RoomMapSpec(f"{label}-s{s}", plan, s, contrast, lighting)
+        for label, plan, n, contrast, lighting in REAL_STAND_INS
+        for s in range(n)
+    ]
 )
 
 #: Ten R2V apartments that take no part in training or search (seed 0).
@@ -121,7 +157,7 @@ def make_room_maps(
     kept = {} if redo else {m.name: _finished(out / m.name) for m in maps}
     todo = [m for m in maps if kept.get(m.name) is None]
     results = run_jobs(
-        [(m.world_spec(), m.seed, str(out / m.name)) for m in todo],
+        [(m.make_world(), m.seed, str(out / m.name)) for m in todo],
         workers,
         scheduler,
         max_minutes,

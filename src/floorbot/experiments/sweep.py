@@ -18,17 +18,20 @@ from joblib import Parallel, delayed
 
 from floorbot.atomic import atomic_write_text
 from floorbot.experiments.cleaning import CleanConfig, clean
+from floorbot.world.model import World
 from floorbot.world.resolve import resolve_world
 
 __all__ = ["run_jobs", "run_one"]
 
 
 def run_one(
-    world: str, seed: int, out_dir: str, max_minutes: float, images: str = "none"
+    world: str | World, seed: int, out_dir: str, max_minutes: float, images: str = "none"
 ) -> dict[str, Any]:
-    """One oracle run of ``world`` with ``seed`` into ``out_dir``; an exception becomes a
-    ``crash`` failure with its traceback on disk. With ``images="nodes"`` the node images are
-    rendered in this process (one worker: the sweep's processes are the parallelism)."""
+    """One oracle run of ``world`` (a WORLD argument, or a world itself) with ``seed`` into
+    ``out_dir``; an exception becomes a ``crash`` failure with its traceback on disk. With
+    ``images="nodes"`` the node images are rendered in this process (one worker: the sweep's
+    processes are the parallelism)."""
+    spec = world.name if isinstance(world, World) else world
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     try:
@@ -38,16 +41,17 @@ def run_one(
             images=images,
             image_workers=1 if images != "none" else None,
         )
-        summary = clean(resolve_world(world, seed=seed), out, config)
-        summary["spec"] = world
+        resolved = world if isinstance(world, World) else resolve_world(world, seed=seed)
+        summary = clean(resolved, out, config)
+        summary["spec"] = spec
         summary["crashed"] = False
         return summary
     except Exception as exc:  # a crashed run is a result of the sweep, not its end
         text = traceback.format_exc()
         atomic_write_text(out / "traceback.txt", text)
         return {
-            "spec": world,
-            "world": world,
+            "spec": spec,
+            "world": spec,
             "seed": seed,
             "crashed": True,
             "failure": {"reason": "crash", "detail": f"{type(exc).__name__}: {exc}"},
@@ -56,7 +60,7 @@ def run_one(
 
 
 def run_jobs(
-    jobs: Sequence[tuple[str, int, str]],
+    jobs: Sequence[tuple[str | World, int, str]],
     workers: int = 1,
     scheduler: str | None = None,
     max_minutes: float = 240.0,
