@@ -23,7 +23,6 @@ rendered from its true pose, as the dissertation rendered its simulated maps' im
 
 from __future__ import annotations
 
-import dataclasses
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -31,10 +30,9 @@ from pathlib import Path
 from typing import Any
 
 from floorbot.errors import InputError
-from floorbot.experiments.sweep import run_jobs
+from floorbot.experiments.sweep import job_world, run_jobs
 from floorbot.paths import shared_path
 from floorbot.world.model import CONTRASTS, LIGHTING_STYLES, World
-from floorbot.world.resolve import resolve_world
 
 __all__ = ["MAP_SETS", "TABLE_5_8_MAPS", "UNSEEN_MAPS", "RoomMapSpec", "make_room_maps"]
 
@@ -64,17 +62,14 @@ class RoomMapSpec:
             return str(shared_path("data", "floorplans", "r2v", self.world))
         return self.world
 
-    def make_world(self) -> str | World:
-        """What the run cleans: the WORLD argument, or, with a contrast or lighting given, the
-        resolved world (furnished with the run's seed) with them replaced."""
-        if self.passage_contrast is None and self.lighting is None:
-            return self.world_spec()
-        world = resolve_world(self.world_spec(), seed=self.seed)
-        return dataclasses.replace(
-            world,
-            passage_contrast=self.passage_contrast or world.passage_contrast,
-            lighting=self.lighting or world.lighting,
-        )
+    def world_fields(self) -> dict[str, str]:
+        """The :class:`World` fields this map replaces (the contrast and lighting given)."""
+        fields = {"passage_contrast": self.passage_contrast, "lighting": self.lighting}
+        return {k: v for k, v in fields.items() if v is not None}
+
+    def make_world(self) -> World:
+        """The world the map's run cleans (:func:`~floorbot.experiments.sweep.job_world`)."""
+        return job_world(self.world_spec(), self.seed, self.world_fields())
 
 
 #: The R2V stand-ins for the dissertation's three real environments: (label, plan, maps,
@@ -157,11 +152,12 @@ def make_room_maps(
     kept = {} if redo else {m.name: _finished(out / m.name) for m in maps}
     todo = [m for m in maps if kept.get(m.name) is None]
     results = run_jobs(
-        [(m.make_world(), m.seed, str(out / m.name)) for m in todo],
+        [(m.world_spec(), m.seed, str(out / m.name)) for m in todo],
         workers,
         scheduler,
         max_minutes,
         images="nodes",
+        world_fields=[m.world_fields() for m in todo],
     )
     made = {m.name: r for m, r in zip(todo, results, strict=True)}
     records = []

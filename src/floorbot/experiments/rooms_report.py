@@ -42,6 +42,7 @@ from floorbot.experiments.rooms_eval import (
     OPENING_DOOR,
     OPENING_NONE,
     OPENING_PASSAGE,
+    OPENING_TOLERANCE_M,
     TABLE_5_3,
     Dataset,
 )
@@ -533,8 +534,8 @@ def report_markdown(r: Report) -> str:
         "Each row is one leave-one-environment-out evaluation (one SVC training per environment, "
         "every map segmented); *wall s* is its wall time, i.e. the cost of one search combination. "
         "*true borders* (ours, not the dissertation's) divides exactly the ground truth's border "
-        "edges by rho = 60: a perfect classifier, the bound of what the features can give the "
-        "normalised cut.",
+        f"edges by rho = {TABLE_5_10['default'][3]:g}: a perfect classifier, the bound of what "
+        "the features can give the normalised cut.",
         "",
         "| experiment | log2 C, log2 gamma, w, rho | mean | median | thesis mean | thesis median "
         "| wall s |",
@@ -578,7 +579,8 @@ def _openings_markdown(rows: list[dict[str, Any]]) -> list[str]:
         "### Border edges by the opening they cross",
         "",
         "Our analysis, not the dissertation's: each border edge by what its segment (true node "
-        "positions) passes within 7 cm of, each group's single-feature AUC against all "
+        f"positions) passes within {100 * OPENING_TOLERANCE_M:g} cm of, each group's "
+        "single-feature AUC against all "
         "non-border edges. The doorway feature Ẽ sees a lintel; a passageway without lintel "
         "gives it nothing to see.",
         "",
