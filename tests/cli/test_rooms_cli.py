@@ -203,6 +203,10 @@ def test_eval(runs, tmp_path, capsys) -> None:
     rows = {r["experiment"]: r for r in tables["table_5_10"]}
     assert rows["no-camera"]["mean_x100"] < 5.0 and "unavailable" in rows["default"]
     assert rows["true borders"]["mean_x100"] < 5.0  # a perfect classifier on rooms with doors
+    sens = {(r["recall"], r["false_positive_rate"]): r for r in tables["sensitivity"]}
+    assert len(sens) == 15 and sens[1.0, 0.0]["mean_x100"] == rows["true borders"]["mean_x100"]
+    assert "Sensitivity of the normalised cut" in text
+    assert all(r["default_found"] is None for r in tables["per_map"])  # no images, no default
     assert "Border edges by the opening they cross" in text
     assert tables["table_5_7"]["eigenvalue gap"]["maps"] == 3
 

@@ -13,7 +13,17 @@ from floorbot.experiments.rooms_eval import (
     load_dataset,
     node_rooms,
 )
-from floorbot.experiments.rooms_search import GRIDS, evaluate, grid_subset, search
+from floorbot.experiments.rooms_search import (
+    GRIDS,
+    evaluate,
+    evaluate_borders,
+    evaluate_true_borders,
+    evaluate_with_predictions,
+    grid_subset,
+    held_out_predictions,
+    noisy_borders,
+    search,
+)
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map
 from floorbot.rooms import compute_edge_features
 
@@ -65,6 +75,35 @@ def test_evaluate_and_search(dataset) -> None:
     results = search(dataset, "default", "no-camera", n_jobs=2)
     assert len(results) == 1
     assert results[0].impurities == res.impurities  # same seed, same splits, same result
+
+
+def test_evaluate_segments_with_the_held_out_predictions(dataset) -> None:
+    params = (2.0**-3, 2.0**-3, 40.0, 60.0)
+    features = ("length", "passage_width")
+    res, border = evaluate_with_predictions(dataset, params, features)
+    np.testing.assert_array_equal(border, held_out_predictions(dataset, params, features))
+    assert res.impurities == evaluate(dataset, params, features).impurities
+    assert res.impurities == evaluate_borders(dataset, border, 60.0)
+    y = dataset.y == 1
+    assert (border & y).sum() > 0.5 * y.sum()  # the doors of these rooms are easy
+    _, none = evaluate_with_predictions(dataset, None)
+    assert not none.any()
+
+
+def test_noisy_borders(dataset) -> None:
+    y = dataset.y == 1
+    np.testing.assert_array_equal(noisy_borders(dataset, 1.0, 0.0), y)
+    assert evaluate_borders(dataset, y, 60.0) == evaluate_true_borders(dataset, 60.0).impurities
+    noisy = noisy_borders(dataset, 0.5, 0.3, seed=1)
+    # seeded binomial draws; tolerance ~5 standard deviations of each rate
+    n_pos, n_neg = y.sum(), (~y).sum()
+    assert abs((noisy & y).sum() / n_pos - 0.5) < 5 * np.sqrt(0.25 / n_pos)
+    assert abs((noisy & ~y).sum() / n_neg - 0.3) < 5 * np.sqrt(0.21 / n_neg)
+    np.testing.assert_array_equal(noisy, noisy_borders(dataset, 0.5, 0.3, seed=1))
+    assert not np.array_equal(noisy, noisy_borders(dataset, 0.5, 0.3, seed=2))
+    for recall, fpr in ((1.5, 0.0), (1.0, -0.1)):
+        with pytest.raises(InputError, match="within"):
+            noisy_borders(dataset, recall, fpr)
 
 
 def test_bad_search_input(dataset) -> None:

@@ -13,7 +13,11 @@ From a dataset (``floorbot rooms dataset``):
   m̃₂ eigenvalue gaps of the map graph with weights 1 / l);
 * Table 5.10: mean and median held-out impurity ×100 for the default feature set, the uniform
   baseline and the four ablations, each at the parameters Table 5.10 selected for it (or at
-  the best of a grid search when ``grid`` is given).
+  the best of a grid search when ``grid`` is given), and per map the default classifier's
+  held-out border edges found and interior edges flagged;
+* the sensitivity of the normalised cut to classifier errors (our analysis): the held-out
+  impurity of simulated classifiers that find each true border edge with a given recall and
+  flag other edges at a given false-positive rate, beside the default classifier's own rates.
 
 The dissertation's values are the constants below, copied from the shared reference
 ``thesis-tables.yaml`` (tables 5.1, 5.3, 5.7, 5.8 and 5.10).
@@ -33,6 +37,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse
 from joblib import Parallel, delayed
+from numpy.typing import NDArray
 from sklearn.metrics import roc_auc_score, roc_curve
 
 from floorbot.atomic import atomic_write_json, atomic_write_text
@@ -48,8 +53,12 @@ from floorbot.experiments.rooms_eval import (
 )
 from floorbot.experiments.rooms_search import (
     SearchResult,
-    evaluate,
+    evaluate_borders,
     evaluate_true_borders,
+    evaluate_with_predictions,
+    held_out_order,
+    held_out_predictions,
+    noisy_borders,
     search,
 )
 from floorbot.rooms import (
@@ -70,6 +79,10 @@ TABLE_5_10: dict[str, tuple[float, float, float, float, float, float]] = {
     "no-obst": (-5, -3, 40, 80, 3.69, 1.21),
 }
 TABLE_5_10_UNIFORM = (12.91, 15.46)
+#: The simulated classifiers of the sensitivity table: (recall, false-positive rate).
+SENSITIVITY = tuple(
+    (recall, fpr) for recall in (1.0, 0.95, 0.9, 0.8, 0.6) for fpr in (0.0, 0.02, 0.05)
+)
 #: Table 5.7: mean |e|, p(e = 0), p(|e| <= 1).
 TABLE_5_7 = {"node-count regression": (0.68, 0.42, 0.90), "eigenvalue gap": (0.77, 0.45, 0.81)}
 #: Table 5.1: P(border | short), P(border | long), P(short), P(border).
@@ -102,6 +115,7 @@ class Report:
     per_map: list[dict[str, Any]] = field(default_factory=list)
     segmented: list[dict[str, Any]] = field(default_factory=list)
     border_openings: list[dict[str, Any]] = field(default_factory=list)
+    sensitivity: list[dict[str, Any]] = field(default_factory=list)
 
 
 def _table_5_1(ds: Dataset) -> dict[str, float]:
@@ -281,21 +295,17 @@ def _table_5_7(ds: Dataset) -> dict[str, dict[str, float]]:
     return out
 
 
-def held_out_order(ds: Dataset) -> list[int]:
-    """Map indices in the order :func:`~floorbot.experiments.rooms_search.evaluate` lists their
-    impurities (environments in first-seen order, maps of one environment in dataset order)."""
-    envs = np.asarray(ds.environments)
-    return [int(k) for env in dict.fromkeys(ds.environments) for k in np.flatnonzero(envs == env)]
-
-
 def _per_map(
     ds: Dataset,
     uniform: tuple[float, ...],
     default: tuple[float, ...] | None,
     true_borders: tuple[float, ...],
+    predicted: NDArray[np.bool_] | None,
 ) -> list[dict[str, Any]]:
     rows = []
     for i, k in enumerate(held_out_order(ds)):
+        y = ds.y[ds.map_edges(k)] == 1
+        p = predicted[ds.map_edges(k)] if predicted is not None else None
         rows.append(
             {
                 "map": ds.map_names[k],
@@ -306,6 +316,8 @@ def _per_map(
                 "uniform_x100": 100 * uniform[i],
                 "default_x100": 100 * default[i] if default is not None else math.nan,
                 "true_borders_x100": 100 * true_borders[i],
+                "default_found": int((p & y).sum()) if p is not None else None,
+                "default_false": int((p & ~y).sum()) if p is not None else None,
             }
         )
     return rows
@@ -313,10 +325,10 @@ def _per_map(
 
 def _timed_evaluate(
     ds: Dataset, params: tuple[float, float, float, float] | None, features: tuple[str, ...]
-) -> tuple[SearchResult, float]:
+) -> tuple[SearchResult, float, NDArray[np.bool_]]:
     t0 = time.perf_counter()
-    res = evaluate(ds, params, features)
-    return res, time.perf_counter() - t0
+    res, predicted = evaluate_with_predictions(ds, params, features)
+    return res, time.perf_counter() - t0, predicted
 
 
 def _table_5_10(
@@ -341,7 +353,7 @@ def _table_5_10(
     done = Parallel(n_jobs=min(n_jobs, len(tasks)), backend="loky")(
         delayed(_timed_evaluate)(ds, params, features) for params, features in tasks
     )
-    (uniform, uniform_s), fixed = done[0], iter(done[1:])
+    (uniform, uniform_s, _), fixed = done[0], iter(done[1:])
     rows: list[dict[str, Any]] = [
         {
             "experiment": "uniform",
@@ -353,6 +365,7 @@ def _table_5_10(
         }
     ]
     default: tuple[float, ...] | None = None
+    predicted: NDArray[np.bool_] | None = None
     for name, ref in TABLE_5_10.items():
         row: dict[str, Any] = {
             "experiment": name,
@@ -364,21 +377,31 @@ def _table_5_10(
             row["unavailable"] = "no edge has all features of this set"
             rows.append(row)
             continue
+        border: NDArray[np.bool_] | None = None
         if grid is None:
-            res, seconds = next(fixed)
+            res, seconds, border = next(fixed)
         else:
             t0 = time.perf_counter()
             res = search(ds, grid, name, n_jobs=n_jobs, scheduler=scheduler)[0]
             seconds = time.perf_counter() - t0
+            if name == "default":
+                params = (res.C, res.gamma, res.border_weight, res.rho)
+                border = held_out_predictions(ds, params, FEATURE_SETS[name])
         row.update(
             seconds=seconds,
             params=[math.log2(res.C), math.log2(res.gamma), res.border_weight, res.rho],
             mean_x100=100 * res.mean,
             median_x100=100 * res.median,
         )
+        if border is not None:
+            y = ds.y == 1
+            row.update(
+                recall=float((border & y).sum() / max(1, y.sum())),
+                false_positive_rate=float((border & ~y).sum() / max(1, (~y).sum())),
+            )
         rows.append(row)
         if name == "default":
-            default = res.impurities
+            default, predicted = res.impurities, border
     t0 = time.perf_counter()
     truth = evaluate_true_borders(ds, TABLE_5_10["default"][3])
     rows.append(
@@ -392,7 +415,24 @@ def _table_5_10(
             "thesis_median_x100": math.nan,
         }
     )
-    return rows, _per_map(ds, uniform.impurities, default, truth.impurities)
+    return rows, _per_map(ds, uniform.impurities, default, truth.impurities, predicted)
+
+
+def _sensitivity(ds: Dataset, rho: float, seed: int = 0) -> list[dict[str, Any]]:
+    """Held-out impurity of simulated classifiers (:func:`noisy_borders`) at each
+    :data:`SENSITIVITY` recall and false-positive rate."""
+    rows = []
+    for recall, fpr in SENSITIVITY:
+        imp = np.asarray(evaluate_borders(ds, noisy_borders(ds, recall, fpr, seed), rho, seed))
+        rows.append(
+            {
+                "recall": recall,
+                "false_positive_rate": fpr,
+                "mean_x100": 100 * float(imp.mean()),
+                "median_x100": 100 * float(np.median(imp)),
+            }
+        )
+    return rows
 
 
 def read_segmented(dirs: Sequence[str | Path]) -> list[dict[str, Any]]:
@@ -461,6 +501,7 @@ def build_report(
         per_map=per_map,
         segmented=read_segmented(segmented),
         border_openings=_border_openings(ds),
+        sensitivity=_sensitivity(ds, TABLE_5_10["default"][3]),
     )
 
 
@@ -556,19 +597,54 @@ def report_markdown(r: Report) -> str:
             "### Held-out impurity x100 per map (uniform, default and true-borders rows of Table "
             "5.10)",
             "",
-            "| map | environment | nodes | rooms | border edges | uniform | default | "
-            "true borders |",
-            "|---|---|---:|---:|---:|---:|---:|---:|",
+            "*found* and *false*: the default classifier's held-out predictions, border edges it "
+            "finds and interior edges it flags.",
+            "",
+            "| map | environment | nodes | rooms | border edges | found | false | uniform | "
+            "default | true borders |",
+            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
         ]
         for row in r.per_map:
             lines.append(
                 f"| {row['map']} | {row['environment']} | {row['nodes']} | {row['rooms']} | "
-                f"{row['border_edges']} | {_f(row['uniform_x100'])} | {_f(row['default_x100'])} | "
-                f"{_f(row.get('true_borders_x100'))} |"
+                f"{row['border_edges']} | {_f(row.get('default_found'))} | "
+                f"{_f(row.get('default_false'))} | {_f(row['uniform_x100'])} | "
+                f"{_f(row['default_x100'])} | {_f(row.get('true_borders_x100'))} |"
             )
+    if r.sensitivity:
+        lines += _sensitivity_markdown(r)
     if r.segmented:
         lines += _segmented_markdown(r.segmented)
     return "\n".join(lines) + "\n"
+
+
+def _sensitivity_markdown(r: Report) -> list[str]:
+    default = next((row for row in r.table_5_10 if row["experiment"] == "default"), {})
+    recall, fpr = default.get("recall"), default.get("false_positive_rate")
+    own = (
+        f" The default classifier's held-out recall is {recall:.2f} at a false-positive rate of "
+        f"{fpr:.3f}."
+        if recall is not None and fpr is not None
+        else ""
+    )
+    lines = [
+        "",
+        "### Sensitivity of the normalised cut to classifier errors",
+        "",
+        "Our analysis, not the dissertation's: held-out impurity x100 of simulated classifiers "
+        "that find each ground-truth border edge with probability *recall* and flag each other "
+        f"edge with probability *FP rate*, independently (seed 0), rho = "
+        f"{TABLE_5_10['default'][3]:g}." + own,
+        "",
+        "| recall | FP rate | mean | median |",
+        "|---:|---:|---:|---:|",
+    ]
+    for row in r.sensitivity:
+        lines.append(
+            f"| {row['recall']:.2f} | {row['false_positive_rate']:.2f} | "
+            f"{_f(row['mean_x100'])} | {_f(row['median_x100'])} |"
+        )
+    return lines
 
 
 def _openings_markdown(rows: list[dict[str, Any]]) -> list[str]:

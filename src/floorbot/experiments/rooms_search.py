@@ -83,26 +83,12 @@ class SearchResult:
         return float(np.median(self.impurities))
 
 
-def _segment_map(
-    ds: Dataset,
-    k: int,
-    clf: BorderClassifier | None,
-    cols: list[int],
-    seed: int,
-    true_rho: float | None = None,
-) -> float:
+def _segment_map(ds: Dataset, k: int, border: NDArray[np.bool_], rho: float, seed: int) -> float:
+    """Held-out impurity of map ``k`` when its edges flagged in ``border`` are divided by rho."""
     rows = ds.map_edges(k)
     edges = ds.edges[rows]
     weights = 1.0 / np.maximum(ds.X[rows, 0], GraphParams().min_length_m)
-    if true_rho is not None:
-        weights = np.where(ds.y[rows] == 1, weights / true_rho, weights)
-    elif clf is not None:
-        X = ds.X[rows][:, cols]
-        ok = np.all(np.isfinite(X), axis=1)
-        border = np.zeros(len(rows), bool)
-        if ok.any():
-            border[ok] = clf.predict(X[ok]).astype(bool)
-        weights = np.where(border, weights / clf.rho, weights)
+    weights = np.where(border, weights / rho, weights)
     n = int(ds.n_nodes[k])
     ends = np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]])
     W = scipy.sparse.coo_matrix((np.concatenate([weights, weights]), ends), shape=(n, n)).tocsr()
@@ -115,6 +101,68 @@ def _segment_map(
     return impurity(labels[connected], rooms[connected])
 
 
+def held_out_order(ds: Dataset) -> list[int]:
+    """Map indices in the order :func:`evaluate` lists their impurities (environments in
+    first-seen order, maps of one environment in dataset order)."""
+    envs = np.asarray(ds.environments)
+    return [int(k) for env in dict.fromkeys(ds.environments) for k in np.flatnonzero(envs == env)]
+
+
+def held_out_predictions(
+    ds: Dataset,
+    params: tuple[float, float, float, float],
+    features: tuple[str, ...] = FEATURE_NAMES,
+) -> NDArray[np.bool_]:
+    """(E,) bool: every edge's border prediction by the classifier trained without its map's
+    environment (leave one environment out; edges lacking a feature of ``features`` are not
+    borders)."""
+    cols = [FEATURE_NAMES.index(f) for f in features]
+    envs = np.asarray(ds.environments)
+    X = ds.X[:, cols]
+    ok = np.all(np.isfinite(X), axis=1)
+    predicted = np.zeros(len(ds.y), bool)
+    C, gamma, w, rho = params
+    for env in dict.fromkeys(ds.environments):
+        held_out = np.isin(ds.edge_map, np.flatnonzero(envs == env))
+        train = ~held_out & ok
+        if len(np.unique(ds.y[train])) < 2:
+            raise InputError(f"environment {env}", "the other environments lack border edges")
+        clf = BorderClassifier(C, gamma, w, rho, features=features).fit(X[train], ds.y[train])
+        test = held_out & ok
+        if test.any():
+            predicted[test] = clf.predict(X[test]).astype(bool)
+    return predicted
+
+
+def evaluate_borders(
+    ds: Dataset, border: NDArray[np.bool_], rho: float, seed: int = 0
+) -> tuple[float, ...]:
+    """Each map's impurity (in :func:`evaluate`'s order) when the edges flagged in ``border``
+    ((E,) bool over the dataset) are divided by ``rho``."""
+    return tuple(
+        _segment_map(ds, k, border[ds.map_edges(k)], rho, seed) for k in held_out_order(ds)
+    )
+
+
+def evaluate_with_predictions(
+    ds: Dataset,
+    params: tuple[float, float, float, float] | None,
+    features: tuple[str, ...] = FEATURE_NAMES,
+    seed: int = 0,
+) -> tuple[SearchResult, NDArray[np.bool_]]:
+    """:func:`evaluate`, and the held-out border predictions it segmented with ((E,) bool; none
+    for the uniform baseline)."""
+    if params is None:
+        border = np.zeros(len(ds.y), bool)
+        rho = 1.0
+    else:
+        border = held_out_predictions(ds, params, features)
+        rho = params[3]
+    c, g, w, r = params if params is not None else (np.nan, np.nan, np.nan, np.nan)
+    result = SearchResult(c, g, w, r, tuple(features), evaluate_borders(ds, border, rho, seed))
+    return result, border
+
+
 def evaluate(
     ds: Dataset,
     params: tuple[float, float, float, float] | None,
@@ -122,38 +170,29 @@ def evaluate(
     seed: int = 0,
 ) -> SearchResult:
     """Leave-one-environment-out impurities of one combination (None: the uniform baseline)."""
-    cols = [FEATURE_NAMES.index(f) for f in features]
-    envs = np.asarray(ds.environments)
-    impurities = []
-    for env in dict.fromkeys(ds.environments):
-        clf = None
-        if params is not None:
-            train = np.isin(ds.edge_map, np.flatnonzero(envs != env))
-            X = ds.X[train][:, cols]
-            ok = np.all(np.isfinite(X), axis=1)
-            y = ds.y[train][ok]
-            if len(np.unique(y)) < 2:
-                raise InputError(f"environment {env}", "the other environments lack border edges")
-            C, gamma, w, rho = params
-            clf = BorderClassifier(C, gamma, w, rho, features=features).fit(X[ok], y)
-        for k in np.flatnonzero(envs == env):
-            impurities.append(_segment_map(ds, int(k), clf, cols, seed))
-    c, g, w, r = params if params is not None else (np.nan, np.nan, np.nan, np.nan)
-    return SearchResult(c, g, w, r, tuple(features), tuple(impurities))
+    return evaluate_with_predictions(ds, params, features, seed)[0]
 
 
 def evaluate_true_borders(ds: Dataset, rho: float = 60.0, seed: int = 0) -> SearchResult:
     """Impurities when every ground-truth border edge, and no other, is divided by ``rho``: a
     perfect border classifier, the bound of what the features can give the normalised cut (our
     analysis, not the dissertation's). Maps in the order of :func:`evaluate`."""
-    envs = np.asarray(ds.environments)
-    impurities = [
-        _segment_map(ds, int(k), None, [], seed, true_rho=rho)
-        for env in dict.fromkeys(ds.environments)
-        for k in np.flatnonzero(envs == env)
-    ]
     nan = float("nan")
-    return SearchResult(nan, nan, nan, rho, (), tuple(impurities))
+    return SearchResult(nan, nan, nan, rho, (), evaluate_borders(ds, ds.y == 1, rho, seed))
+
+
+def noisy_borders(
+    ds: Dataset, recall: float, false_positive_rate: float, seed: int = 0
+) -> NDArray[np.bool_]:
+    """(E,) bool: a classifier that finds each ground-truth border edge with probability
+    ``recall`` and flags each other edge with probability ``false_positive_rate``, independently
+    (``numpy.random.default_rng(seed)``). Our analysis, not the dissertation's: how much of each
+    error kind the normalised cut tolerates."""
+    for name, v in (("recall", recall), ("false_positive_rate", false_positive_rate)):
+        if not 0.0 <= v <= 1.0:
+            raise InputError(name, f"must be within [0, 1], got {v}")
+    u = np.random.default_rng(seed).random(len(ds.y))
+    return np.where(ds.y == 1, u < recall, u < false_positive_rate)
 
 
 @contextmanager
