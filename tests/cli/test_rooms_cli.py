@@ -264,16 +264,20 @@ def test_experiment_runs_every_step_on_the_maps_of_rooms_maps(tmp_path, monkeypa
     specs = {
         "train": [RoomMapSpec(f"{e}-s{s}", e, s) for e in ("a", "b") for s in (0, 1)],
         "unseen": [RoomMapSpec("unseen-c-s0", "c", 0), RoomMapSpec("unseen-a-s9", "a", 9)],
+        "start": [RoomMapSpec("start-b", "b", 5)],  # the world name is its environment
+        "sim6": [RoomMapSpec("c-s3", "c", 3)],
     }
     maps = tmp_path / "maps"
-    for m in specs["train"] + specs["unseen"]:
-        world = rooms_in_a_row(depth_m=1.8, name=f"env{m.world}", widths_m=layouts[m.world])
+    all_maps = tuple(m for group in specs.values() for m in group)
+    for m in all_maps:
+        world = rooms_in_a_row(depth_m=1.8, name=m.world, widths_m=layouts[m.world])
         syn = synthetic_map(world, np.random.default_rng(m.seed), images_for_all=images)
         write_run(syn, maps / m.name)
-    all_maps = tuple(specs["train"] + specs["unseen"])
     monkeypatch.setattr(rooms_cli, "MAP_SETS", {"all": all_maps})
     monkeypatch.setattr(rooms_cli, "TABLE_5_8_MAPS", tuple(specs["train"]))
     monkeypatch.setattr(rooms_cli, "UNSEEN_MAPS", tuple(specs["unseen"]))
+    monkeypatch.setattr(rooms_cli, "START_MAPS", tuple(specs["start"]))
+    monkeypatch.setattr(rooms_cli, "SIM6_MAPS", tuple(specs["sim6"]))
     out, page = tmp_path / "exp", tmp_path / "docs" / "rooms.md"
     args = ["rooms", "experiment", "--maps", str(maps), "--out", str(out), "--jobs", "2"]
     assert main([*args, "--results-page", str(page)]) == 0
@@ -286,9 +290,22 @@ def test_experiment_runs_every_step_on_the_maps_of_rooms_maps(tmp_path, monkeypa
         assert summary["rooms_from"] == rooms_from and summary["rooms_requested"] == 2
     m1 = json.loads((out / "seg" / "unseen-c-s0-default-m1" / "summary.json").read_text())
     assert m1["rooms_from"] == "model estimate"
+    # Section 5.3.4: the new start by a classifier trained without its environment's maps
+    without_b = load_model(out / "models" / "default-without-b.joblib")
+    assert without_b.trained_on == ("a-s0", "a-s1")
+    start = json.loads((out / "seg" / "start-b-default" / "summary.json").read_text())
+    assert start["rooms_from"] == "ground truth" and "scores" in start
     tables = json.loads((out / "eval" / "tables.json").read_text())
-    assert len(tables["segmented"]) == 6 and len(tables["per_map"]) == 4
+    assert len(tables["segmented"]) == 10 and len(tables["per_map"]) == 4
+    groups = [row["group"] for row in tables["segmented"]]
+    assert (
+        groups
+        == [rooms_cli.UNSEEN_HEADING] * 6
+        + [rooms_cli.START_HEADING] * 2
+        + [rooms_cli.SIM6_HEADING] * 2
+    )
     text = page.read_text()
     assert "Table 5.10" in text and "unseen-c-s0" in text
+    assert f"## {rooms_cli.START_HEADING}" in text and "start-b" in text
     # best, median and worst by impurity (here two maps: best and worst) and the median's uniform
     assert len(list((page.parent / "rooms").glob("*.png"))) == 3

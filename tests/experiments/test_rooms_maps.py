@@ -4,6 +4,7 @@ sweep, bad input."""
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
@@ -11,11 +12,14 @@ from floorbot.cli.main import main
 from floorbot.errors import InputError
 from floorbot.experiments.rooms_maps import (
     MAP_SETS,
+    SIM6_MAPS,
+    START_MAPS,
     TABLE_5_8_MAPS,
     UNSEEN_MAPS,
     RoomMapSpec,
     make_room_maps,
 )
+from floorbot.geometry import Pose2D
 from floorbot.paths import shared_path
 from floorbot.world.io import load_world, save_world
 from floorbot.world.resolve import resolve_world
@@ -31,7 +35,16 @@ def test_the_sets_have_table_5_8s_composition_and_existing_plans():
     assert sorted(envs.values()) == [3, 3, 3, 3, 3, 3, 5, 8]
     assert len(UNSEEN_MAPS) == 10 and not {m.world for m in UNSEEN_MAPS} & set(envs)
     names = [m.name for m in MAP_SETS["all"]]
-    assert len(set(names)) == len(names) == 41
+    assert len(set(names)) == len(names) == 51
+    # Section 5.3.4: Sim1-Sim5 from another start (one environment each, to leave out), Sim6
+    assert [m.world for m in START_MAPS] == [f"sim{k}" for k in range(1, 6)]
+    assert {m.world for m in START_MAPS} <= set(envs) and "sim6" not in envs
+    assert [(m.world, m.seed) for m in SIM6_MAPS] == [("sim6", s) for s in range(5)]
+    for m in START_MAPS:
+        world = m.make_world()
+        x, y, heading = m.start
+        assert world.home == Pose2D(x, y, math.radians(heading)) != resolve_world(m.world).home
+        assert not world.footprint_collides(x, y)  # the body fits at the start
     r2v = shared_path("data", "floorplans", "r2v")
     for m in MAP_SETS["all"]:
         if m.world.endswith(".txt"):
@@ -66,8 +79,12 @@ def test_maps_are_made_with_node_images_and_kept_when_finished(tmp_path):
     save_world(small_flat(), world)
     maps = [RoomMapSpec("flat-s0", str(world), 0), RoomMapSpec("flat-s1", str(world), 1)]
     low = RoomMapSpec("flat-low", str(world), 0, passage_contrast="low", lighting="exterior")
-    records = make_room_maps(tmp_path / "maps", [*maps, low], max_minutes=0.3)
-    assert [r["made"] for r in records] == [True, True, True]
+    turned = RoomMapSpec("flat-turned", str(world), 0, start=(0.8, 0.6, 90.0))
+    records = make_room_maps(tmp_path / "maps", [*maps, low, turned], max_minutes=0.3)
+    assert [r["made"] for r in records] == [True, True, True, True]
+    # the start pose reaches the run: it starts (and ends) there
+    start = json.loads((tmp_path / "maps" / "flat-turned" / "summary.json").read_text())["start"]
+    assert start == [0.8, 0.6, round(math.pi / 2, 6)]
     # the contrast reaches the run's world file; it changes the renders, not the run
     made = load_world(tmp_path / "maps" / "flat-low" / "world.yaml")
     assert (made.passage_contrast, made.lighting) == ("low", "exterior")
@@ -102,8 +119,11 @@ def test_bad_input_is_an_input_error(tmp_path, capsys):
         RoomMapSpec("a", "sim1", 0, passage_contrast="dim")
     with pytest.raises(InputError, match="lighting"):
         RoomMapSpec("a", "sim1", 0, lighting="dark")
+    for start in ((1.0, 2.0), (1.0, float("nan"), 0.0)):
+        with pytest.raises(InputError, match="start"):
+            RoomMapSpec("a", "sim1", 0, start=start)
     assert main(["rooms", "maps", "--out", str(tmp_path), "--only", "sim9-s0"]) == 2
     assert "no map 'sim9-s0'" in capsys.readouterr().err
     assert main(["rooms", "experiment", "--maps", str(tmp_path), "--out", str(tmp_path / "x")]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "41 maps missing" in err and "rooms maps" in err
+    assert err.count("\n") == 1 and "51 maps missing" in err and "rooms maps" in err

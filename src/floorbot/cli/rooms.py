@@ -1,14 +1,16 @@
 """``floorbot rooms``: room segmentation of the robot's maps (Chapter 5).
 
-* ``floorbot rooms maps --out DIR [--set all|table58|unseen] [--only NAME...] [--workers N]
-  [--scheduler ADDRESS] [--redo]`` — the cleaning runs with node images that the experiments
-  use: Table 5.8's 31 maps in 8 environments and ten unseen R2V apartments, each into
-  ``DIR/<name>`` (finished ones kept, so a killed sweep resumes);
+* ``floorbot rooms maps --out DIR [--set all|table58|unseen|section534] [--only NAME...]
+  [--workers N] [--scheduler ADDRESS] [--redo]`` — the cleaning runs with node images that the
+  experiments use: Table 5.8's 31 maps in 8 environments, ten unseen R2V apartments and Section
+  5.3.4's ten (Sim1–Sim5 from another start, five of Sim6), each into ``DIR/<name>`` (finished
+  ones kept, so a killed sweep resumes);
 * ``floorbot rooms experiment --maps DIR --out DIR [--jobs N] [--results-page PAGE]`` — the
   whole evaluation on the maps of ``rooms maps``: the dataset of Table 5.8's 31 maps, the
   default model trained on it, the ten unseen apartments segmented three ways (uniform, the
-  model with the ground truth's room count, the model with its m̃₁ estimate) and ``rooms eval``
-  over all of it (``docs/results/rooms.md``);
+  model with the ground truth's room count, the model with its m̃₁ estimate), Section 5.3.4's
+  maps (uniform, and the new starts by a model trained without their environment, Sim6's by
+  the default model) and ``rooms eval`` over all of it (``docs/results/rooms.md``);
 * ``floorbot rooms features MAP [--world WORLD]`` — per-feature ROC AUC and Youden's J over all
   edges of a map (ground truth from ``node_truth.csv`` beside it), beside Table 5.3;
 * ``floorbot rooms dataset --maps DIR... --out FILE`` — the feature table of many maps (cached:
@@ -20,10 +22,11 @@
   [--scheduler ADDRESS]`` — the leave-one-environment-out parameter search (Tables 5.4-5.6,
   5.9/5.10) ranked by mean held-out impurity, with the uniform baseline beside it;
 * ``floorbot rooms eval --dataset FILE --out DIR [--grid GRID] [--segmented DIR...]
-  [--figures DIR...] [--results-page PAGE]`` — Tables 5.1, 5.3, 5.7 and 5.10 on the dataset
-  beside the dissertation's, the held-out impurity per map, and a table of ``rooms segment``
-  outputs (``tables.md``, ``tables.json``; with ``--results-page`` also the results page, e.g.
-  ``docs/results/rooms.md``, showing the ``--figures`` directories' plots);
+  [--segmented-group HEADING DIR...]... [--figures DIR...] [--results-page PAGE]`` — Tables 5.1,
+  5.3, 5.7 and 5.10 on the dataset beside the dissertation's, the held-out impurity per map,
+  the normalised cut's sensitivity to classifier errors, and tables of ``rooms segment``
+  outputs (one per group) (``tables.md``, ``tables.json``; with ``--results-page`` also the
+  results page, e.g. ``docs/results/rooms.md``, showing the ``--figures`` directories' plots);
 * ``floorbot rooms segment MAP [--rooms M | --rooms-from-truth] [--model FILE | --uniform]
   [--world WORLD] --out DIR``
   — segment one map with a model file, the shipped default model, or the uniform baseline;
@@ -59,7 +62,14 @@ from floorbot.experiments.rooms_eval import (
     truth_rooms,
     world_of,
 )
-from floorbot.experiments.rooms_maps import MAP_SETS, TABLE_5_8_MAPS, UNSEEN_MAPS, make_room_maps
+from floorbot.experiments.rooms_maps import (
+    MAP_SETS,
+    SIM6_MAPS,
+    START_MAPS,
+    TABLE_5_8_MAPS,
+    UNSEEN_MAPS,
+    make_room_maps,
+)
 from floorbot.experiments.rooms_report import build_report, report_markdown, write_report
 from floorbot.experiments.rooms_search import GRIDS, evaluate, search
 from floorbot.mapping import load_map
@@ -141,6 +151,14 @@ def _rooms_command(argv: list[str]) -> int:
     return int(args.func(args))
 
 
+#: The results page's headings of the experiment's segmentations.
+UNSEEN_HEADING = "Unseen apartments"
+START_HEADING = (
+    "Section 5.3.4: Sim1-Sim5 from another start, by classifiers trained without the environment"
+)
+SIM6_HEADING = "Section 5.3.4: five maps of Sim6, by the default model"
+
+
 def _experiment(args: argparse.Namespace) -> int:
     maps, out = Path(args.maps), Path(args.out)
     missing = [m.name for m in MAP_SETS["all"] if not (maps / m.name / "map.sqlite").is_file()]
@@ -169,6 +187,24 @@ def _experiment(args: argparse.Namespace) -> int:
             steps.append(
                 ["rooms", "segment", str(run), *extra, *world, "--out", str(seg / f"{m.name}-{v}")]
             )
+    # Section 5.3.4: the new starts, each by a classifier trained without its environment, and
+    # Sim6's maps by the default model (trained on all of Table 5.8's maps, none of Sim6)
+    section = {"start": [], "sim6": []}
+    for group, specs in (("start", START_MAPS), ("sim6", SIM6_MAPS)):
+        for m in specs:
+            run, world = maps / m.name, ["--world", str(maps / m.name / "world.yaml")]
+            m_model = model
+            if group == "start":
+                m_model = out / "models" / f"default-without-{m.world}.joblib"
+                train = ["rooms", "train", "--dataset", str(ds), "--exclude-env", m.world]
+                steps.append([*train, "--out", str(m_model)])
+            for v, extra in (
+                ("uniform", ["--uniform"]),
+                ("default", ["--model", str(m_model), "--rooms-from-truth"]),
+            ):
+                d = seg / f"{m.name}-{v}"
+                steps.append(["rooms", "segment", str(run), *extra, *world, "--out", str(d)])
+                section[group].append(d)
     for argv in steps:  # the steps are the rooms commands themselves
         rc = _rooms_command(argv)
         if rc != 0:
@@ -184,8 +220,10 @@ def _experiment(args: argparse.Namespace) -> int:
     uniform_median = seg / median.name.replace("-default", "-uniform")
     figures = list(dict.fromkeys([ranked[0], median, ranked[-1], uniform_median]))
     argv = ["rooms", "eval", "--dataset", str(ds), "--out", str(out / "eval")]
-    argv += ["--jobs", str(args.jobs), "--segmented"]
-    argv += [str(d) for v in variants for d in segmented[v]]
+    argv += ["--jobs", str(args.jobs)]
+    argv += ["--segmented-group", UNSEEN_HEADING, *(str(d) for v in variants for d in segmented[v])]
+    argv += ["--segmented-group", START_HEADING, *map(str, section["start"])]
+    argv += ["--segmented-group", SIM6_HEADING, *map(str, section["sim6"])]
     argv += ["--figures", *map(str, figures)]
     if args.results_page:
         argv += ["--results-page", args.results_page]
@@ -300,8 +338,17 @@ def _eval(args: argparse.Namespace) -> int:
     for f in figures:
         if not f.is_file():
             raise InputError(str(f), "no such plot; run 'floorbot rooms segment' first")
+    groups = [(g[0], g[1:]) for g in args.segmented_group]
+    for name, dirs in groups:
+        if not dirs:
+            raise InputError("--segmented-group", f"{name!r}: give the heading, then directories")
     report = build_report(
-        ds, args.grid, n_jobs=args.jobs, scheduler=args.scheduler, segmented=args.segmented
+        ds,
+        args.grid,
+        n_jobs=args.jobs,
+        scheduler=args.scheduler,
+        segmented=args.segmented,
+        segmented_groups=groups,
     )
     path = write_report(report, args.out)
     print(report_markdown(report))
@@ -521,6 +568,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=[],
         metavar="DIR",
         help="'rooms segment' output directories (with ground truth) to tabulate",
+    )
+    ev.add_argument(
+        "--segmented-group",
+        nargs="+",
+        action="append",
+        default=[],
+        metavar="HEADING DIR",
+        help="a heading, then 'rooms segment' directories: a table of their own (repeatable)",
     )
     ev.add_argument(
         "--figures",

@@ -13,7 +13,12 @@ stand-ins take Table 5.8's passageway contrast and lighting of the environment t
 the seed: one environment, one kind of door casing. The contrast only changes how the renderer
 draws the door casings (``render.scene``), so the cleaning runs are those of the plain plans.
 Ten further R2V apartments (seed 0) take no part in training or search (:data:`UNSEEN_MAPS`);
-they keep the importer's draws.
+they keep the importer's draws. Section 5.3.4's maps take no part either
+(:data:`SECTION_5_3_4_MAPS`): one new map of each of Sim1–Sim5 from another start pose ("with a
+different location and initial heading"; ours: near the representative point of the living
+room, the largest room without the home, heading the home's + 90°, on a 5 cm grid with 5 cm of
+clearance around the body), and five maps of the built-in ``sim6``, an apartment made for the
+room-segmentation challenges of Figure 5.26.
 
 Every map is an oracle ``floorbot clean`` run with ``--images nodes`` (each node's fisheye image
 rendered from its true pose, as the dissertation rendered its simulated maps' images, Section
@@ -24,6 +29,7 @@ rendered from its true pose, as the dissertation rendered its simulated maps' im
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,22 +37,35 @@ from typing import Any
 
 from floorbot.errors import InputError
 from floorbot.experiments.sweep import job_world, run_jobs
+from floorbot.geometry import Pose2D
 from floorbot.paths import shared_path
 from floorbot.world.model import CONTRASTS, LIGHTING_STYLES, World
 
-__all__ = ["MAP_SETS", "TABLE_5_8_MAPS", "UNSEEN_MAPS", "RoomMapSpec", "make_room_maps"]
+__all__ = [
+    "MAP_SETS",
+    "SECTION_5_3_4_MAPS",
+    "SIM6_MAPS",
+    "START_MAPS",
+    "TABLE_5_8_MAPS",
+    "UNSEEN_MAPS",
+    "RoomMapSpec",
+    "make_room_maps",
+]
 
 
 @dataclass(frozen=True)
 class RoomMapSpec:
     """One map: its name (the run directory), the world argument and the run's seed; optionally
-    the world's passageway contrast and lighting (Table 5.8), which replace the world's own."""
+    the world's passageway contrast and lighting (Table 5.8), which replace the world's own, and
+    a start pose (x m, y m, heading in degrees, world frame), which replaces the world's home
+    (``floorbot clean --start``: the robot starts and returns there)."""
 
     name: str
     world: str  # a built-in name, or an R2V plan file name under the shared data directory
     seed: int
     passage_contrast: str | None = None
     lighting: str | None = None
+    start: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         for field, value, allowed in (
@@ -55,6 +74,11 @@ class RoomMapSpec:
         ):
             if value is not None and value not in allowed:
                 raise InputError(f"RoomMapSpec {self.name}", f"must be one of {allowed}", field)
+        st = self.start
+        if st is not None and not (len(st) == 3 and all(math.isfinite(float(v)) for v in st)):
+            raise InputError(
+                f"RoomMapSpec {self.name}", f"must be three numbers, got {st!r}", "start"
+            )
 
     def world_spec(self) -> str:
         """The ``floorbot clean`` WORLD argument (R2V plans resolved in the shared data)."""
@@ -62,9 +86,15 @@ class RoomMapSpec:
             return str(shared_path("data", "floorplans", "r2v", self.world))
         return self.world
 
-    def world_fields(self) -> dict[str, str]:
-        """The :class:`World` fields this map replaces (the contrast and lighting given)."""
-        fields = {"passage_contrast": self.passage_contrast, "lighting": self.lighting}
+    def world_fields(self) -> dict[str, Any]:
+        """The :class:`World` fields this map replaces (the contrast, lighting and home given)."""
+        fields: dict[str, Any] = {
+            "passage_contrast": self.passage_contrast,
+            "lighting": self.lighting,
+        }
+        if self.start is not None:
+            x, y, heading_deg = (float(v) for v in self.start)
+            fields["home"] = Pose2D(x, y, math.radians(heading_deg))
         return {k: v for k, v in fields.items() if v is not None}
 
     def make_world(self) -> World:
@@ -107,11 +137,31 @@ UNSEEN_MAPS: tuple[RoomMapSpec, ...] = tuple(
     RoomMapSpec(f"unseen-{plan[:5]}-s0", plan, 0) for plan in UNSEEN_PLANS
 )
 
+#: Section 5.3.4's first experiment: one map of each of Sim1–Sim5 (seed 0) from another start
+#: (x m, y m, heading deg), each to be segmented by a classifier trained without its
+#: environment. The starts (``docs/rooms.md``): the living room's representative point, moved
+#: onto a 5 cm grid with 5 cm of clearance around the body where furniture is (Sim3, Sim4).
+START_MAPS: tuple[RoomMapSpec, ...] = tuple(
+    RoomMapSpec(f"start-sim{k}", f"sim{k}", 0, start=start)
+    for k, start in (
+        (1, (3.10, 2.40, -90.0)),
+        (2, (2.70, 2.20, 90.0)),
+        (3, (2.00, 1.95, 0.0)),
+        (4, (2.55, 2.00, 90.0)),
+        (5, (2.50, 2.20, -90.0)),
+    )
+)
+#: Section 5.3.4's second experiment: five maps of a new environment (the built-in ``sim6``),
+#: segmented by the classifier trained on all of Table 5.8's maps.
+SIM6_MAPS: tuple[RoomMapSpec, ...] = tuple(RoomMapSpec(f"sim6-s{s}", "sim6", s) for s in range(5))
+SECTION_5_3_4_MAPS = START_MAPS + SIM6_MAPS
+
 #: ``floorbot rooms maps --set``: which maps to make.
 MAP_SETS: dict[str, tuple[RoomMapSpec, ...]] = {
     "table58": TABLE_5_8_MAPS,
     "unseen": UNSEEN_MAPS,
-    "all": TABLE_5_8_MAPS + UNSEEN_MAPS,
+    "section534": SECTION_5_3_4_MAPS,
+    "all": TABLE_5_8_MAPS + UNSEEN_MAPS + SECTION_5_3_4_MAPS,
 }
 
 

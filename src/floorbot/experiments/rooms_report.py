@@ -79,6 +79,8 @@ TABLE_5_10: dict[str, tuple[float, float, float, float, float, float]] = {
     "no-obst": (-5, -3, 40, 80, 3.69, 1.21),
 }
 TABLE_5_10_UNIFORM = (12.91, 15.46)
+#: The heading of the ``rooms segment`` outputs given without a group.
+SEGMENTED = "Segmented maps"
 #: The simulated classifiers of the sensitivity table: (recall, false-positive rate).
 SENSITIVITY = tuple(
     (recall, fpr) for recall in (1.0, 0.95, 0.9, 0.8, 0.6) for fpr in (0.0, 0.02, 0.05)
@@ -435,9 +437,9 @@ def _sensitivity(ds: Dataset, rho: float, seed: int = 0) -> list[dict[str, Any]]
     return rows
 
 
-def read_segmented(dirs: Sequence[str | Path]) -> list[dict[str, Any]]:
+def read_segmented(dirs: Sequence[str | Path], group: str = SEGMENTED) -> list[dict[str, Any]]:
     """One row per ``floorbot rooms segment`` output directory (its ``summary.json``; the
-    scores need ground truth, i.e. ``--world`` or ``--truth``)."""
+    scores need ground truth, i.e. ``--world`` or ``--truth``), each in the table ``group``."""
     rows = []
     for d in dirs:
         path = Path(d) / "summary.json"
@@ -454,6 +456,7 @@ def read_segmented(dirs: Sequence[str | Path]) -> list[dict[str, Any]]:
             raise InputError(str(path), "no scores: segment with --world for ground truth")
         rows.append(
             {
+                "group": group,
                 "dir": Path(d).name,
                 "map": Path(str(summary.get("map", ""))).parent.name,
                 "world": summary.get("world", ""),
@@ -483,9 +486,16 @@ def build_report(
     n_jobs: int = 1,
     scheduler: str | None = None,
     segmented: Sequence[str | Path] = (),
+    segmented_groups: Sequence[tuple[str, Sequence[str | Path]]] = (),
 ) -> Report:
-    """All tables for a dataset (see the module docstring), and a table of the segmentations in
-    the ``floorbot rooms segment`` output directories ``segmented`` (e.g. unseen maps)."""
+    """All tables for a dataset (see the module docstring), and tables of the segmentations in
+    the ``floorbot rooms segment`` output directories ``segmented`` and, one table each, of the
+    ``(heading, directories)`` of ``segmented_groups`` (e.g. the unseen maps, Section 5.3.4's)."""
+    groups = [(SEGMENTED, list(segmented))] if segmented else []
+    groups += [(str(name), list(dirs)) for name, dirs in segmented_groups]
+    names = [name for name, _ in groups]
+    if len(set(names)) != len(names):
+        raise InputError("--segmented-group", f"headings must be unique, got {names}")
     if len(set(ds.environments)) < 2:
         raise InputError("dataset", "the tables need maps of at least two environments")
     table_5_10, per_map = _table_5_10(ds, grid, n_jobs, scheduler)
@@ -499,7 +509,7 @@ def build_report(
         n_environments=len(set(ds.environments)),
         n_edges=len(ds.y),
         per_map=per_map,
-        segmented=read_segmented(segmented),
+        segmented=[row for name, dirs in groups for row in read_segmented(dirs, name)],
         border_openings=_border_openings(ds),
         sensitivity=_sensitivity(ds, TABLE_5_10["default"][3]),
     )
@@ -675,9 +685,17 @@ def _openings_markdown(rows: list[dict[str, Any]]) -> list[str]:
 
 
 def _segmented_markdown(rows: list[dict[str, Any]]) -> list[str]:
+    lines: list[str] = []
+    for group in dict.fromkeys(row.get("group", SEGMENTED) for row in rows):
+        sel = [row for row in rows if row.get("group", SEGMENTED) == group]
+        lines += _segmented_group_markdown(group, sel)
+    return lines
+
+
+def _segmented_group_markdown(group: str, rows: list[dict[str, Any]]) -> list[str]:
     lines = [
         "",
-        "## Segmented maps (`floorbot rooms segment`)",
+        f"## {group} (`floorbot rooms segment`)",
         "",
         "Impurity x100; precision and recall of the ipa_room_segmentation measures on the nodes, "
         "pooled (size-weighted: pooled precision = purity) and per segment / per room "
