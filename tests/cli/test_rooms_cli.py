@@ -252,6 +252,11 @@ def test_eval_results_page(runs, tmp_path, capsys) -> None:
     capsys.readouterr()
     assert main([*args, "--figures", str(tmp_path / "nope")]) == 2
     assert "no such plot" in _one_line_error(capsys)
+    assert main([*args, "--segmented-group", "Lonely heading"]) == 2
+    assert "give the heading, then directories" in _one_line_error(capsys)
+    twice = ["--segmented-group", "G", str(seg), "--segmented-group", "G", str(seg)]
+    assert main([*args, *twice]) == 2
+    assert "unique" in _one_line_error(capsys)
 
 
 def test_experiment_runs_every_step_on_the_maps_of_rooms_maps(tmp_path, monkeypatch, capsys):
