@@ -13,7 +13,9 @@ from floorbot.experiments.rooms_eval import (
     OPENING_NONE,
     OPENING_PASSAGE,
     RoomTruthParams,
+    border_labels,
     build_dataset,
+    door_line_borders,
     edge_openings,
     feature_rocs,
     labelled_map,
@@ -250,6 +252,41 @@ def test_edge_openings_tell_doors_from_passages() -> None:
     ]
     assert edge_openings(world, xy, edges, tolerance_m=0.05)[3] == OPENING_NONE
     assert edge_openings(world, xy, np.zeros((0, 2), np.int64)).shape == (0,)
+
+
+def test_door_lines_mark_every_lane_edge_under_a_doorway() -> None:
+    """Section 5.3.1.1's lines across a deep opening: at both wall faces and the centre."""
+    world = rooms_in_a_row(widths_m=(2.0, 2.0, 0.9), depth_m=2.0)  # doors at x = 2 and x = 4
+    thickness = world.openings[0].thickness_m
+    assert thickness > 0.05
+    # a lane straight through the first door, a node every 10 cm, one node in the wall gap
+    lane = np.array([[x, 1.0] for x in (1.8, 1.9, 2.0, 2.1, 2.2)])
+    # an edge beside the door, inside the wall's line but above the opening; an edge through
+    # the second door, into the 1.8 m² room (minor: merged into its neighbour)
+    other = np.array([[1.95, 1.6], [2.05, 1.6], [3.9, 1.0], [4.1, 1.0]])
+    xy = np.vstack([lane, other])
+    edges = np.array([[0, 1], [1, 2], [2, 3], [3, 4], [5, 6], [7, 8]])
+    polygons = node_rooms(world, xy)
+    rooms = truth_rooms(world, xy, edges)
+    assert polygons[8] == 2 and rooms[8] == rooms[7]  # the small room merged
+    plain = border_labels(type("G", (), {"edges": edges})(), rooms)
+    marked = door_line_borders(world, xy, edges, rooms)
+    # the node in the wall gap (x = 2.0) takes the nearest polygon, so only one lane edge joins
+    # different rooms; the face lines at x = 2 -/+ thickness / 2 mark both edges beside it
+    assert plain[:4].sum() == 1
+    assert marked.tolist() == [False, True, True, False, False, False]
+    # an opening between two rooms that are one after the merge is no border
+    assert not marked[5] and plain[5] == 0
+    assert door_line_borders(world, xy, np.zeros((0, 2), np.int64), rooms).shape == (0,)
+
+
+def test_labelled_map_marks_door_lines_unless_turned_off(runs) -> None:
+    lines = labelled_map(runs[0])
+    plain = labelled_map(runs[0], truth_params=RoomTruthParams(door_lines=False))
+    np.testing.assert_array_equal(plain.rooms, lines.rooms)  # node labels do not change
+    assert (lines.border >= plain.border).all() and lines.border.sum() > plain.border.sum()
+    with pytest.raises(InputError, match="door_lines"):
+        RoomTruthParams(door_lines=1)
 
 
 def test_dataset_keeps_the_edge_openings(runs, tmp_path) -> None:

@@ -100,16 +100,27 @@ class RoomTruthParams:
         The same rule chose the R2V stand-ins for Real1–Real3 by their 3, 4 and 2 rooms
         (``docs/rooms.md``, "Maps"), so with it their ground truth has Table 5.8's counts.
         Sim2's ``storage`` room is not minor: Table 5.8 counts it among Sim2's 9.
+    door_lines : bool
+        Border edges are also the edges that cross a doorway between two ground-truth rooms
+        (:func:`door_line_borders`), not only those whose nodes lie in different rooms: the
+        operator's "several lines ... to cover the passageway" of doors and deep openings
+        (Section 5.3.1.1), here at the opening's two wall faces and its centre line. Default
+        True; False labels only the edges between different rooms.
     """
 
     min_room_area_m2: float = 2.0
     minor_labels: tuple[str, ...] = ("closet", "balcony", "pipe_shaft")
+    door_lines: bool = True
 
     def __post_init__(self) -> None:
         a = self.min_room_area_m2
         if not isinstance(a, (int, float)) or isinstance(a, bool) or not math.isfinite(a) or a < 0:
             raise InputError(
                 "RoomTruthParams", f"must be a finite number >= 0, got {a!r}", "min_room_area_m2"
+            )
+        if not isinstance(self.door_lines, bool):
+            raise InputError(
+                "RoomTruthParams", f"must be True or False, got {self.door_lines!r}", "door_lines"
             )
         labels = self.minor_labels
         if not isinstance(labels, tuple) or not all(isinstance(x, str) and x for x in labels):
@@ -292,6 +303,58 @@ def border_labels(graph: RoomGraph, rooms: NDArray[np.int64]) -> NDArray[np.int6
     return (rooms[graph.edges[:, 0]] != rooms[graph.edges[:, 1]]).astype(np.int64)
 
 
+#: How far beyond a wall face :func:`door_line_borders` looks for the room on that side.
+DOOR_SIDE_PROBE_M = 0.10
+
+
+def door_line_borders(
+    world: World,
+    xy: NDArray[np.float64],
+    edges: NDArray[np.int64],
+    rooms: NDArray[np.int64],
+) -> NDArray[np.bool_]:
+    """(E,) bool: edges whose segment (true node positions) crosses one of the operator's lines
+    across a doorway between two ground-truth rooms (Section 5.3.1.1: "For doors and similar
+    deep openings, several lines can be drawn to cover the passageway").
+
+    Our model of those lines: for every opening (door or passage), its centre line and the two
+    lines at its wall faces (offset by half its thickness), each as wide as the opening. An
+    opening counts when the room polygons just beyond its two faces (``DOOR_SIDE_PROBE_M``) hold
+    nodes of two different ground-truth rooms ``rooms`` (after the merge of minor polygons, so
+    the door of a closet merged into its room is not a border). With nodes every 10 cm, a lane
+    straight through a doorway then has its two or three edges under the lintel marked, as the
+    operator's lines across the passage would, instead of the one between the rooms' polygons.
+    """
+    edges = np.asarray(edges, np.int64).reshape(-1, 2)
+    out = np.zeros(len(edges), bool)
+    if len(edges) == 0 or not world.openings:
+        return out
+    xy = np.asarray(xy, np.float64)
+    polygons = node_rooms(world, xy)
+    room_of = {int(p): int(rooms[polygons == p][0]) for p in np.unique(polygons)}
+    shapes = [r.shape for r in world.rooms]
+    lines = shapely.linestrings(np.stack([xy[edges[:, 0]], xy[edges[:, 1]]], axis=1))
+    for o in world.openings:
+        a, b = np.asarray(o.start, np.float64), np.asarray(o.end, np.float64)
+        width = float(np.hypot(*(b - a)))
+        if width <= 0.0:
+            continue
+        d = (b - a) / width
+        n = np.array([-d[1], d[0]])
+        half = o.thickness_m / 2.0
+        centre = (a + b) / 2.0
+        sides = []
+        for sign in (1.0, -1.0):
+            probe = Point(*(centre + sign * (half + DOOR_SIDE_PROBE_M) * n))
+            hit = next((k for k, shape in enumerate(shapes) if shape.contains(probe)), None)
+            sides.append(room_of.get(hit) if hit is not None else None)
+        if sides[0] is None or sides[1] is None or sides[0] == sides[1]:
+            continue
+        for offset in (-half, 0.0, half):
+            out |= shapely.intersects(lines, LineString([a + offset * n, b + offset * n]))
+    return out
+
+
 @dataclass(frozen=True)
 class FeatureROC:
     """ROC summary of one feature used alone as a border detector (Section 5.2.2.5)."""
@@ -383,6 +446,19 @@ def world_of(loaded: LoadedMap, world: str | None) -> World:
     return resolve_world(str(spec))
 
 
+def _truth_borders(
+    world: World,
+    xy: NDArray[np.float64],
+    graph: RoomGraph,
+    rooms: NDArray[np.int64],
+    params: RoomTruthParams | None,
+) -> NDArray[np.int64]:
+    border = border_labels(graph, rooms)
+    if (params or RoomTruthParams()).door_lines:
+        border |= door_line_borders(world, xy, graph.edges, rooms).astype(np.int64)
+    return border
+
+
 def labelled_map(
     spec: str | Path,
     world: str | World | None = None,
@@ -408,7 +484,7 @@ def labelled_map(
         w.name,
         features,
         rooms,
-        border_labels(features.graph, rooms),
+        _truth_borders(w, true_poses[:, :2], features.graph, rooms, truth_params),
         polygons,
         edge_openings(w, true_poses[:, :2], features.graph.edges),
     )
