@@ -312,6 +312,7 @@ def door_line_borders(
     xy: NDArray[np.float64],
     edges: NDArray[np.int64],
     rooms: NDArray[np.int64],
+    polygons: NDArray[np.int64] | None = None,
 ) -> NDArray[np.bool_]:
     """(E,) bool: edges whose segment (true node positions) crosses one of the operator's lines
     across a doorway between two ground-truth rooms (Section 5.3.1.1: "For doors and similar
@@ -324,25 +325,24 @@ def door_line_borders(
     the door of a closet merged into its room is not a border). With nodes every 10 cm, a lane
     straight through a doorway then has its two or three edges under the lintel marked, as the
     operator's lines across the passage would, instead of the one between the rooms' polygons.
+    ``polygons`` are the nodes' room polygons (:func:`node_rooms`), computed when not given.
     """
     edges = np.asarray(edges, np.int64).reshape(-1, 2)
     out = np.zeros(len(edges), bool)
     if len(edges) == 0 or not world.openings:
         return out
     xy = np.asarray(xy, np.float64)
-    polygons = node_rooms(world, xy)
+    polygons = node_rooms(world, xy) if polygons is None else np.asarray(polygons)
     room_of = {int(p): int(rooms[polygons == p][0]) for p in np.unique(polygons)}
     shapes = [r.shape for r in world.rooms]
     lines = shapely.linestrings(np.stack([xy[edges[:, 0]], xy[edges[:, 1]]], axis=1))
     for o in world.openings:
-        a, b = np.asarray(o.start, np.float64), np.asarray(o.end, np.float64)
-        width = float(np.hypot(*(b - a)))
-        if width <= 0.0:
+        if o.width_m <= 0.0:
             continue
-        d = (b - a) / width
-        n = np.array([-d[1], d[0]])
+        a, b = np.asarray(o.start, np.float64), np.asarray(o.end, np.float64)
+        n = np.array([a[1] - b[1], b[0] - a[0]]) / o.width_m
         half = o.thickness_m / 2.0
-        centre = (a + b) / 2.0
+        centre = np.asarray(o.center, np.float64)
         sides = []
         for sign in (1.0, -1.0):
             probe = Point(*(centre + sign * (half + DOOR_SIDE_PROBE_M) * n))
@@ -451,11 +451,13 @@ def _truth_borders(
     xy: NDArray[np.float64],
     graph: RoomGraph,
     rooms: NDArray[np.int64],
+    polygons: NDArray[np.int64],
     params: RoomTruthParams | None,
 ) -> NDArray[np.int64]:
     border = border_labels(graph, rooms)
     if (params or RoomTruthParams()).door_lines:
-        border |= door_line_borders(world, xy, graph.edges, rooms).astype(np.int64)
+        lines = door_line_borders(world, xy, graph.edges, rooms, polygons)
+        border |= lines.astype(np.int64)
     return border
 
 
@@ -484,7 +486,7 @@ def labelled_map(
         w.name,
         features,
         rooms,
-        _truth_borders(w, true_poses[:, :2], features.graph, rooms, truth_params),
+        _truth_borders(w, true_poses[:, :2], features.graph, rooms, polygons, truth_params),
         polygons,
         edge_openings(w, true_poses[:, :2], features.graph.edges),
     )
