@@ -99,6 +99,24 @@ def test_train_without_an_environment(runs, tmp_path, capsys) -> None:
     assert "no environment 'sim9'" in _one_line_error(capsys)
 
 
+def test_train_with_platt_edge_weights(runs, tmp_path, capsys) -> None:
+    """The Outlook's confidence weights (Section 5.6): calibrated on folds of maps."""
+    ds = tmp_path / "ds.npz"
+    assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0
+    model = tmp_path / "model.joblib"
+    train = ["rooms", "train", "--dataset", str(ds), "--features", "no-camera", "--out", str(model)]
+    capsys.readouterr()
+    assert main([*train, "--edge-weighting", "platt"]) == 2  # 3 maps for 5 folds
+    assert "3 groups for 5 calibration folds" in _one_line_error(capsys)
+    assert main([*train, "--edge-weighting", "platt", "--calibration-folds", "3"]) == 0
+    clf = load_model(model).classifier
+    assert clf.edge_weighting == "platt" and clf.sigmoid_[0] < 0
+    out = tmp_path / "seg"
+    assert main(["rooms", "segment", str(runs[1]), "--model", str(model), "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["rooms"] == 3 and summary["model_params"]["edge_weighting"] == "platt"
+
+
 def test_rooms_from_truth_overrides_the_models_estimate(runs, tmp_path, capsys) -> None:
     ds, model = tmp_path / "ds.npz", tmp_path / "model.joblib"
     assert main(["rooms", "dataset", "--maps", *map(str, runs), "--out", str(ds)]) == 0

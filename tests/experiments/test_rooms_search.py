@@ -17,9 +17,11 @@ from floorbot.experiments.rooms_search import (
     GRIDS,
     evaluate,
     evaluate_borders,
+    evaluate_factors,
     evaluate_true_borders,
     evaluate_with_predictions,
     grid_subset,
+    held_out_classification,
     held_out_predictions,
     noisy_borders,
     search,
@@ -88,6 +90,23 @@ def test_evaluate_segments_with_the_held_out_predictions(dataset) -> None:
     assert (border & y).sum() > 0.5 * y.sum()  # the doors of these rooms are easy
     _, none = evaluate_with_predictions(dataset, None)
     assert not none.any()
+
+
+def test_held_out_weight_factors(dataset) -> None:
+    """Binary factors are 1 / rho on the predicted borders; the Outlook's Platt factors
+    (Section 5.6) lie in [1 / rho, 1], lower on border edges, and segment these rooms too."""
+    params = (2.0**-3, 2.0**-3, 40.0, 60.0)
+    features = ("length", "passage_width")
+    border, factors = held_out_classification(dataset, params, features)
+    np.testing.assert_array_equal(border, held_out_predictions(dataset, params, features))
+    np.testing.assert_array_equal(factors, np.where(border, 1 / 60.0, 1.0))
+    assert np.allclose(evaluate_factors(dataset, factors), evaluate_borders(dataset, border, 60.0))
+    border_p, platt = held_out_classification(dataset, params, features, "platt", 4)
+    np.testing.assert_array_equal(border_p, border)  # the same SVCs decide the classes
+    assert platt.min() >= 1 / 60.0 and platt.max() <= 1.0
+    y = dataset.y == 1
+    assert np.median(platt[y]) < np.median(platt[~y])
+    assert np.mean(evaluate_factors(dataset, platt)) < np.mean(evaluate(dataset, None).impurities)
 
 
 def test_noisy_borders(dataset) -> None:

@@ -107,3 +107,61 @@ def test_predictions_are_libsvms(synthetic_maps) -> None:
     np.testing.assert_allclose(clf.decision_function(probe), libsvm, rtol=1e-9, atol=1e-9)
     np.testing.assert_array_equal(clf.predict(probe), clf.pipeline_.predict(probe))
     assert 0 < clf.predict(probe).sum() < len(probe)
+
+
+def test_platt_weights_follow_the_border_probability(synthetic_maps) -> None:
+    """The Outlook's weighting (Section 5.6): factor 1 + (1/rho - 1) p_b with p_b Platt's
+    sigmoid of the decision value, calibrated on folds grouped by map."""
+    X, y, groups = _data(synthetic_maps)
+    clf = BorderClassifier(
+        features=NAMES, rho=10.0, edge_weighting="platt", calibration_folds=4
+    ).fit(X, y, groups)
+    a, b = clf.sigmoid_
+    assert a < 0  # a larger decision value is a likelier border
+    p = clf.predict_proba(X)
+    assert p.shape == (len(y), 2)
+    np.testing.assert_allclose(p.sum(axis=1), 1.0)
+    f = clf.decision_function(X)
+    np.testing.assert_allclose(p[:, 1], 1.0 / (1.0 + np.exp(a * f + b)))
+    assert p[y == 1, 1].mean() > 5 * p[y == 0, 1].mean()
+    factors = clf.weight_factors(X)
+    np.testing.assert_allclose(factors, 1.0 - 0.9 * p[:, 1])
+    assert factors.min() >= 0.1 and factors.max() <= 1.0
+    np.testing.assert_allclose(clf.edge_weights(X, np.full(len(y), 2.0)), 2.0 * factors)
+    # the SVC used for prediction is the one trained on all edges: the binary classifier's
+    binary = BorderClassifier(features=NAMES, rho=10.0).fit(X, y)
+    np.testing.assert_allclose(f, binary.decision_function(X), rtol=1e-9, atol=1e-9)
+    twin = pickle.loads(pickle.dumps(clf))
+    np.testing.assert_array_equal(twin.weight_factors(X), factors)
+    # without groups: stratified, shuffled folds, the same with the same random_state
+    s1 = BorderClassifier(features=NAMES, edge_weighting="platt", random_state=3).fit(X, y)
+    s2 = BorderClassifier(features=NAMES, edge_weighting="platt", random_state=3).fit(X, y)
+    assert s1.sigmoid_ == s2.sigmoid_
+
+
+def test_platt_bad_input(synthetic_maps) -> None:
+    X, y, groups = _data(synthetic_maps)
+    with pytest.raises(InputError, match="edge_weighting"):
+        BorderClassifier(features=NAMES, edge_weighting="soft").fit(X, y)
+    with pytest.raises(InputError, match="calibration_folds"):
+        BorderClassifier(features=NAMES, edge_weighting="platt", calibration_folds=1).fit(X, y)
+    with pytest.raises(InputError, match="groups"):
+        BorderClassifier(features=NAMES, edge_weighting="platt").fit(X, y, groups[:-1])
+    with pytest.raises(InputError, match="groups"):
+        BorderClassifier(features=NAMES, edge_weighting="platt").fit(X, y, np.zeros_like(groups))
+    with pytest.raises(InputError, match="sigmoid"):
+        BorderClassifier(features=NAMES).fit(X, y).predict_proba(X)
+
+
+def test_classifiers_pickled_before_edge_weighting_load_as_binary(synthetic_maps) -> None:
+    X, y, _ = _data(synthetic_maps)
+    clf = BorderClassifier(features=NAMES).fit(X, y)
+    state = clf.__getstate__()
+    for key in ("edge_weighting", "calibration_folds", "sigmoid_"):
+        del state[key]
+    old = BorderClassifier.__new__(BorderClassifier)
+    old.__setstate__(state)
+    assert old.get_params()["edge_weighting"] == "binary" and old.sigmoid_ is None
+    np.testing.assert_array_equal(
+        old.edge_weights(X, np.ones(len(y))), clf.edge_weights(X, np.ones(len(y)))
+    )

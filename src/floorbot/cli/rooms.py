@@ -75,6 +75,7 @@ from floorbot.experiments.rooms_search import GRIDS, evaluate, search
 from floorbot.mapping import load_map
 from floorbot.rooms import (
     DEFAULT_MODEL_PATH,
+    EDGE_WEIGHTINGS,
     FEATURE_NAMES,
     FEATURE_SETS,
     BorderClassifier,
@@ -256,8 +257,14 @@ def _train(args: argparse.Namespace) -> int:
     if not ok.any():
         raise InputError(args.dataset, f"no edge has all features of the set {args.features!r}")
     clf = BorderClassifier(
-        C=args.C, gamma=args.gamma, border_weight=args.border_weight, rho=args.rho, features=names
-    ).fit(X[ok], ds.y[ok])
+        C=args.C,
+        gamma=args.gamma,
+        border_weight=args.border_weight,
+        rho=args.rho,
+        features=names,
+        edge_weighting=args.edge_weighting,
+        calibration_folds=args.calibration_folds,
+    ).fit(X[ok], ds.y[ok], groups=ds.edge_map[ok])
     room_count = NodeCountRoomCount().fit(ds.n_nodes, ds.n_rooms) if len(ds.n_nodes) >= 3 else None
     save_model(RoomModel(clf, room_count=room_count, trained_on=tuple(ds.map_names)), args.out)
     print(
@@ -524,6 +531,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     tr.add_argument("--gamma", type=float, default=2.0**-3, help="RBF gamma (default 2^-3)")
     tr.add_argument("--border-weight", type=float, default=40.0, help="class weight w (40)")
     tr.add_argument("--rho", type=float, default=60.0, help="edge-weight factor rho (60)")
+    tr.add_argument(
+        "--edge-weighting",
+        choices=EDGE_WEIGHTINGS,
+        default="binary",
+        help="binary: predicted borders' weights / rho (Section 5.2.3); platt: weights times "
+        "1 + (1/rho - 1) p_b with Platt's border probability (the Outlook, Section 5.6)",
+    )
+    tr.add_argument(
+        "--calibration-folds",
+        type=int,
+        default=5,
+        help="platt: folds of maps the sigmoid is calibrated on (5; at most the map count)",
+    )
     tr.add_argument(
         "--exclude-env",
         action="append",

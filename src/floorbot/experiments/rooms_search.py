@@ -85,10 +85,19 @@ class SearchResult:
 
 def _segment_map(ds: Dataset, k: int, border: NDArray[np.bool_], rho: float, seed: int) -> float:
     """Held-out impurity of map ``k`` when its edges flagged in ``border`` are divided by rho."""
-    rows = ds.map_edges(k)
-    edges = ds.edges[rows]
-    weights = 1.0 / np.maximum(ds.X[rows, 0], GraphParams().min_length_m)
-    weights = np.where(border, weights / rho, weights)
+    weights = 1.0 / np.maximum(ds.X[ds.map_edges(k), 0], GraphParams().min_length_m)
+    return _cluster_map(ds, k, np.where(border, weights / rho, weights), seed)
+
+
+def _segment_map_factors(ds: Dataset, k: int, factors: NDArray[np.float64], seed: int) -> float:
+    """Held-out impurity of map ``k`` when its edges' weights 1 / l are multiplied by
+    ``factors`` (its edges' rows)."""
+    weights = 1.0 / np.maximum(ds.X[ds.map_edges(k), 0], GraphParams().min_length_m)
+    return _cluster_map(ds, k, weights * factors, seed)
+
+
+def _cluster_map(ds: Dataset, k: int, weights: NDArray[np.float64], seed: int) -> float:
+    edges = ds.edges[ds.map_edges(k)]
     n = int(ds.n_nodes[k])
     ends = np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]])
     W = scipy.sparse.coo_matrix((np.concatenate([weights, weights]), ends), shape=(n, n)).tocsr()
@@ -116,22 +125,47 @@ def held_out_predictions(
     """(E,) bool: every edge's border prediction by the classifier trained without its map's
     environment (leave one environment out; edges lacking a feature of ``features`` are not
     borders)."""
+    return held_out_classification(ds, params, features)[0]
+
+
+def held_out_classification(
+    ds: Dataset,
+    params: tuple[float, float, float, float],
+    features: tuple[str, ...] = FEATURE_NAMES,
+    edge_weighting: str = "binary",
+    calibration_folds: int = 5,
+) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+    """Leave one environment out: every edge's border prediction ((E,) bool) and weight factor
+    ((E,) float64, :meth:`BorderClassifier.weight_factors`) by the classifier trained without
+    its map's environment. Edges lacking a feature of ``features`` are not borders (factor 1).
+    With ``edge_weighting="platt"`` the sigmoid's calibration folds are grouped by map."""
     cols = [FEATURE_NAMES.index(f) for f in features]
     envs = np.asarray(ds.environments)
     X = ds.X[:, cols]
     ok = np.all(np.isfinite(X), axis=1)
     predicted = np.zeros(len(ds.y), bool)
+    factors = np.ones(len(ds.y))
     C, gamma, w, rho = params
     for env in dict.fromkeys(ds.environments):
         held_out = np.isin(ds.edge_map, np.flatnonzero(envs == env))
         train = ~held_out & ok
         if len(np.unique(ds.y[train])) < 2:
             raise InputError(f"environment {env}", "the other environments lack border edges")
-        clf = BorderClassifier(C, gamma, w, rho, features=features).fit(X[train], ds.y[train])
+        clf = BorderClassifier(
+            C,
+            gamma,
+            w,
+            rho,
+            features=features,
+            edge_weighting=edge_weighting,
+            calibration_folds=calibration_folds,
+        )
+        clf.fit(X[train], ds.y[train], groups=ds.edge_map[train])
         test = held_out & ok
         if test.any():
             predicted[test] = clf.predict(X[test]).astype(bool)
-    return predicted
+            factors[test] = clf.weight_factors(X[test])
+    return predicted, factors
 
 
 def evaluate_borders(
@@ -141,6 +175,15 @@ def evaluate_borders(
     ((E,) bool over the dataset) are divided by ``rho``."""
     return tuple(
         _segment_map(ds, k, border[ds.map_edges(k)], rho, seed) for k in held_out_order(ds)
+    )
+
+
+def evaluate_factors(ds: Dataset, factors: NDArray[np.float64], seed: int = 0) -> tuple[float, ...]:
+    """Each map's impurity (in :func:`evaluate`'s order) when the edges' weights are multiplied
+    by ``factors`` ((E,) over the dataset; e.g. the Platt factors of
+    :func:`held_out_classification`)."""
+    return tuple(
+        _segment_map_factors(ds, k, factors[ds.map_edges(k)], seed) for k in held_out_order(ds)
     )
 
 

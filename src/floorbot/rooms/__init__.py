@@ -8,7 +8,7 @@ both). The package reads the robot's maps only (``floorbot.mapping``); ground tr
 ``floorbot.experiments.rooms_eval``. See ``docs/rooms.md``.
 """
 
-from floorbot.rooms.classifier import BorderClassifier
+from floorbot.rooms.classifier import EDGE_WEIGHTINGS, BorderClassifier
 from floorbot.rooms.clustering import (
     EigengapRoomCount,
     NodeCountRoomCount,
@@ -50,6 +50,7 @@ from floorbot.rooms.segment import Segmentation, classified_weights, segment_fea
 
 __all__ = [
     "DEFAULT_MODEL_PATH",
+    "EDGE_WEIGHTINGS",
     "FEATURE_NAMES",
     "FEATURE_SETS",
     "IMAGE_FEATURES",

@@ -15,6 +15,15 @@ vectors of every edge one kernel value at a time (Sim1's 5 288 edges against the
 model's 16 928 support vectors: 6.9 s for libsvm's decision function and prediction, 0.7-1.3 s
 here, ``docs/rooms.md``). The values agree with libsvm's to rounding (2e-11 there), so the
 predicted classes are libsvm's.
+
+Edge weighting. ``edge_weighting="binary"`` (default) is Section 5.2.3's: an edge's weight is
+divided by rho when the SVC predicts a border, else kept. ``"platt"`` is the dissertation's
+Outlook (Section 5.6): the border probability p_b of each edge by Platt scaling [119] of the
+SVC's decision value, and the weight multiplied by 1 + (1/rho - 1) p_b. The sigmoid is fitted
+by scikit-learn's :class:`~sklearn.calibration.CalibratedClassifierCV` (``method="sigmoid"``,
+``ensemble=False``) on decision values predicted out of fold: ``calibration_folds`` folds, grouped
+by map when ``fit`` gets ``groups`` (edges of one map are alike; our choice), stratified
+otherwise; the SVC used for prediction is trained on all edges, as in the binary case.
 """
 
 from __future__ import annotations
@@ -22,7 +31,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.calibration import CalibratedClassifierCV
 from sklearn.metrics.pairwise import rbf_kernel
+from sklearn.model_selection import GroupKFold, StratifiedKFold
 from sklearn.pipeline import Pipeline, make_pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.svm import SVC
@@ -30,6 +41,9 @@ from sklearn.utils.validation import check_is_fitted, validate_data
 
 from floorbot.errors import InputError
 from floorbot.rooms.params import FEATURE_NAMES, check_feature_names
+
+#: Values of ``BorderClassifier.edge_weighting``.
+EDGE_WEIGHTINGS = ("binary", "platt")
 
 #: Edges per block of :func:`rbf_decision_function`: a block's kernel matrix is this many rows
 #: of support vectors (64 x 17 000 float64 ~ 8.7 MB for the default model; 64 was the fastest
@@ -97,15 +111,24 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         Which columns of :data:`FEATURE_NAMES` the input X holds, in order (the ablations of
         Table 5.9 train on subsets). X always has these columns; see
         :meth:`floorbot.rooms.features.EdgeFeatures.table`.
+    edge_weighting : {"binary", "platt"}
+        How the classification sets the edge weights (module docstring): Section 5.2.3's fixed
+        factor 1 / rho on predicted borders, or the Outlook's 1 + (1/rho - 1) p_b.
+    calibration_folds : int
+        Folds of the out-of-fold decision values the Platt sigmoid is fitted on (``"platt"``
+        only; our choice: 5, libsvm's own count).
     max_iter : int
         libsvm iteration limit (-1: none). Our choice: -1, as libsvm's default.
     random_state : int or None
-        Passed to ``SVC`` (only used by libsvm's probability estimates; kept for the convention).
+        Shuffles the stratified calibration folds (``"platt"`` without groups); passed to
+        ``SVC`` for the convention.
 
     Attributes
     ----------
     pipeline_ : sklearn.pipeline.Pipeline
         StandardScaler then SVC.
+    sigmoid_ : tuple of float or None
+        Platt's (A, B): p_b = 1 / (1 + exp(A f + B)) for decision value f (``"platt"`` only).
     classes_ : (2,) int64
     n_features_in_ : int
     """
@@ -117,6 +140,8 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         border_weight: float = 40.0,
         rho: float = 60.0,
         features: tuple[str, ...] = FEATURE_NAMES,
+        edge_weighting: str = "binary",
+        calibration_folds: int = 5,
         max_iter: int = -1,
         random_state: int | None = None,
     ) -> None:
@@ -125,8 +150,17 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         self.border_weight = border_weight
         self.rho = rho
         self.features = features
+        self.edge_weighting = edge_weighting
+        self.calibration_folds = calibration_folds
         self.max_iter = max_iter
         self.random_state = random_state
+
+    def __setstate__(self, state: dict) -> None:
+        """Model files written before ``edge_weighting`` existed hold binary classifiers."""
+        state.setdefault("edge_weighting", "binary")
+        state.setdefault("calibration_folds", 5)
+        state.setdefault("sigmoid_", None)
+        super().__setstate__(state)
 
     def _check_params(self) -> None:
         for name in ("C", "gamma", "border_weight", "rho"):
@@ -134,9 +168,24 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
             if not (isinstance(value, int | float) and np.isfinite(value) and value > 0):
                 raise InputError("BorderClassifier", f"must be > 0, got {value!r}", name)
         check_feature_names(self.features, "BorderClassifier.features")
+        if self.edge_weighting not in EDGE_WEIGHTINGS:
+            raise InputError(
+                "BorderClassifier",
+                f"must be one of {', '.join(EDGE_WEIGHTINGS)}, got {self.edge_weighting!r}",
+                "edge_weighting",
+            )
+        folds = self.calibration_folds
+        if not (isinstance(folds, int) and not isinstance(folds, bool) and folds >= 2):
+            raise InputError(
+                "BorderClassifier", f"must be an integer >= 2, got {folds!r}", "calibration_folds"
+            )
 
-    def fit(self, X: ArrayLike, y: ArrayLike) -> BorderClassifier:
-        """Train on edge features X (E, k) and border labels y (E,) in {0, 1}."""
+    def fit(self, X: ArrayLike, y: ArrayLike, groups: ArrayLike | None = None) -> BorderClassifier:
+        """Train on edge features X (E, k) and border labels y (E,) in {0, 1}.
+
+        ``groups`` (E,), e.g. each edge's map, is used only by ``edge_weighting="platt"``: the
+        calibration folds then keep each group's edges together.
+        """
         self._check_params()
         X, y = validate_data(self, X, y)
         X = np.asarray(X, dtype=np.float64)
@@ -151,7 +200,7 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
                 "BorderClassifier.fit",
                 f"y must hold both classes 0 (within room) and 1 (border), got {labels.tolist()}",
             )
-        self.pipeline_: Pipeline = make_pipeline(
+        pipeline = make_pipeline(
             StandardScaler(),
             SVC(
                 C=float(self.C),
@@ -162,9 +211,58 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
                 random_state=self.random_state,
             ),
         )
-        self.pipeline_.fit(X, np.asarray(y, np.int64))
+        y = np.asarray(y, np.int64)
+        self.sigmoid_: tuple[float, float] | None = None
+        if self.edge_weighting == "binary":
+            pipeline.fit(X, y)
+            self.pipeline_: Pipeline = pipeline
+        else:
+            self.pipeline_, self.sigmoid_ = self._fit_platt(pipeline, X, y, groups)
         self.classes_ = np.array([0, 1], dtype=np.int64)
         return self
+
+    def _fit_platt(
+        self,
+        pipeline: Pipeline,
+        X: NDArray[np.float64],
+        y: NDArray[np.int64],
+        groups: ArrayLike | None,
+    ) -> tuple[Pipeline, tuple[float, float]]:
+        folds = int(self.calibration_folds)
+        if groups is not None:
+            g = np.asarray(groups)
+            if g.shape != y.shape:
+                raise InputError(
+                    "BorderClassifier.fit", f"{g.shape[0]} groups for {y.shape[0]} edges"
+                )
+            if len(np.unique(g)) < folds:
+                raise InputError(
+                    "BorderClassifier.fit",
+                    f"{len(np.unique(g))} groups for {folds} calibration folds",
+                    "groups",
+                )
+            splits = list(GroupKFold(folds).split(X, y, g))
+        else:
+            if np.bincount(y).min() < folds:
+                raise InputError(
+                    "BorderClassifier.fit",
+                    f"fewer edges of a class than the {folds} calibration folds",
+                    "calibration_folds",
+                )
+            cv = StratifiedKFold(folds, shuffle=True, random_state=self.random_state)
+            splits = list(cv.split(X, y))
+        for train, _test in splits:
+            if len(np.unique(y[train])) < 2:
+                raise InputError(
+                    "BorderClassifier.fit",
+                    "a calibration fold's training part lacks a class",
+                    "groups",
+                )
+        cal = CalibratedClassifierCV(pipeline, method="sigmoid", cv=splits, ensemble=False)
+        cal.fit(X, y)
+        fitted = cal.calibrated_classifiers_[0]
+        sigmoid = fitted.calibrators[0]
+        return fitted.estimator, (float(sigmoid.a_), float(sigmoid.b_))
 
     def predict(self, X: ArrayLike) -> NDArray[np.int64]:
         """(E,) int64: 1 for edges predicted to cross a room border (decision value > 0)."""
@@ -181,8 +279,30 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
             z, svc.support_vectors_, svc.dual_coef_[0], float(svc.intercept_[0]), float(self.gamma)
         )
 
+    def predict_proba(self, X: ArrayLike) -> NDArray[np.float64]:
+        """(E, 2) float64: Platt's probabilities of (within room, border); needs
+        ``edge_weighting="platt"`` (the binary classifier fits no sigmoid)."""
+        check_is_fitted(self)
+        if self.sigmoid_ is None:
+            raise InputError(
+                "BorderClassifier.predict_proba",
+                "fitted with edge_weighting='binary', which fits no Platt sigmoid",
+                "edge_weighting",
+            )
+        a, b = self.sigmoid_  # type: ignore[misc]
+        p = 1.0 / (1.0 + np.exp(np.clip(a * self.decision_function(X) + b, -700.0, 700.0)))
+        return np.column_stack([1.0 - p, p])
+
+    def weight_factors(self, X: ArrayLike) -> NDArray[np.float64]:
+        """(E,) float64: the factor each edge's weight is multiplied by (module docstring):
+        1 / rho or 1 (binary), 1 + (1/rho - 1) p_b (Platt)."""
+        inv = 1.0 / float(self.rho)
+        if self.edge_weighting == "platt":
+            return 1.0 + (inv - 1.0) * self.predict_proba(X)[:, 1]
+        return np.where(self.predict(X).astype(bool), inv, 1.0)
+
     def edge_weights(self, X: ArrayLike, base_weights: ArrayLike) -> NDArray[np.float64]:
-        """Edge weights for clustering: ``base_weights`` with predicted borders divided by rho.
+        """Edge weights for clustering: ``base_weights`` times :meth:`weight_factors`.
 
         Parameters
         ----------
@@ -191,7 +311,8 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
             Usually 1 / l (Section 5.2.1).
         """
         w = np.asarray(base_weights, dtype=np.float64)
-        border = self.predict(X).astype(bool)
-        if w.shape != border.shape:
-            raise InputError("edge_weights", f"{w.shape[0]} weights for {border.shape[0]} edges")
-        return np.where(border, w / float(self.rho), w)
+        if w.shape != (np.shape(X)[0],):
+            raise InputError("edge_weights", f"{w.shape[0]} weights for {np.shape(X)[0]} edges")
+        if self.edge_weighting == "platt":
+            return w * self.weight_factors(X)
+        return np.where(self.predict(X).astype(bool), w / float(self.rho), w)

@@ -83,9 +83,11 @@ def classified_weights(
             "them (e.g. the no-camera feature set) or the uniform baseline",
         )
     ok = features.complete_rows(names)
+    weights = base.copy()
     if ok.any():
-        border[ok] = classifier.predict(features.table(names)[ok]).astype(bool)
-    weights = np.where(border, base / float(classifier.rho), base)
+        X = features.table(names)[ok]
+        border[ok] = classifier.predict(X).astype(bool)
+        weights[ok] = classifier.edge_weights(X, base[ok])
     return weights, border, int((~ok).sum())
 
 
