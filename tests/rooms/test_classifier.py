@@ -126,6 +126,9 @@ def test_platt_weights_follow_the_border_probability(synthetic_maps) -> None:
     assert p[y == 1, 1].mean() > 5 * p[y == 0, 1].mean()
     factors = clf.weight_factors(X)
     np.testing.assert_allclose(factors, 1.0 - 0.9 * p[:, 1])
+    border, once = clf.classify(X)
+    np.testing.assert_array_equal(border, clf.predict(X) == 1)
+    np.testing.assert_array_equal(once, factors)
     assert factors.min() >= 0.1 and factors.max() <= 1.0
     np.testing.assert_allclose(clf.edge_weights(X, np.full(len(y), 2.0)), 2.0 * factors)
     # the SVC used for prediction is the one trained on all edges: the binary classifier's

@@ -163,8 +163,7 @@ def held_out_classification(
         clf.fit(X[train], ds.y[train], groups=ds.edge_map[train])
         test = held_out & ok
         if test.any():
-            predicted[test] = clf.predict(X[test]).astype(bool)
-            factors[test] = clf.weight_factors(X[test])
+            predicted[test], factors[test] = clf.classify(X[test])
     return predicted, factors
 
 

@@ -282,6 +282,10 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
     def predict_proba(self, X: ArrayLike) -> NDArray[np.float64]:
         """(E, 2) float64: Platt's probabilities of (within room, border); needs
         ``edge_weighting="platt"`` (the binary classifier fits no sigmoid)."""
+        p = self._border_probability(self.decision_function(X))
+        return np.column_stack([1.0 - p, p])
+
+    def _border_probability(self, decision: NDArray[np.float64]) -> NDArray[np.float64]:
         check_is_fitted(self)
         if self.sigmoid_ is None:
             raise InputError(
@@ -289,17 +293,23 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
                 "fitted with edge_weighting='binary', which fits no Platt sigmoid",
                 "edge_weighting",
             )
-        a, b = self.sigmoid_  # type: ignore[misc]
-        p = 1.0 / (1.0 + np.exp(np.clip(a * self.decision_function(X) + b, -700.0, 700.0)))
-        return np.column_stack([1.0 - p, p])
+        a, b = self.sigmoid_
+        return 1.0 / (1.0 + np.exp(np.clip(a * decision + b, -700.0, 700.0)))
+
+    def classify(self, X: ArrayLike) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+        """Both results of one decision-function pass: (E,) bool predicted borders and (E,)
+        float64 :meth:`weight_factors`."""
+        decision = self.decision_function(X)
+        border = decision > 0.0
+        inv = 1.0 / float(self.rho)
+        if self.edge_weighting == "platt":
+            return border, 1.0 + (inv - 1.0) * self._border_probability(decision)
+        return border, np.where(border, inv, 1.0)
 
     def weight_factors(self, X: ArrayLike) -> NDArray[np.float64]:
         """(E,) float64: the factor each edge's weight is multiplied by (module docstring):
         1 / rho or 1 (binary), 1 + (1/rho - 1) p_b (Platt)."""
-        inv = 1.0 / float(self.rho)
-        if self.edge_weighting == "platt":
-            return 1.0 + (inv - 1.0) * self.predict_proba(X)[:, 1]
-        return np.where(self.predict(X).astype(bool), inv, 1.0)
+        return self.classify(X)[1]
 
     def edge_weights(self, X: ArrayLike, base_weights: ArrayLike) -> NDArray[np.float64]:
         """Edge weights for clustering: ``base_weights`` times :meth:`weight_factors`.
@@ -310,9 +320,16 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         base_weights : (E,) float64
             Usually 1 / l (Section 5.2.1).
         """
+        return self.classified_edge_weights(X, base_weights)[1]
+
+    def classified_edge_weights(
+        self, X: ArrayLike, base_weights: ArrayLike
+    ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+        """(predicted borders, :meth:`edge_weights`) from one decision-function pass."""
         w = np.asarray(base_weights, dtype=np.float64)
         if w.shape != (np.shape(X)[0],):
             raise InputError("edge_weights", f"{w.shape[0]} weights for {np.shape(X)[0]} edges")
+        border, factors = self.classify(X)
         if self.edge_weighting == "platt":
-            return w * self.weight_factors(X)
-        return np.where(self.predict(X).astype(bool), w / float(self.rho), w)
+            return border, w * factors
+        return border, np.where(border, w / float(self.rho), w)

@@ -85,9 +85,9 @@ def classified_weights(
     ok = features.complete_rows(names)
     weights = base.copy()
     if ok.any():
-        X = features.table(names)[ok]
-        border[ok] = classifier.predict(X).astype(bool)
-        weights[ok] = classifier.edge_weights(X, base[ok])
+        border[ok], weights[ok] = classifier.classified_edge_weights(
+            features.table(names)[ok], base[ok]
+        )
     return weights, border, int((~ok).sum())
 
 
