@@ -21,7 +21,9 @@ from floorbot.experiments.rooms_search import (
     evaluate_true_borders,
     evaluate_with_predictions,
     grid_subset,
+    hard_edge_training,
     held_out_classification,
+    held_out_hard_predictions,
     held_out_predictions,
     noisy_borders,
     search,
@@ -107,6 +109,31 @@ def test_held_out_weight_factors(dataset) -> None:
     y = dataset.y == 1
     assert np.median(platt[y]) < np.median(platt[~y])
     assert np.mean(evaluate_factors(dataset, platt)) < np.mean(evaluate(dataset, None).impurities)
+
+
+def test_hard_edge_training(dataset) -> None:
+    """The Outlook's scheme (Section 5.6): every border edge, a sample of the interior ones,
+    then the interior edges the cut ran through."""
+    params = (2.0**-3, 2.0**-3, 40.0, 60.0)
+    features = ("length", "passage_width")
+    maps = np.arange(4)
+    clf, chosen = hard_edge_training(dataset, maps, params, features, 0.2, rounds=0)
+    on_maps = np.isin(dataset.edge_map, maps)
+    y = dataset.y == 1
+    assert chosen[on_maps & y].all() and not chosen[~on_maps].any()
+    share = chosen[on_maps & ~y].mean()
+    n = (on_maps & ~y).sum()
+    assert abs(share - 0.2) < 5 * np.sqrt(0.16 / n)  # seeded draw, ~5 standard deviations
+    assert clf.border_weight == pytest.approx(40.0 * share)
+    _, grown = hard_edge_training(dataset, maps, params, features, 0.2, rounds=2)
+    assert (grown >= chosen).all()  # rounds only add edges
+    predicted = held_out_hard_predictions(dataset, params, features, 0.2, rounds=1)
+    impurities = evaluate_borders(dataset, predicted, 60.0)
+    assert np.mean(impurities) < np.mean(evaluate(dataset, None).impurities)
+    with pytest.raises(InputError, match="interior_fraction"):
+        hard_edge_training(dataset, maps, params, features, 0.0)
+    with pytest.raises(InputError, match="rounds"):
+        hard_edge_training(dataset, maps, params, features, 0.2, rounds=-1)
 
 
 def test_noisy_borders(dataset) -> None:

@@ -97,17 +97,107 @@ def _segment_map_factors(ds: Dataset, k: int, factors: NDArray[np.float64], seed
 
 
 def _cluster_map(ds: Dataset, k: int, weights: NDArray[np.float64], seed: int) -> float:
+    labels, connected = _map_labels(ds, k, weights, seed)
+    return impurity(labels[connected], ds.map_rooms(k)[connected])
+
+
+def _map_labels(
+    ds: Dataset, k: int, weights: NDArray[np.float64], seed: int
+) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
+    """Map ``k``'s node labels by the normalised cut with its ground-truth room count, and
+    which nodes have an edge (the others keep label 0 and take no part)."""
     edges = ds.edges[ds.map_edges(k)]
     n = int(ds.n_nodes[k])
     ends = np.concatenate([edges[:, 0], edges[:, 1]]), np.concatenate([edges[:, 1], edges[:, 0]])
     W = scipy.sparse.coo_matrix((np.concatenate([weights, weights]), ends), shape=(n, n)).tocsr()
-    rooms = ds.map_rooms(k)
     connected = np.asarray(W.sum(axis=1)).ravel() > 0
     labels = np.zeros(n, np.int64)
     m = min(int(ds.n_rooms[k]), int(connected.sum()))
     sub = W[connected][:, connected]
     labels[connected] = NormalizedCutClustering(m, random_state=seed).fit_predict(sub)
-    return impurity(labels[connected], rooms[connected])
+    return labels, connected
+
+
+def hard_edge_training(
+    ds: Dataset,
+    maps: NDArray[np.int64],
+    params: tuple[float, float, float, float],
+    features: tuple[str, ...] = FEATURE_NAMES,
+    interior_fraction: float = 0.05,
+    rounds: int = 3,
+    seed: int = 0,
+) -> tuple[BorderClassifier, NDArray[np.bool_]]:
+    """The Outlook's training scheme (Section 5.6): grow a training set of the edges that
+    matter to the cut. Start from every border edge of ``maps`` and ``interior_fraction`` of
+    their interior edges (drawn with ``numpy.random.default_rng(seed)``); then, ``rounds``
+    times, train, segment every map of ``maps`` with its ground-truth room count, and add the
+    interior edges the cut ran through. The dissertation gives no class weight for the smaller
+    set; ours keeps Table 5.5's balance: the border class's weight is ``w`` times the fraction of
+    the maps' interior edges in the set (a sampled interior edge stands for those left out).
+
+    Returns the classifier trained on the final set and that set ((E,) bool over the dataset).
+    """
+    if not 0.0 < interior_fraction <= 1.0:
+        raise InputError("interior_fraction", f"must be within (0, 1], got {interior_fraction}")
+    if rounds < 0:
+        raise InputError("rounds", f"must be >= 0, got {rounds}")
+    cols = [FEATURE_NAMES.index(f) for f in features]
+    X = ds.X[:, cols]
+    ok = np.all(np.isfinite(X), axis=1) & np.isin(ds.edge_map, maps)
+    border = ok & (ds.y == 1)
+    interior = ok & (ds.y == 0)
+    rng = np.random.default_rng(seed)
+    chosen = border | (interior & (rng.random(len(ds.y)) < interior_fraction))
+    C, gamma, w, rho = params
+
+    def fit(train: NDArray[np.bool_]) -> BorderClassifier:
+        share = train[interior].sum() / max(1, interior.sum())
+        clf = BorderClassifier(C, gamma, w * share, rho, features=features)
+        return clf.fit(X[train], ds.y[train])
+
+    clf = fit(chosen)
+    for _ in range(rounds):
+        added = np.zeros(len(ds.y), bool)
+        for k in maps:
+            rows = ds.map_edges(int(k))
+            usable = ok[rows]
+            found = np.zeros(len(rows), bool)
+            if usable.any():
+                found[usable] = clf.predict(X[rows][usable]).astype(bool)
+            weights = 1.0 / np.maximum(ds.X[rows, 0], GraphParams().min_length_m)
+            labels, _ = _map_labels(ds, int(k), np.where(found, weights / rho, weights), seed)
+            e = ds.edges[rows]
+            cut = labels[e[:, 0]] != labels[e[:, 1]]
+            added[rows] = cut & interior[rows]
+        if not (added & ~chosen).any():
+            break
+        chosen |= added
+        clf = fit(chosen)
+    return clf, chosen
+
+
+def held_out_hard_predictions(
+    ds: Dataset,
+    params: tuple[float, float, float, float],
+    features: tuple[str, ...] = FEATURE_NAMES,
+    interior_fraction: float = 0.05,
+    rounds: int = 3,
+    seed: int = 0,
+) -> NDArray[np.bool_]:
+    """:func:`held_out_predictions` with classifiers trained by :func:`hard_edge_training` on
+    the maps of the other environments."""
+    cols = [FEATURE_NAMES.index(f) for f in features]
+    envs = np.asarray(ds.environments)
+    X = ds.X[:, cols]
+    ok = np.all(np.isfinite(X), axis=1)
+    predicted = np.zeros(len(ds.y), bool)
+    for env in dict.fromkeys(ds.environments):
+        others = np.flatnonzero(envs != env)
+        clf, _ = hard_edge_training(ds, others, params, features, interior_fraction, rounds, seed)
+        test = np.isin(ds.edge_map, np.flatnonzero(envs == env)) & ok
+        if test.any():
+            predicted[test] = clf.predict(X[test]).astype(bool)
+    return predicted
 
 
 def held_out_order(ds: Dataset) -> list[int]:
