@@ -14,7 +14,7 @@ feature-set experiments (``basic`` and ``no-camera``/``no-ceiling`` extensions).
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -83,17 +83,28 @@ class SearchResult:
         return float(np.median(self.impurities))
 
 
+def _base_weights(ds: Dataset, k: int) -> NDArray[np.float64]:
+    """Map ``k``'s edge weights 1 / l (Section 5.2.1), in its edges' rows."""
+    return 1.0 / np.maximum(ds.X[ds.map_edges(k), 0], GraphParams().min_length_m)
+
+
+def _border_weights(
+    ds: Dataset, k: int, border: NDArray[np.bool_], rho: float
+) -> NDArray[np.float64]:
+    """Map ``k``'s weights 1 / l with its edges flagged in ``border`` divided by rho."""
+    weights = _base_weights(ds, k)
+    return np.where(border, weights / rho, weights)
+
+
 def _segment_map(ds: Dataset, k: int, border: NDArray[np.bool_], rho: float, seed: int) -> float:
     """Held-out impurity of map ``k`` when its edges flagged in ``border`` are divided by rho."""
-    weights = 1.0 / np.maximum(ds.X[ds.map_edges(k), 0], GraphParams().min_length_m)
-    return _cluster_map(ds, k, np.where(border, weights / rho, weights), seed)
+    return _cluster_map(ds, k, _border_weights(ds, k, border, rho), seed)
 
 
 def _segment_map_factors(ds: Dataset, k: int, factors: NDArray[np.float64], seed: int) -> float:
     """Held-out impurity of map ``k`` when its edges' weights 1 / l are multiplied by
     ``factors`` (its edges' rows)."""
-    weights = 1.0 / np.maximum(ds.X[ds.map_edges(k), 0], GraphParams().min_length_m)
-    return _cluster_map(ds, k, weights * factors, seed)
+    return _cluster_map(ds, k, _base_weights(ds, k) * factors, seed)
 
 
 def _cluster_map(ds: Dataset, k: int, weights: NDArray[np.float64], seed: int) -> float:
@@ -164,8 +175,7 @@ def hard_edge_training(
             found = np.zeros(len(rows), bool)
             if usable.any():
                 found[usable] = clf.predict(X[rows][usable]).astype(bool)
-            weights = 1.0 / np.maximum(ds.X[rows, 0], GraphParams().min_length_m)
-            labels, _ = _map_labels(ds, int(k), np.where(found, weights / rho, weights), seed)
+            labels, _ = _map_labels(ds, int(k), _border_weights(ds, int(k), found, rho), seed)
             e = ds.edges[rows]
             cut = labels[e[:, 0]] != labels[e[:, 1]]
             added[rows] = cut & interior[rows]
@@ -186,18 +196,36 @@ def held_out_hard_predictions(
 ) -> NDArray[np.bool_]:
     """:func:`held_out_predictions` with classifiers trained by :func:`hard_edge_training` on
     the maps of the other environments."""
+    envs = np.asarray(ds.environments)
+
+    def fit_without(env: str, held_out: NDArray[np.bool_]) -> BorderClassifier:
+        maps = np.flatnonzero(envs != env)
+        return hard_edge_training(ds, maps, params, features, interior_fraction, rounds, seed)[0]
+
+    return _leave_one_environment_out(ds, features, fit_without)[0]
+
+
+def _leave_one_environment_out(
+    ds: Dataset,
+    features: tuple[str, ...],
+    fit_without: Callable[[str, NDArray[np.bool_]], BorderClassifier],
+) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+    """Every edge's border prediction and weight factor (:meth:`BorderClassifier.classify`) by
+    ``fit_without(env, held_out)``, the classifier trained without environment ``env``
+    (``held_out``: (E,) bool, its edges). Edges lacking a feature are not borders (factor 1)."""
     cols = [FEATURE_NAMES.index(f) for f in features]
     envs = np.asarray(ds.environments)
     X = ds.X[:, cols]
     ok = np.all(np.isfinite(X), axis=1)
     predicted = np.zeros(len(ds.y), bool)
+    factors = np.ones(len(ds.y))
     for env in dict.fromkeys(ds.environments):
-        others = np.flatnonzero(envs != env)
-        clf, _ = hard_edge_training(ds, others, params, features, interior_fraction, rounds, seed)
-        test = np.isin(ds.edge_map, np.flatnonzero(envs == env)) & ok
+        held_out = np.isin(ds.edge_map, np.flatnonzero(envs == env))
+        clf = fit_without(env, held_out)
+        test = held_out & ok
         if test.any():
-            predicted[test] = clf.predict(X[test]).astype(bool)
-    return predicted
+            predicted[test], factors[test] = clf.classify(X[test])
+    return predicted, factors
 
 
 def held_out_order(ds: Dataset) -> list[int]:
@@ -230,14 +258,11 @@ def held_out_classification(
     its map's environment. Edges lacking a feature of ``features`` are not borders (factor 1).
     With ``edge_weighting="platt"`` the sigmoid's calibration folds are grouped by map."""
     cols = [FEATURE_NAMES.index(f) for f in features]
-    envs = np.asarray(ds.environments)
     X = ds.X[:, cols]
     ok = np.all(np.isfinite(X), axis=1)
-    predicted = np.zeros(len(ds.y), bool)
-    factors = np.ones(len(ds.y))
     C, gamma, w, rho = params
-    for env in dict.fromkeys(ds.environments):
-        held_out = np.isin(ds.edge_map, np.flatnonzero(envs == env))
+
+    def fit_without(env: str, held_out: NDArray[np.bool_]) -> BorderClassifier:
         train = ~held_out & ok
         if len(np.unique(ds.y[train])) < 2:
             raise InputError(f"environment {env}", "the other environments lack border edges")
@@ -250,11 +275,9 @@ def held_out_classification(
             edge_weighting=edge_weighting,
             calibration_folds=calibration_folds,
         )
-        clf.fit(X[train], ds.y[train], groups=ds.edge_map[train])
-        test = held_out & ok
-        if test.any():
-            predicted[test], factors[test] = clf.classify(X[test])
-    return predicted, factors
+        return clf.fit(X[train], ds.y[train], groups=ds.edge_map[train])
+
+    return _leave_one_environment_out(ds, features, fit_without)
 
 
 def evaluate_borders(
