@@ -38,6 +38,27 @@ def test_code_version_names_the_commit_of_a_checkout():
     assert (", commit " in v) == checkout.exists()
 
 
+def test_results_written_by_the_commands_do_not_make_the_checkout_dirty(tmp_path):
+    def git(*args):
+        subprocess.run(
+            ["git", "-C", str(tmp_path), "-c", "user.name=t", "-c", "user.email=t@t", *args],
+            check=True, capture_output=True,
+        )  # fmt: skip
+
+    (tmp_path / "docs" / "results").mkdir(parents=True)
+    (tmp_path / "src.py").write_text("a = 1\n")
+    (tmp_path / "docs" / "results" / "page.md").write_text("old\n")
+    git("init", "-q")
+    git("add", ".")
+    git("commit", "-q", "-m", "init")
+    clean = code_version(tmp_path)
+    assert ", commit " in clean and not clean.endswith("+dirty")
+    (tmp_path / "docs" / "results" / "page.md").write_text("regenerated\n")
+    assert code_version(tmp_path) == clean
+    (tmp_path / "src.py").write_text("a = 2\n")
+    assert code_version(tmp_path) == clean + "+dirty"
+
+
 def test_the_machine_line_names_numpys_simd_levels_and_follows_their_switch():
     script = (
         "from floorbot.experiments.results_page import machine_description, numpy_simd;"

@@ -33,17 +33,24 @@ __all__ = [
 ]
 
 
-def code_version() -> str:
+#: Paths that the results commands write themselves: changes there do not make a checkout dirty.
+RESULTS_DIR = "docs/results"
+
+
+def code_version(checkout: str | Path | None = None) -> str:
     """``floorbot <version>``, with the git commit of the source tree when it is a checkout
-    (``+dirty`` if it has uncommitted changes)."""
-    src = Path(__file__).resolve().parents[2]
+    (``+dirty`` if it has uncommitted changes outside :data:`RESULTS_DIR`, whose pages and
+    figures the commands that cite the commit are writing). ``checkout``: the directory to
+    ask (default: the one this module lies in)."""
+    src = Path(__file__).resolve().parents[2] if checkout is None else Path(checkout)
     try:
         commit = subprocess.run(
             ["git", "-C", str(src), "rev-parse", "--short=10", "HEAD"],
             capture_output=True, text=True, check=True, timeout=10,
         ).stdout.strip()  # fmt: skip
         dirty = subprocess.run(
-            ["git", "-C", str(src), "status", "--porcelain", "--untracked-files=no"],
+            ["git", "-C", str(src), "status", "--porcelain", "--untracked-files=no", "--",
+             ".", f":(top,exclude){RESULTS_DIR}"],
             capture_output=True, text=True, check=True, timeout=10,
         ).stdout.strip()  # fmt: skip
     except (OSError, subprocess.SubprocessError):
