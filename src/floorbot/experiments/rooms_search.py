@@ -83,6 +83,14 @@ class SearchResult:
         return float(np.median(self.impurities))
 
 
+def _feature_table(
+    ds: Dataset, features: tuple[str, ...]
+) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """The dataset's columns of ``features`` (E, k) and which edges have all of them."""
+    X = ds.X[:, [FEATURE_NAMES.index(f) for f in features]]
+    return X, np.all(np.isfinite(X), axis=1)
+
+
 def _base_weights(ds: Dataset, k: int) -> NDArray[np.float64]:
     """Map ``k``'s edge weights 1 / l (Section 5.2.1), in its edges' rows."""
     return 1.0 / np.maximum(ds.X[ds.map_edges(k), 0], GraphParams().min_length_m)
@@ -152,9 +160,8 @@ def hard_edge_training(
         raise InputError("interior_fraction", f"must be within (0, 1], got {interior_fraction}")
     if rounds < 0:
         raise InputError("rounds", f"must be >= 0, got {rounds}")
-    cols = [FEATURE_NAMES.index(f) for f in features]
-    X = ds.X[:, cols]
-    ok = np.all(np.isfinite(X), axis=1) & np.isin(ds.edge_map, maps)
+    X, ok = _feature_table(ds, features)
+    ok &= np.isin(ds.edge_map, maps)
     border = ok & (ds.y == 1)
     interior = ok & (ds.y == 0)
     rng = np.random.default_rng(seed)
@@ -202,21 +209,20 @@ def held_out_hard_predictions(
         maps = np.flatnonzero(envs != env)
         return hard_edge_training(ds, maps, params, features, interior_fraction, rounds, seed)[0]
 
-    return _leave_one_environment_out(ds, features, fit_without)[0]
+    return _leave_one_environment_out(ds, *_feature_table(ds, features), fit_without)[0]
 
 
 def _leave_one_environment_out(
     ds: Dataset,
-    features: tuple[str, ...],
+    X: NDArray[np.float64],
+    ok: NDArray[np.bool_],
     fit_without: Callable[[str, NDArray[np.bool_]], BorderClassifier],
 ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
     """Every edge's border prediction and weight factor (:meth:`BorderClassifier.classify`) by
     ``fit_without(env, held_out)``, the classifier trained without environment ``env``
-    (``held_out``: (E,) bool, its edges). Edges lacking a feature are not borders (factor 1)."""
-    cols = [FEATURE_NAMES.index(f) for f in features]
+    (``held_out``: (E,) bool, its edges), on the feature table ``X`` and its complete rows
+    ``ok`` (:func:`_feature_table`). Edges lacking a feature are not borders (factor 1)."""
     envs = np.asarray(ds.environments)
-    X = ds.X[:, cols]
-    ok = np.all(np.isfinite(X), axis=1)
     predicted = np.zeros(len(ds.y), bool)
     factors = np.ones(len(ds.y))
     for env in dict.fromkeys(ds.environments):
@@ -257,9 +263,7 @@ def held_out_classification(
     ((E,) float64, :meth:`BorderClassifier.weight_factors`) by the classifier trained without
     its map's environment. Edges lacking a feature of ``features`` are not borders (factor 1).
     With ``edge_weighting="platt"`` the sigmoid's calibration folds are grouped by map."""
-    cols = [FEATURE_NAMES.index(f) for f in features]
-    X = ds.X[:, cols]
-    ok = np.all(np.isfinite(X), axis=1)
+    X, ok = _feature_table(ds, features)
     C, gamma, w, rho = params
 
     def fit_without(env: str, held_out: NDArray[np.bool_]) -> BorderClassifier:
@@ -277,7 +281,7 @@ def held_out_classification(
         )
         return clf.fit(X[train], ds.y[train], groups=ds.edge_map[train])
 
-    return _leave_one_environment_out(ds, features, fit_without)
+    return _leave_one_environment_out(ds, X, ok, fit_without)
 
 
 def evaluate_borders(

@@ -296,15 +296,23 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         a, b = self.sigmoid_
         return 1.0 / (1.0 + np.exp(np.clip(a * decision + b, -700.0, 700.0)))
 
+    def _decide(self, X: ArrayLike) -> tuple[NDArray[np.bool_], NDArray[np.float64] | None]:
+        """One decision-function pass: predicted borders and, for ``"platt"``, p_b."""
+        decision = self.decision_function(X)
+        p = self._border_probability(decision) if self.edge_weighting == "platt" else None
+        return decision > 0.0, p
+
+    def _factors(
+        self, border: NDArray[np.bool_], p: NDArray[np.float64] | None
+    ) -> NDArray[np.float64]:
+        inv = 1.0 / float(self.rho)
+        return np.where(border, inv, 1.0) if p is None else 1.0 + (inv - 1.0) * p
+
     def classify(self, X: ArrayLike) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
         """Both results of one decision-function pass: (E,) bool predicted borders and (E,)
         float64 :meth:`weight_factors`."""
-        decision = self.decision_function(X)
-        border = decision > 0.0
-        inv = 1.0 / float(self.rho)
-        if self.edge_weighting == "platt":
-            return border, 1.0 + (inv - 1.0) * self._border_probability(decision)
-        return border, np.where(border, inv, 1.0)
+        border, p = self._decide(X)
+        return border, self._factors(border, p)
 
     def weight_factors(self, X: ArrayLike) -> NDArray[np.float64]:
         """(E,) float64: the factor each edge's weight is multiplied by (module docstring):
@@ -329,7 +337,7 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         w = np.asarray(base_weights, dtype=np.float64)
         if w.shape != (np.shape(X)[0],):
             raise InputError("edge_weights", f"{w.shape[0]} weights for {np.shape(X)[0]} edges")
-        border, factors = self.classify(X)
-        if self.edge_weighting == "platt":
-            return border, w * factors
-        return border, np.where(border, w / float(self.rho), w)
+        border, p = self._decide(X)
+        if p is None:  # Section 5.2.3's division by rho, as the weights were always computed
+            return border, np.where(border, w / float(self.rho), w)
+        return border, w * self._factors(border, p)
