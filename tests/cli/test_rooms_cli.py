@@ -208,6 +208,19 @@ def test_search(runs, tmp_path, capsys) -> None:
     assert "uniform" in text and "Table 5.10" in text
     result = json.loads(out.read_text())
     assert len(result["results"]) == 1 and len(result["results"][0]["impurities"]) == 3
+    assert result["interior_sample"] == 1.0
+    sampled = tmp_path / "sampled.json"
+    args = ["rooms", "search", "--dataset", str(ds), "--grid", "default", "--features"]
+    assert main([*args, "no-camera", "--interior-sample", "0.5", "--out", str(sampled)]) == 0
+    assert "trained on 0.5 of the interior edges" in capsys.readouterr().out
+    assert json.loads(sampled.read_text())["interior_sample"] == 0.5
+    assert main([*args, "no-camera", "--interior-sample", "0"]) == 2
+    assert "--interior-sample" in _one_line_error(capsys)
+    model = tmp_path / "m.pkl"
+    train = ["rooms", "train", "--dataset", str(ds), "--features", "no-camera", "--out"]
+    assert main([*train, str(model), "--interior-sample", "0.5"]) == 0
+    assert main([*train, str(model), "--interior-sample", "1.5"]) == 2
+    assert "interior_fraction" in _one_line_error(capsys)
 
 
 def test_eval(runs, tmp_path, capsys) -> None:

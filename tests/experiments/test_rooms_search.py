@@ -29,7 +29,9 @@ from floorbot.experiments.rooms_search import (
     search,
 )
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map
-from floorbot.rooms import compute_edge_features
+from floorbot.rooms import FEATURE_SETS, compute_edge_features
+
+NO_CAMERA = FEATURE_SETS["no-camera"]
 
 LAYOUTS = [
     dict(widths_m=(2.2, 2.0), door_y_m=[0.6]),
@@ -150,6 +152,25 @@ def test_noisy_borders(dataset) -> None:
     for recall, fpr in ((1.5, 0.0), (1.0, -0.1)):
         with pytest.raises(InputError, match="within"):
             noisy_borders(dataset, recall, fpr)
+
+
+def test_search_with_an_interior_sample(dataset) -> None:
+    """Every held-out classifier trained on all border edges and a sample of the interior ones:
+    a different training from the full one, still separating these rooms."""
+    params = (2.0**-3, 2.0**-3, 40.0, 60.0)
+    features = ("length", "passage_width")
+    full = held_out_predictions(dataset, params, features)
+    sampled = held_out_predictions(dataset, params, features, interior_fraction=0.3)
+    assert not np.array_equal(full, sampled)
+    res = evaluate(dataset, params, features, interior_fraction=0.3)
+    assert res.impurities == evaluate_borders(dataset, sampled, 60.0)
+    assert res.mean < np.mean(evaluate(dataset, None).impurities)
+    (found,) = search(dataset, "default", "no-camera", interior_fraction=0.3)
+    assert (
+        found.impurities == evaluate(dataset, params, NO_CAMERA, interior_fraction=0.3).impurities
+    )
+    with pytest.raises(InputError, match="interior-sample"):
+        search(dataset, "default", interior_fraction=0.0)
 
 
 def test_bad_search_input(dataset) -> None:

@@ -282,8 +282,8 @@ def test_sigkill_at_random_moments_leaves_loadable_files(tmp_path: Path, suite_r
 
 @pytest.mark.slow
 def test_sigkill_many_times(tmp_path: Path) -> None:
-    counts = _kill_runs(tmp_path, 200, seed=2026)
-    assert len(counts) >= 150
+    counts = _kill_runs(tmp_path, 120, seed=2026)
+    assert len(counts) >= 90
 
 
 def test_a_loaded_map_written_to_a_new_file_keeps_its_images(

@@ -9,7 +9,8 @@ import pytest
 from sklearn.base import clone
 from sklearn.model_selection import GroupKFold, cross_val_score
 from sklearn.pipeline import make_pipeline
-from sklearn.preprocessing import FunctionTransformer
+from sklearn.preprocessing import FunctionTransformer, StandardScaler
+from sklearn.svm import SVC
 
 from floorbot.errors import InputError
 from floorbot.rooms import FEATURE_SETS, BorderClassifier
@@ -168,3 +169,51 @@ def test_classifiers_pickled_before_edge_weighting_load_as_binary(synthetic_maps
     np.testing.assert_array_equal(
         old.edge_weights(X, np.ones(len(y))), clf.edge_weights(X, np.ones(len(y)))
     )
+
+
+def test_interior_sample_trains_on_every_border_edge_and_a_share_of_the_rest(
+    synthetic_maps,
+) -> None:
+    """``interior_fraction``: the SVC is libsvm's on every border edge and the seeded sample of
+    the interior edges, with the border weight scaled by the share kept."""
+    X, y, _ = _data(synthetic_maps)
+    clf = BorderClassifier(features=NAMES, interior_fraction=0.25, random_state=3).fit(X, y)
+    keep = (y == 1) | (np.random.default_rng(3).random(len(y)) < 0.25)
+    share = keep[y == 0].mean()
+    n = (y == 0).sum()
+    assert abs(share - 0.25) < 5 * np.sqrt(0.25 * 0.75 / n)  # seeded draw, ~5 std
+    ref = make_pipeline(
+        StandardScaler(), SVC(C=2**-3, gamma=2**-3, class_weight={0: 1.0, 1: 40.0 * share})
+    ).fit(X[keep], y[keep])
+    np.testing.assert_allclose(clf.decision_function(X), ref.decision_function(X), atol=1e-9)
+    assert (
+        clf.pipeline_[-1].support_vectors_.shape[0]
+        < (BorderClassifier(features=NAMES).fit(X, y).pipeline_[-1].support_vectors_.shape[0])
+    )
+    pred = clf.predict(X)
+    assert pred[y == 1].mean() > 0.9 and pred[y == 0].mean() < 0.05  # still finds the doors
+    again = BorderClassifier(features=NAMES, interior_fraction=0.25, random_state=3).fit(X, y)
+    np.testing.assert_array_equal(again.decision_function(X), clf.decision_function(X))
+    other = BorderClassifier(features=NAMES, interior_fraction=0.25, random_state=4).fit(X, y)
+    assert not np.array_equal(other.decision_function(X), clf.decision_function(X))
+    unseeded = BorderClassifier(features=NAMES, interior_fraction=0.25).fit(X, y)
+    seeded0 = BorderClassifier(features=NAMES, interior_fraction=0.25, random_state=0).fit(X, y)
+    np.testing.assert_array_equal(unseeded.decision_function(X), seeded0.decision_function(X))
+
+
+def test_interior_sample_bad_input(synthetic_maps) -> None:
+    X, y, _ = _data(synthetic_maps)
+    for bad in (0.0, -0.1, 1.5, True, float("nan")):
+        with pytest.raises(InputError, match="interior_fraction"):
+            BorderClassifier(features=NAMES, interior_fraction=bad).fit(X, y)
+
+
+def test_classifiers_pickled_before_interior_fraction_train_on_all_edges(synthetic_maps) -> None:
+    X, y, _ = _data(synthetic_maps)
+    clf = BorderClassifier(features=NAMES).fit(X, y)
+    state = clf.__getstate__()
+    del state["interior_fraction"]
+    old = BorderClassifier.__new__(BorderClassifier)
+    old.__setstate__(state)
+    assert old.get_params()["interior_fraction"] == 1.0
+    np.testing.assert_array_equal(old.predict(X), clf.predict(X))

@@ -264,6 +264,8 @@ def _train(args: argparse.Namespace) -> int:
         features=names,
         edge_weighting=args.edge_weighting,
         calibration_folds=args.calibration_folds,
+        interior_fraction=args.interior_sample,
+        random_state=0,
     ).fit(X[ok], ds.y[ok], groups=ds.edge_map[ok])
     room_count = NodeCountRoomCount().fit(ds.n_nodes, ds.n_rooms) if len(ds.n_nodes) >= 3 else None
     save_model(RoomModel(clf, room_count=room_count, trained_on=tuple(ds.map_names)), args.out)
@@ -288,6 +290,7 @@ def _search(args: argparse.Namespace) -> int:
         limit=args.limit,
         sample=args.sample,
         sample_seed=args.sample_seed,
+        interior_fraction=args.interior_sample,
     )
     wall = time.perf_counter() - t0
     uniform = evaluate(ds, None)
@@ -297,7 +300,13 @@ def _search(args: argparse.Namespace) -> int:
         subset = f" of {len(GRIDS[args.grid])} ({how})"
     print(
         f"{args.grid} grid, {len(results)} combinations{subset}, features {args.features}, "
-        f"{ds.n_maps} maps in {len(set(ds.environments))} environments: {wall:.1f} s wall "
+        f"{ds.n_maps} maps in {len(set(ds.environments))} environments"
+        + (
+            f", trained on {args.interior_sample:g} of the interior edges"
+            if args.interior_sample < 1
+            else ""
+        )
+        + f": {wall:.1f} s wall "
         f"({args.jobs} jobs{', ' + args.scheduler if args.scheduler else ''}), "
         f"{wall / len(results):.1f} s per combination"
     )
@@ -318,6 +327,7 @@ def _search(args: argparse.Namespace) -> int:
                 "limit": args.limit,
                 "sample": args.sample,
                 "sample_seed": args.sample_seed,
+                "interior_sample": args.interior_sample,
                 "features": args.features,
                 "wall_seconds": wall,
                 "jobs": args.jobs,
@@ -471,6 +481,18 @@ def _segment(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_interior_sample(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--interior-sample",
+        type=float,
+        default=1.0,
+        metavar="F",
+        help="train on every border edge and this fraction of the interior edges, the border "
+        "weight scaled by it (default 1: all edges, the dissertation's training; 0.05 trains "
+        "in seconds)",
+    )
+
+
 def _add_min_room_area(parser: argparse.ArgumentParser) -> None:
     default = RoomTruthParams().min_room_area_m2
     parser.add_argument(
@@ -551,6 +573,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="NAME",
         help="leave out the maps of this environment (repeatable; Section 5.3.4)",
     )
+    _add_interior_sample(tr)
     tr.set_defaults(func=_train)
 
     se = rsub.add_parser("search", help="leave-one-environment-out parameter search")
@@ -565,6 +588,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     sub_grid.add_argument("--sample", type=int, help="run K combinations drawn at random")
     se.add_argument("--sample-seed", type=int, default=0, help="seed of --sample (default 0)")
     se.add_argument("--out", help="write all results as JSON")
+    _add_interior_sample(se)
     se.set_defaults(func=_search)
 
     ev = rsub.add_parser("eval", help="Tables 5.1, 5.3, 5.7, 5.10 beside the dissertation's")

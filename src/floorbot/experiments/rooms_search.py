@@ -245,11 +245,12 @@ def held_out_predictions(
     ds: Dataset,
     params: tuple[float, float, float, float],
     features: tuple[str, ...] = FEATURE_NAMES,
+    interior_fraction: float = 1.0,
 ) -> NDArray[np.bool_]:
     """(E,) bool: every edge's border prediction by the classifier trained without its map's
     environment (leave one environment out; edges lacking a feature of ``features`` are not
-    borders)."""
-    return held_out_classification(ds, params, features)[0]
+    borders). ``interior_fraction``: :class:`BorderClassifier`'s training sample."""
+    return held_out_classification(ds, params, features, interior_fraction=interior_fraction)[0]
 
 
 def held_out_classification(
@@ -258,11 +259,14 @@ def held_out_classification(
     features: tuple[str, ...] = FEATURE_NAMES,
     edge_weighting: str = "binary",
     calibration_folds: int = 5,
+    interior_fraction: float = 1.0,
 ) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
     """Leave one environment out: every edge's border prediction ((E,) bool) and weight factor
     ((E,) float64, :meth:`BorderClassifier.weight_factors`) by the classifier trained without
     its map's environment. Edges lacking a feature of ``features`` are not borders (factor 1).
-    With ``edge_weighting="platt"`` the sigmoid's calibration folds are grouped by map."""
+    With ``edge_weighting="platt"`` the sigmoid's calibration folds are grouped by map;
+    ``interior_fraction`` < 1 trains each classifier on a sample of the interior edges
+    (:class:`BorderClassifier`, seed 0)."""
     X, ok = _feature_table(ds, features)
     C, gamma, w, rho = params
 
@@ -278,6 +282,8 @@ def held_out_classification(
             features=features,
             edge_weighting=edge_weighting,
             calibration_folds=calibration_folds,
+            interior_fraction=interior_fraction,
+            random_state=0,
         )
         return clf.fit(X[train], ds.y[train], groups=ds.edge_map[train])
 
@@ -308,6 +314,7 @@ def evaluate_with_predictions(
     params: tuple[float, float, float, float] | None,
     features: tuple[str, ...] = FEATURE_NAMES,
     seed: int = 0,
+    interior_fraction: float = 1.0,
 ) -> tuple[SearchResult, NDArray[np.bool_]]:
     """:func:`evaluate`, and the held-out border predictions it segmented with ((E,) bool; none
     for the uniform baseline)."""
@@ -315,7 +322,7 @@ def evaluate_with_predictions(
         border = np.zeros(len(ds.y), bool)
         rho = 1.0
     else:
-        border = held_out_predictions(ds, params, features)
+        border = held_out_predictions(ds, params, features, interior_fraction)
         rho = params[3]
     c, g, w, r = params if params is not None else (np.nan, np.nan, np.nan, np.nan)
     result = SearchResult(c, g, w, r, tuple(features), evaluate_borders(ds, border, rho, seed))
@@ -327,9 +334,12 @@ def evaluate(
     params: tuple[float, float, float, float] | None,
     features: tuple[str, ...] = FEATURE_NAMES,
     seed: int = 0,
+    interior_fraction: float = 1.0,
 ) -> SearchResult:
-    """Leave-one-environment-out impurities of one combination (None: the uniform baseline)."""
-    return evaluate_with_predictions(ds, params, features, seed)[0]
+    """Leave-one-environment-out impurities of one combination (None: the uniform baseline);
+    ``interior_fraction`` < 1: every classifier trained on a sample of the interior edges
+    (:class:`BorderClassifier`)."""
+    return evaluate_with_predictions(ds, params, features, seed, interior_fraction)[0]
 
 
 def evaluate_true_borders(ds: Dataset, rho: float = 60.0, seed: int = 0) -> SearchResult:
@@ -405,18 +415,23 @@ def search(
     limit: int | None = None,
     sample: int | None = None,
     sample_seed: int = 0,
+    interior_fraction: float = 1.0,
 ) -> list[SearchResult]:
     """Run a grid (or the subset :func:`grid_subset` picks); results sorted by mean held-out
-    impurity (best first)."""
+    impurity (best first). ``interior_fraction`` < 1 trains every classifier on all border edges
+    and that sample of the interior edges (:class:`BorderClassifier`): a combination then takes
+    seconds instead of minutes, and the best parameters are those of that training."""
     combos = grid_subset(grid, limit=limit, sample=sample, sample_seed=sample_seed)
     if feature_set not in FEATURE_SETS:
         raise InputError("--features", f"unknown feature set {feature_set!r}")
     if len(set(ds.environments)) < 2:
         raise InputError("dataset", "leave-one-environment-out needs maps of two environments")
+    if not 0.0 < interior_fraction <= 1.0:
+        raise InputError("--interior-sample", f"must be within (0, 1], got {interior_fraction}")
     features = FEATURE_SETS[feature_set]
     with _backend(scheduler):
         results = joblib.Parallel(n_jobs=n_jobs)(
-            joblib.delayed(evaluate)(ds, c, features, seed)
+            joblib.delayed(evaluate)(ds, c, features, seed, interior_fraction)
             for c in tqdm(combos, desc=f"search {grid}", disable=not progress)
         )
     return sorted(results, key=lambda r: (r.mean, r.median))

@@ -119,9 +119,18 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         only; our choice: 5, libsvm's own count).
     max_iter : int
         libsvm iteration limit (-1: none). Our choice: -1, as libsvm's default.
+    interior_fraction : float
+        Train on every border edge and this fraction of the interior edges, drawn at random
+        (``numpy.random.default_rng(random_state)``, None drawing as 0 so that a fit is
+        reproducible); the border class's weight is then ``w`` times the fraction of the
+        interior edges kept, so that the classes keep Table 5.5's balance (a kept interior edge
+        stands for those left out). 1 (default): all edges, the dissertation's training. Our
+        addition: libsvm's training time grows faster than linearly with the edges, and a 5 %
+        sample trains in seconds instead of minutes, which makes the grids of Tables 5.4-5.6
+        affordable on a few cores (``docs/rooms.md``, "Search").
     random_state : int or None
-        Shuffles the stratified calibration folds (``"platt"`` without groups); passed to
-        ``SVC`` for the convention.
+        Draws the ``interior_fraction`` sample; shuffles the stratified calibration folds
+        (``"platt"`` without groups); passed to ``SVC`` for the convention.
 
     Attributes
     ----------
@@ -143,6 +152,7 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         edge_weighting: str = "binary",
         calibration_folds: int = 5,
         max_iter: int = -1,
+        interior_fraction: float = 1.0,
         random_state: int | None = None,
     ) -> None:
         self.C = C
@@ -153,6 +163,7 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         self.edge_weighting = edge_weighting
         self.calibration_folds = calibration_folds
         self.max_iter = max_iter
+        self.interior_fraction = interior_fraction
         self.random_state = random_state
 
     def __setstate__(self, state: dict) -> None:
@@ -160,6 +171,7 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
         state.setdefault("edge_weighting", "binary")
         state.setdefault("calibration_folds", 5)
         state.setdefault("sigmoid_", None)
+        state.setdefault("interior_fraction", 1.0)
         super().__setstate__(state)
 
     def _check_params(self) -> None:
@@ -173,6 +185,15 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
                 "BorderClassifier",
                 f"must be one of {', '.join(EDGE_WEIGHTINGS)}, got {self.edge_weighting!r}",
                 "edge_weighting",
+            )
+        fraction = self.interior_fraction
+        if not (
+            isinstance(fraction, int | float)
+            and not isinstance(fraction, bool)
+            and 0.0 < fraction <= 1.0
+        ):
+            raise InputError(
+                "BorderClassifier", f"must be within (0, 1], got {fraction!r}", "interior_fraction"
             )
         folds = self.calibration_folds
         if not (isinstance(folds, int) and not isinstance(folds, bool) and folds >= 2):
@@ -200,18 +221,30 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
                 "BorderClassifier.fit",
                 f"y must hold both classes 0 (within room) and 1 (border), got {labels.tolist()}",
             )
+        y = np.asarray(y, np.int64)
+        border_weight = float(self.border_weight)
+        if self.interior_fraction < 1.0:
+            keep = self._training_sample(y)
+            border_weight *= keep[y == 0].sum() / (y == 0).sum()
+            X, y = X[keep], y[keep]
+            if groups is not None:
+                g = np.asarray(groups)
+                if g.shape[0] != keep.shape[0]:
+                    raise InputError(
+                        "BorderClassifier.fit", f"{g.shape[0]} groups for {keep.shape[0]} edges"
+                    )
+                groups = g[keep]
         pipeline = make_pipeline(
             StandardScaler(),
             SVC(
                 C=float(self.C),
                 kernel="rbf",
                 gamma=float(self.gamma),
-                class_weight={0: 1.0, 1: float(self.border_weight)},
+                class_weight={0: 1.0, 1: border_weight},
                 max_iter=self.max_iter,
                 random_state=self.random_state,
             ),
         )
-        y = np.asarray(y, np.int64)
         self.sigmoid_: tuple[float, float] | None = None
         if self.edge_weighting == "binary":
             pipeline.fit(X, y)
@@ -220,6 +253,15 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
             self.pipeline_, self.sigmoid_ = self._fit_platt(pipeline, X, y, groups)
         self.classes_ = np.array([0, 1], dtype=np.int64)
         return self
+
+    def _training_sample(self, y: NDArray[np.int64]) -> NDArray[np.bool_]:
+        """(E,) bool: every border edge and ``interior_fraction`` of the interior ones (at
+        least one of them)."""
+        seed = 0 if self.random_state is None else self.random_state
+        keep = (y == 1) | (np.random.default_rng(seed).random(len(y)) < self.interior_fraction)
+        if not keep[y == 0].any():
+            keep[np.flatnonzero(y == 0)[0]] = True
+        return keep
 
     def _fit_platt(
         self,
