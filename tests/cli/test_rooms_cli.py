@@ -209,8 +209,14 @@ def test_search(runs, tmp_path, capsys) -> None:
     result = json.loads(out.read_text())
     assert len(result["results"]) == 1 and len(result["results"][0]["impurities"]) == 3
     assert result["interior_sample"] == 1.0
-    sampled = tmp_path / "sampled.json"
+    page = tmp_path / "results" / "search.md"
     args = ["rooms", "search", "--dataset", str(ds), "--grid", "default", "--features"]
+    assert main([*args, "no-camera", "--results-page", str(page)]) == 0
+    text = page.read_text()
+    assert "floorbot rooms search" in text and "| 1 | -3 | -3 | 40 | 60 |" in text
+    assert (page.parent / "search" / "search-default.png").is_file()
+    capsys.readouterr()
+    sampled = tmp_path / "sampled.json"
     assert main([*args, "no-camera", "--interior-sample", "0.5", "--out", str(sampled)]) == 0
     assert "trained on 0.5 of the interior edges" in capsys.readouterr().out
     assert json.loads(sampled.read_text())["interior_sample"] == 0.5

@@ -15,6 +15,8 @@ from floorbot.experiments.rooms_eval import (
 )
 from floorbot.experiments.rooms_search import (
     GRIDS,
+    SearchResult,
+    SearchRun,
     evaluate,
     evaluate_borders,
     evaluate_factors,
@@ -26,7 +28,9 @@ from floorbot.experiments.rooms_search import (
     held_out_hard_predictions,
     held_out_predictions,
     noisy_borders,
+    plot_search,
     search,
+    search_report_markdown,
 )
 from floorbot.experiments.rooms_synthetic import rooms_in_a_row, synthetic_map
 from floorbot.rooms import FEATURE_SETS, compute_edge_features
@@ -199,3 +203,31 @@ def test_grid_subsets() -> None:
 def test_search_runs_only_the_subset(dataset) -> None:
     results = search(dataset, "fine", "no-camera", limit=2)
     assert {(r.C, r.gamma, r.border_weight, r.rho) for r in results} == set(GRIDS["fine"][:2])
+
+
+def _result(log2_c: float, log2_g: float, w: float, rho: float, mean: float) -> SearchResult:
+    return SearchResult(2.0**log2_c, 2.0**log2_g, w, rho, ("length",), (mean - 0.01, mean + 0.01))
+
+
+def test_search_report_sets_the_best_rows_beside_table_5_5() -> None:
+    results = [_result(-3, -3, 40, 60, 0.08), _result(1, -5, 20, 40, 0.09)]
+    uniform = _result(0, 0, 0, 1, 0.15)
+    run = SearchRun("full", "sample of seed 0", "default", 0.05, 31, 8, 100.0, 2)
+    text = search_report_markdown(run, results, uniform, top=2)
+    assert "2 combinations of 1440 (sample of seed 0)" in text
+    assert "0.05 of the interior edges" in text and "projected to 40 workers" in text
+    assert "| 1 | -3 | -3 | 40 | 60 | 8.00 | 8.00 | -3, -3, 40, 60 | 3.13 | 1.04 |" in text
+    assert "| 8 | | | | | | | 5, -11, 60, 60 | 3.74 | 1.37 |" not in text  # ours end at rank 2
+    assert text.count("\n| ") >= 4 and "uniform | | | | 15.00 | 15.00 |" in text
+    whole = SearchRun("fine", "", "default", 1.0, 31, 8, 100.0, 1)
+    fine = search_report_markdown(whole, results, uniform)
+    assert "Table 5.5" not in fine and "all edges (the dissertation's training)" in fine
+
+
+def test_plot_search_draws_a_panel_per_weight_and_rho(tmp_path) -> None:
+    results = [_result(c, g, w, r, 0.1 + 0.01 * c) for c in (-1, 1) for g in (-3, -1)
+               for w, r in ((40, 60), (40, 80))]  # fmt: skip
+    plot_search(results, tmp_path / "s.png")
+    assert (tmp_path / "s.png").stat().st_size > 10_000
+    with pytest.raises(InputError, match="no results"):
+        plot_search([], tmp_path / "t.png")

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import tempfile
 import time
 from pathlib import Path
 
@@ -71,7 +72,14 @@ from floorbot.experiments.rooms_maps import (
     make_room_maps,
 )
 from floorbot.experiments.rooms_report import build_report, report_markdown, write_report
-from floorbot.experiments.rooms_search import GRIDS, evaluate, search
+from floorbot.experiments.rooms_search import (
+    GRIDS,
+    SearchRun,
+    evaluate,
+    plot_search,
+    search,
+    search_report_markdown,
+)
 from floorbot.mapping import load_map
 from floorbot.rooms import (
     DEFAULT_MODEL_PATH,
@@ -294,7 +302,7 @@ def _search(args: argparse.Namespace) -> int:
     )
     wall = time.perf_counter() - t0
     uniform = evaluate(ds, None)
-    subset = ""
+    subset = how = ""
     if len(results) < len(GRIDS[args.grid]):
         how = f"first {args.limit}" if args.limit else f"sample of seed {args.sample_seed}"
         subset = f" of {len(GRIDS[args.grid])} ({how})"
@@ -346,6 +354,27 @@ def _search(args: argparse.Namespace) -> int:
                 ],
             },
         )
+    if args.results_page:
+        run = SearchRun(
+            args.grid,
+            how,
+            args.features,
+            args.interior_sample,
+            ds.n_maps,
+            len(set(ds.environments)),
+            wall,
+            args.jobs,
+        )
+        with tempfile.TemporaryDirectory() as tmp:
+            figure = Path(tmp) / f"search-{args.grid}.png"
+            plot_search(results, figure)
+            page = write_results_page(
+                args.results_page,
+                f"Room segmentation (Chapter 5): `floorbot rooms search --grid {args.grid}`",
+                search_report_markdown(run, results, uniform, top=args.top),
+                [figure],
+            )
+        print(f"written: {page}")
     return 0
 
 
@@ -589,6 +618,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     se.add_argument("--sample-seed", type=int, default=0, help="seed of --sample (default 0)")
     se.add_argument("--out", help="write all results as JSON")
     _add_interior_sample(se)
+    add_results_page(se)
     se.set_defaults(func=_search)
 
     ev = rsub.add_parser("eval", help="Tables 5.1, 5.3, 5.7, 5.10 beside the dissertation's")

@@ -17,15 +17,20 @@ import itertools
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
 
 import joblib
 import numpy as np
 import scipy.sparse
+from matplotlib.figure import Figure
 from numpy.typing import NDArray
 from tqdm import tqdm
 
+from floorbot.atomic import atomic_savefig
 from floorbot.errors import InputError
 from floorbot.experiments.rooms_eval import Dataset
+from floorbot.experiments.thesis import thesis_table
 from floorbot.rooms import (
     FEATURE_NAMES,
     FEATURE_SETS,
@@ -440,3 +445,144 @@ def search(
 def impurities_x100(results: list[SearchResult]) -> NDArray[np.float64]:
     """(R, 2) mean and median impurity x100 of each result."""
     return np.array([[100 * r.mean, 100 * r.median] for r in results]).reshape(-1, 2)
+
+
+#: The dissertation's best rows of a search space (``thesis-tables.yaml``): Table 5.5 for
+#: ``full``, Table 5.6 for ``extrafine`` (``fine`` is shown only as Figure 5.12).
+THESIS_SEARCH_TABLES = {
+    "full": ("Table 5.5", "table_5_5_full_search_best"),
+    "extrafine": ("Table 5.6", "table_5_6_extrafine_search_best"),
+}
+
+
+@dataclass(frozen=True)
+class SearchRun:
+    """What a search ran, for its report: the grid, the subset, the training, the cost."""
+
+    grid: str
+    subset: str  # "" for the whole grid, else e.g. "sample of 150 (seed 0)"
+    features: str
+    interior_fraction: float
+    n_maps: int
+    n_environments: int
+    wall_s: float
+    jobs: int
+
+
+def search_report_markdown(
+    run: SearchRun, results: list[SearchResult], uniform: SearchResult, top: int = 10
+) -> str:
+    """The search's report (``rooms search --results-page``): what ran and what it cost, its
+    ``top`` combinations by mean held-out impurity beside the dissertation's best rows of the same
+    space (Tables 5.5/5.6) and the uniform baseline, and the figure's reading."""
+    n = len(results)
+    per = run.wall_s / max(n, 1)
+    training = (
+        f"every border edge and {run.interior_fraction:g} of the interior edges "
+        "(`BorderClassifier(interior_fraction=...)`, the border weight scaled by the share kept, "
+        "seed 0)"
+        if run.interior_fraction < 1
+        else "all edges (the dissertation's training)"
+    )
+    of = f" of {len(GRIDS[run.grid])} ({run.subset})" if run.subset else ""
+    lines = [
+        "## Leave-one-environment-out parameter search (Sections 5.2.3.3-5.2.3.4)",
+        "",
+        f"Grid `{run.grid}` (Tables 5.4/5.9): {n} combinations{of}, feature set `{run.features}`, "
+        f"{run.n_maps} maps in {run.n_environments} environments; each classifier trained on "
+        f"{training}. Every combination trains one classifier per held-out environment and "
+        "segments that environment's maps with their ground-truth room count; ranked by the mean "
+        "held-out impurity (Eq. 5.21, x100).",
+        "",
+        f"Wall time {run.wall_s:.0f} s on {run.jobs} worker(s), {per:.1f} s per combination; "
+        f"projected to 40 workers (combinations are independent): "
+        f"{run.wall_s * run.jobs / 40:.0f} s.",
+        "",
+    ]
+    head = "| rank | log2 C | log2 γ | w | ρ | mean | median |"
+    rule = "|---:|---:|---:|---:|---:|---:|---:|"
+    thesis = THESIS_SEARCH_TABLES.get(run.grid)
+    ref: list[tuple[Any, ...]] = []
+    if thesis is not None:
+        table = thesis_table(thesis[1])
+        ref = [table.rows[k] for k in sorted(table.rows, key=int)]
+        head += f" {thesis[0]}: log2 C, log2 γ, w, ρ | mean | median |"
+        rule += "---|---:|---:|"
+    lines += ["### Best combinations", "", head, rule]
+    for i, r in enumerate(results[: max(top, len(ref))]):
+        row = (
+            f"| {i + 1} | {np.log2(r.C):g} | {np.log2(r.gamma):g} | {r.border_weight:g} | "
+            f"{r.rho:g} | {100 * r.mean:.2f} | {100 * r.median:.2f} |"
+        )
+        if thesis is not None:
+            row += (
+                f" {', '.join(f'{v:g}' for v in ref[i][:4])} | {ref[i][4]:.2f} | {ref[i][5]:.2f} |"
+                if i < len(ref)
+                else " | | |"
+            )
+        lines.append(row)
+    lines.append(
+        f"| | uniform | | | | {100 * uniform.mean:.2f} | {100 * uniform.median:.2f} |"
+        + (" uniform (Table 5.10) | 12.91 | 15.46 |" if thesis is not None else "")
+    )
+    means = np.array([100 * r.mean for r in results])
+    lines += [
+        "",
+        f"Of the {n} combinations, {int((means <= means.min() + 0.5).sum())} lie within 0.5 of "
+        f"the best ({means.min():.2f}) and {int((means <= means.min() + 1.0).sum())} within 1.0; "
+        f"the median combination gives {np.median(means):.2f}, the worst {means.max():.2f} "
+        f"(uniform {100 * uniform.mean:.2f}). The dissertation's Table 5.10 default is "
+        "3.13 / 1.04.",
+        "",
+        "The figure shows the mean held-out impurity over log2 C and log2 γ, one panel per "
+        "(w, ρ), the best of each panel starred (Figures 5.11/5.12).",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def plot_search(results: list[SearchResult], path: str | Path) -> None:
+    """Mean held-out impurity x100 over (log2 C, log2 gamma), a panel per (w, rho) that the
+    results cover (Figures 5.11/5.12); cells the results lack are blank."""
+    if not results:
+        raise InputError("plot_search", "no results to plot")
+    lc = sorted({float(np.log2(r.C)) for r in results})
+    lg = sorted({float(np.log2(r.gamma)) for r in results})
+    panels = sorted({(r.border_weight, r.rho) for r in results})
+    means = np.array([100 * r.mean for r in results])
+    vmin, vmax = float(means.min()), float(np.percentile(means, 95))
+    cols = min(4, len(panels))
+    rows = -(-len(panels) // cols)
+    fig = Figure(figsize=(3.6 * cols + 1.2, 3.2 * rows), dpi=100, layout="constrained")
+    axes = fig.subplots(rows, cols, squeeze=False)
+    for ax in axes.ravel()[len(panels) :]:
+        ax.set_visible(False)
+    image = None
+    for ax, (w, rho) in zip(axes.ravel(), panels, strict=False):
+        grid = np.full((len(lg), len(lc)), np.nan)
+        for r in results:
+            if (r.border_weight, r.rho) == (w, rho):
+                grid[lg.index(float(np.log2(r.gamma))), lc.index(float(np.log2(r.C)))] = (
+                    100 * r.mean
+                )
+        dx = (lc[1] - lc[0]) / 2 if len(lc) > 1 else 0.5
+        dy = (lg[1] - lg[0]) / 2 if len(lg) > 1 else 0.5
+        image = ax.imshow(
+            grid,
+            origin="lower",
+            aspect="auto",
+            cmap="viridis_r",
+            vmin=vmin,
+            vmax=vmax,
+            extent=(lc[0] - dx, lc[-1] + dx, lg[0] - dy, lg[-1] + dy),
+        )
+        if np.isfinite(grid).any():
+            i, j = np.unravel_index(np.nanargmin(grid), grid.shape)
+            ax.plot(lc[j], lg[i], "r*", ms=11)
+            ax.annotate(f"{grid[i, j]:.2f}", (lc[j], lg[i]), color="r", xytext=(4, 4),
+                        textcoords="offset points")  # fmt: skip
+        ax.set_title(f"w = {w:g}, ρ = {rho:g}", fontsize=9)
+        ax.set_xlabel("log2 C")
+        ax.set_ylabel("log2 γ")
+    if image is not None:
+        fig.colorbar(image, ax=axes.ravel().tolist(), label="mean held-out impurity ×100")
+    atomic_savefig(fig, path)
