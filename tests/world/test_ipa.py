@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import cv2
@@ -188,11 +190,19 @@ def test_shared_maps_have_doors(imported: dict[tuple[str, bool], World]) -> None
 ROUND_TRIP_MAPS = ("Freiburg52_scan", "lab_b_scan")
 
 
-def _round_trips(worlds: dict[tuple[str, bool], World], tmp_path: Path) -> None:
-    for (stem, furnished), w in worlds.items():
-        out = tmp_path / f"{stem}-{furnished}.yaml"
-        save_world(w, out)
-        assert load_world(out) == w, (stem, furnished)
+def _reloads_equal(w: World, out: Path) -> bool:
+    save_world(w, out)
+    return load_world(out) == w
+
+
+def _round_trips(worlds: dict[tuple[str, bool], World], tmp_path: Path, n_jobs: int = 1) -> None:
+    """Each world saved and reloaded (in ``n_jobs`` joblib processes) equals itself."""
+    keys = list(worlds)
+    paths = [tmp_path / f"{k[0]}-{k[1]}.yaml" for k in keys]
+    # fork: the workers inherit this test module (joblib's loky workers cannot import it)
+    with ProcessPoolExecutor(n_jobs, mp_context=multiprocessing.get_context("fork")) as pool:
+        equal = list(pool.map(_reloads_equal, [worlds[k] for k in keys], paths))
+    assert [k for k, ok in zip(keys, equal, strict=True) if not ok] == []
 
 
 def test_shared_maps_yaml_round_trip_exactly(
@@ -210,4 +220,4 @@ def test_all_shared_maps_yaml_round_trip_exactly(
 ) -> None:
     """All 24 ipa worlds."""
     assert len(imported) == 24
-    _round_trips(imported, tmp_path)
+    _round_trips(imported, tmp_path, n_jobs=2)

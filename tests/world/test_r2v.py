@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import collections
+import multiprocessing
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -180,14 +182,29 @@ def test_unreadable_files(tmp_path: Path) -> None:
 
 
 # ---------------------------------------------------------------------- the shared collection
-def _import_all(plans: list[Path]) -> dict[str, World | FloorPlanImportError]:
-    out: dict[str, World | FloorPlanImportError] = {}
-    for i, p in enumerate(plans):
+def _import_chunk(
+    chunk: list[tuple[int, Path]],
+) -> list[tuple[str, World | FloorPlanImportError]]:
+    out: list[tuple[str, World | FloorPlanImportError]] = []
+    for i, p in chunk:
         try:
-            out[p.name] = import_r2v(p, seed=i)
+            out.append((p.name, import_r2v(p, seed=i)))
         except FloorPlanImportError as exc:
-            out[p.name] = exc
+            out.append((p.name, exc))
     return out
+
+
+def _import_all(plans: list[Path], n_jobs: int = 1) -> dict[str, World | FloorPlanImportError]:
+    """Each plan imported with its index as seed; ``n_jobs`` > 1 imports chunks in forked
+    processes, which inherit this test module (the same worlds, in plan order)."""
+    indexed = list(enumerate(plans))
+    if n_jobs == 1:
+        return dict(_import_chunk(indexed))
+    chunks = [indexed[k :: 4 * n_jobs] for k in range(4 * n_jobs)]
+    with ProcessPoolExecutor(n_jobs, mp_context=multiprocessing.get_context("fork")) as pool:
+        parts = list(pool.map(_import_chunk, chunks))
+    found = dict(item for part in parts for item in part)
+    return {p.name: found[p.name] for p in plans}
 
 
 def _summary(results: dict[str, World | FloorPlanImportError]) -> str:
@@ -298,7 +315,7 @@ def test_collection_yaml_round_trips_exactly(
 @pytest.mark.slow
 def test_whole_collection(r2v_plans: list[Path], suite_report: Callable[[str], None]) -> None:
     _check_collection(
-        _import_all(r2v_plans),
+        _import_all(r2v_plans, n_jobs=2),
         r2v_plans[0].parent,
         lambda text: suite_report("[whole collection] " + text),
     )
