@@ -196,12 +196,15 @@ def _reloads_equal(w: World, out: Path) -> bool:
 
 
 def _round_trips(worlds: dict[tuple[str, bool], World], tmp_path: Path, n_jobs: int = 1) -> None:
-    """Each world saved and reloaded (in ``n_jobs`` joblib processes) equals itself."""
+    """Each world saved and reloaded (``n_jobs`` > 1: in forked processes) equals itself."""
     keys = list(worlds)
-    paths = [tmp_path / f"{k[0]}-{k[1]}.yaml" for k in keys]
-    # fork: the workers inherit this test module (joblib's loky workers cannot import it)
-    with ProcessPoolExecutor(n_jobs, mp_context=multiprocessing.get_context("fork")) as pool:
-        equal = list(pool.map(_reloads_equal, [worlds[k] for k in keys], paths))
+    args = [worlds[k] for k in keys], [tmp_path / f"{k[0]}-{k[1]}.yaml" for k in keys]
+    if n_jobs == 1:
+        equal = list(map(_reloads_equal, *args))
+    else:
+        # fork: the workers inherit this test module (joblib's loky workers cannot import it)
+        with ProcessPoolExecutor(n_jobs, mp_context=multiprocessing.get_context("fork")) as pool:
+            equal = list(pool.map(_reloads_equal, *args))
     assert [k for k, ok in zip(keys, equal, strict=True) if not ok] == []
 
 

@@ -28,6 +28,8 @@ otherwise; the SVC used for prediction is trained on all edges, as in the binary
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from sklearn.base import BaseEstimator, ClassifierMixin
@@ -49,6 +51,14 @@ EDGE_WEIGHTINGS = ("binary", "platt")
 #: of support vectors (64 x 17 000 float64 ~ 8.7 MB for the default model; 64 was the fastest
 #: of 32-512 on Sim1's edges).
 DECISION_BLOCK = 64
+
+
+def _checked_groups(groups: ArrayLike, n_edges: int) -> NDArray[Any]:
+    """``groups`` as an array of one group per edge (``fit``'s calibration folds)."""
+    g = np.asarray(groups)
+    if g.shape != (n_edges,):
+        raise InputError("BorderClassifier.fit", f"{g.shape[0]} groups for {n_edges} edges")
+    return g
 
 
 def rbf_decision_function(
@@ -227,13 +237,8 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
             keep = self._training_sample(y)
             border_weight *= keep[y == 0].sum() / (y == 0).sum()
             X, y = X[keep], y[keep]
-            if groups is not None:
-                g = np.asarray(groups)
-                if g.shape[0] != keep.shape[0]:
-                    raise InputError(
-                        "BorderClassifier.fit", f"{g.shape[0]} groups for {keep.shape[0]} edges"
-                    )
-                groups = g[keep]
+            if groups is not None and self.edge_weighting == "platt":
+                groups = _checked_groups(groups, len(keep))[keep]
         pipeline = make_pipeline(
             StandardScaler(),
             SVC(
@@ -272,11 +277,7 @@ class BorderClassifier(ClassifierMixin, BaseEstimator):
     ) -> tuple[Pipeline, tuple[float, float]]:
         folds = int(self.calibration_folds)
         if groups is not None:
-            g = np.asarray(groups)
-            if g.shape != y.shape:
-                raise InputError(
-                    "BorderClassifier.fit", f"{g.shape[0]} groups for {y.shape[0]} edges"
-                )
+            g = _checked_groups(groups, len(y))
             if len(np.unique(g)) < folds:
                 raise InputError(
                     "BorderClassifier.fit",
